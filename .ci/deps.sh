@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Install the Debian packages otg needs, if any is missing (run as root on Debian 12).
+set -euo pipefail
+pkgs=(g++ cmake make libeigen3-dev libboost-dev librapidcheck-dev nlohmann-json3-dev graphviz
+      googletest libgtest-dev libbenchmark-dev)
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "otg: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

@@ -1,0 +1,21 @@
+# otg — the command-line tool. otg_cli holds everything but main() so that tests can call the
+# subcommands in-process. A new subcommand: add its sources here and one line to the command
+# table in main.cpp.
+add_library(otg_cli STATIC
+  line_error.cpp
+  problem_json.cpp
+  result_json.cpp
+  solve.cpp
+  solve_help.cpp)
+target_include_directories(otg_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(otg_cli PUBLIC otg::runtime nlohmann_json::nlohmann_json)
+
+add_executable(otg main.cpp)
+set_target_properties(otg PROPERTIES OUTPUT_NAME otg)
+target_link_libraries(otg PRIVATE otg_cli)
+target_compile_definitions(otg PRIVATE OTG_VERSION="${PROJECT_VERSION}")
+
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(otg_cli PRIVATE -Wall -Wextra -Wpedantic)
+  target_compile_options(otg PRIVATE -Wall -Wextra -Wpedantic)
+endif()

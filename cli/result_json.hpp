@@ -1,0 +1,26 @@
+// The result of one problem of `otg solve` as one JSON object (one output line).
+#pragma once
+
+#include <string>
+
+#include <otg/result.hpp>
+#include <otg/trajectory.hpp>
+
+#include "line_error.hpp"
+#include "problem_json.hpp"
+
+namespace otg::cli {
+
+using DynTrajectory = otg::Trajectory<0, double>;
+
+// The LineError for a failed otg::calculate(in, ...) that filled `diag`.
+LineError error_of_diagnostic(const DynInput& in, const otg::Diagnostic& diag);
+
+// {"result":"ok","duration":t_sync,"min_durations":[...],"inoperative":[...],"profiles":[...]}
+// A DOF that is not enabled has min_durations null, inoperative [] and profile null.
+std::string format_solution(const DynInput& in, const DynTrajectory& traj);
+
+// {"result":"error","code":"...","message":"..."}
+std::string format_error(const LineError& error);
+
+}  // namespace otg::cli

@@ -1,0 +1,29 @@
+// C++ headers for a validated family (the contract is in runtime/include/otg/tree_support.hpp):
+// <family>/profiles.hpp, <family>/tree_<name>.hpp per tree and <family>/trees.hpp.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "otg/codegen/generated_file.hpp"
+#include "otg/codegen/model.hpp"
+
+namespace otg::codegen {
+
+std::vector<GeneratedFile> generate_headers(const Family& family);
+
+std::string struct_name(const Tree& tree);       // "Tree1A"
+std::string header_file_name(const Tree& tree);  // "tree_1a.hpp"
+
+// C++ expression over a context `c` and scalar type `T`, fully parenthesized and safe for
+// expression-template scalar types.
+std::string cpp_expression(const Expr& e, const Tree& tree);
+
+// s converted to T: s itself when it already is "T(...)", else "T(s)".
+std::string as_scalar(const std::string& s);
+
+// Double-quoted C++ string literal.
+std::string cpp_string_literal(std::string_view s);
+
+}  // namespace otg::codegen

@@ -1,0 +1,93 @@
+// One complete calculation (paper Fig. 5): Step 1 per selected DOF, t_sync, Step 2 per DOF.
+// The family of each DOF follows from its limits: no jerk limit = Type II.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+
+#include <otg/parameters.hpp>
+#include <otg/problem.hpp>
+#include <otg/result.hpp>
+#include <otg/status.hpp>
+#include <otg/sync.hpp>
+#include <otg/trajectory.hpp>
+#include <otg/type2/steps.hpp>
+#include <otg/validate.hpp>
+
+namespace otg {
+
+namespace detail {
+constexpr ErrorCode error_of(Status s) noexcept {
+  switch (s) {
+    case Status::ok: return ErrorCode::none;
+    case Status::action_failed: return ErrorCode::action_failed;
+    case Status::no_solution: return ErrorCode::no_solution;
+    case Status::inconsistent: return ErrorCode::inconsistent;
+  }
+  return ErrorCode::no_solution;
+}
+
+template <std::size_t N, class T>
+DofProblem<T> problem_of(const Input<N, T>& in, std::size_t k) noexcept {
+  return {in.current_position[k], in.current_velocity[k], in.current_acceleration[k],
+          in.target_position[k],  in.target_velocity[k],  in.max_velocity[k],
+          in.max_acceleration[k], in.max_jerk[k]};
+}
+}  // namespace detail
+
+// Calculate the trajectory for `in`. On success returns Result::finished and fills `out`; on
+// failure returns an error and describes it in `diag`. Allocates nothing; throws nothing.
+template <std::size_t N, class T>
+Result calculate(const Input<N, T>& in, Trajectory<N, T>& out, Diagnostic& diag) noexcept {
+  diag = validate(in);
+  if (diag.code == ErrorCode::unsupported_type) return Result::error_unsupported;
+  if (diag.code != ErrorCode::none) return Result::error_invalid_input;
+  const std::size_t n = in.dofs();
+  if (out.dofs() != n) {
+    diag = {ErrorCode::wrong_dof_count, -1, "trajectory"};
+    return Result::error_invalid_input;
+  }
+
+  // Step 1
+  for (std::size_t k = 0; k < n; ++k) {
+    DofTiming<T>& tk = out.timing[k];
+    tk = DofTiming<T>{};
+    out.profile[k] = "";
+    out.profile_min[k] = "";
+    out.dof[k].clear();
+    if (!in.enabled[k]) {
+      out.hold[k] = {in.current_position[k], in.current_velocity[k], in.current_acceleration[k]};
+      continue;
+    }
+    const auto s1 = type2::step1(detail::problem_of(in, k));
+    if (s1.status != Status::ok) {
+      diag = {detail::error_of(s1.status), static_cast<int>(k), "step1"};
+      return Result::error_no_solution;
+    }
+    tk.enabled = true;
+    tk.t_min = s1.t_min;
+    tk.has_interval = s1.has_interval;
+    tk.t_begin = s1.t_begin;
+    tk.t_end = s1.t_end;
+    out.profile_min[k] = gen::type2::profile_name(s1.profile_min);
+  }
+  const T t_sync = synchronize<T>(n, [&](std::size_t k) -> const DofTiming<T>& {
+    return out.timing[k];
+  });
+  out.duration = t_sync;
+
+  // Step 2
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!in.enabled[k]) continue;
+    gen::type2::Profile prof{};
+    const Status s = type2::step2(detail::problem_of(in, k), t_sync, out.dof[k], prof);
+    if (s != Status::ok) {
+      diag = {detail::error_of(s), static_cast<int>(k), "step2"};
+      return Result::error_no_solution;
+    }
+    out.profile[k] = gen::type2::profile_name(prof);
+  }
+  return Result::finished;
+}
+
+}  // namespace otg

@@ -1,0 +1,72 @@
+// Numeric helpers and the precision contract of the solvers, templated on the scalar type.
+//
+// Precision contract: a profile returned by a solver reaches the target position within
+// position_precision() and the target velocity within velocity_precision() of the target, and
+// its times are exact to rounding. Inside the solvers, quantities that must be >= 0 and are
+// negative by rounding are clamped to 0 when they lie within tol() (tight, a few hundred ulps)
+// or, in Step 2, loose_tol() (the state fed back from the previous cycle lies on a switching
+// surface only up to rounding accumulated over many cycles); the final state of every Step 2
+// profile is then checked against the contract, so a loose clamp can never hide a wrong profile.
+#pragma once
+
+#include <cmath>
+#include <limits>
+
+namespace otg::num {
+
+template <class T>
+inline T scale_of(const T& x) {
+  using std::abs;
+  return abs(x) > T(1) ? T(abs(x)) : T(1);
+}
+
+// Rounding tolerance for quantities of magnitude `scale`: 256 ulps (double: 5.7e-14 relative).
+template <class T>
+inline T tol(const T& scale) {
+  return T(256) * std::numeric_limits<T>::epsilon() * scale_of(scale);
+}
+
+// Tolerance for the states fed back online (double: 2.2e-9 relative).
+template <class T>
+inline T loose_tol(const T& scale) {
+  return T(10000000) * std::numeric_limits<T>::epsilon() * scale_of(scale);
+}
+
+// Target precision of a profile for positions / velocities of magnitude `scale`
+// (double: 2.2e-13 relative, i.e. 2.2e-11 at a position of 100).
+template <class T>
+inline T precision(const T& scale) {
+  return T(1000) * std::numeric_limits<T>::epsilon() * scale_of(scale);
+}
+
+template <class T>
+inline bool is_finite(const T& x) {
+  using std::isfinite;
+  return static_cast<bool>(isfinite(x));
+}
+
+// Clamp a value that must be >= 0 but may be slightly negative from rounding.
+// Returns false when it is negative beyond the tolerance (or not finite).
+template <class T>
+inline bool clamp_nonnegative(T& x, const T& tolerance) {
+  if (!is_finite(x)) return false;
+  if (x < T(0)) {
+    if (x < -tolerance) return false;
+    x = T(0);
+  }
+  return true;
+}
+
+// Clamp x into [lo, hi] when it lies outside by at most `tolerance`; false when farther out.
+template <class T>
+inline bool clamp_into(T& x, const T& lo, const T& hi, const T& tolerance) {
+  if (!is_finite(x) || x < lo - tolerance || x > hi + tolerance) return false;
+  if (x < lo) x = lo;
+  if (x > hi) x = hi;
+  return true;
+}
+
+template <class T>
+inline T square(const T& x) { return x * x; }
+
+}  // namespace otg::num

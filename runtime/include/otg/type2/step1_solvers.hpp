@@ -1,0 +1,90 @@
+// Type II, Step 1: the time of each profile named by the leaves of trees 1A, 1B and 1C, from the
+// transformed state of the leaf's context. Each profile's system (cf. eq. 34-50, one order lower)
+// reduces to a quadratic in the peak or cruise velocity; all roots are formed, the physically
+// valid ones kept, and the tree's kind chooses: the smallest for t_min and t_begin, the largest
+// for t_end (paper Sec. VI-A.2).
+#pragma once
+
+#include <otg/generated/type2/profiles.hpp>
+#include <otg/numeric.hpp>
+#include <otg/tree_support.hpp>
+#include <otg/type2/context.hpp>
+
+namespace otg::type2 {
+
+using gen::type2::Profile;
+
+template <class T>
+struct TimeChoice {
+  TreeKind kind;
+  bool found = false;
+  T best{};
+  void offer(const T& t) {
+    if (!found || (kind == TreeKind::t_end ? best < t : t < best)) best = t;
+    found = true;
+  }
+};
+
+// Direct: one phase from v to vt, t = |vt - v| / amax (the leaves' domain puts pt there).
+// PosNeg: +amax from v to the peak vp, -amax from vp to vt.
+//   amax * (pt - p) = (2 vp^2 - v^2 - vt^2) / 2,  t = (vp - v)/amax + (vp - vt)/amax.
+// NegPos: the same with the lowest velocity vl and the signs of the phases exchanged.
+template <class T>
+void offer_two_phase(const Context<T>& c, bool peak_up, TimeChoice<T>& choice) {
+  using std::abs;
+  using std::sqrt;
+  const T dp = c.pt - c.p;
+  const T vscale = c.vmax + abs(c.v) + abs(c.vt);
+  const T vtol = num::tol(vscale);
+  T s = peak_up ? T(c.amax * dp + (c.v * c.v + c.vt * c.vt) / 2)
+                : T((c.v * c.v + c.vt * c.vt) / 2 - c.amax * dp);
+  if (!num::clamp_nonnegative(s, T(vtol * vscale))) return;
+  const T r = sqrt(s);
+  for (int k = 0; k < 2; ++k) {
+    const T vx = k == 0 ? r : T(-r);
+    T d1 = peak_up ? T(vx - c.v) : T(c.v - vx);
+    T d2 = peak_up ? T(vx - c.vt) : T(c.vt - vx);
+    if (!num::clamp_nonnegative(d1, vtol) || !num::clamp_nonnegative(d2, vtol)) continue;
+    if (abs(vx) > c.vmax + vtol) continue;
+    choice.offer(T((d1 + d2) / c.amax));
+  }
+}
+
+// PosZeroNeg / NegZeroPos: change to the cruise velocity vc = +vmax (resp. -vmax), cruise, change
+// to vt. The cruise time follows from the remaining distance.
+template <class T>
+void offer_cruise(const Context<T>& c, bool up, TimeChoice<T>& choice) {
+  using std::abs;
+  const T vc = up ? T(c.vmax) : T(-c.vmax);
+  const T dp = c.pt - c.p;
+  const T vtol = num::tol(T(c.vmax + abs(c.v) + abs(c.vt)));
+  T d1 = up ? T(vc - c.v) : T(c.v - vc);
+  T d2 = up ? T(vc - c.vt) : T(c.vt - vc);
+  if (!num::clamp_nonnegative(d1, vtol) || !num::clamp_nonnegative(d2, vtol)) return;
+  // distance of the two acceleration phases, then the cruise covers the rest at vc
+  const T d_acc = (vc * vc - c.v * c.v) / (2 * (up ? c.amax : T(-c.amax))) +
+                  (c.vt * c.vt - vc * vc) / (2 * (up ? T(-c.amax) : c.amax));
+  T tc = (dp - d_acc) / vc;
+  if (!num::clamp_nonnegative(tc, num::tol(T(abs(dp) / c.vmax + (d1 + d2) / c.amax)))) return;
+  choice.offer(T((d1 + d2) / c.amax + tc));
+}
+
+// Time of profile `prof` for the tree kind `kind`; false when the profile has no valid solution.
+template <class T>
+bool solve_time(Profile prof, TreeKind kind, const Context<T>& c, T& time) {
+  using std::abs;
+  TimeChoice<T> choice{kind};
+  switch (prof) {
+    case Profile::Direct: choice.offer(T(abs(c.vt - c.v) / c.amax)); break;
+    case Profile::PosNeg: offer_two_phase(c, true, choice); break;
+    case Profile::NegPos: offer_two_phase(c, false, choice); break;
+    case Profile::PosZeroNeg: offer_cruise(c, true, choice); break;
+    case Profile::NegZeroPos: offer_cruise(c, false, choice); break;
+    default: return false;  // not a Step 1 profile of Type II
+  }
+  if (!choice.found) return false;
+  time = choice.best;
+  return true;
+}
+
+}  // namespace otg::type2

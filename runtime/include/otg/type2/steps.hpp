@@ -1,0 +1,123 @@
+// Type II Steps 1 and 2 for one DOF: evaluate the generated trees, then solve the leaf's profile.
+#pragma once
+
+#include <otg/generated/type2/trees.hpp>
+#include <otg/status.hpp>
+#include <otg/tree_support.hpp>
+#include <otg/type2/context.hpp>
+#include <otg/type2/step1_solvers.hpp>
+#include <otg/type2/step2_solvers.hpp>
+
+namespace otg::type2 {
+
+using gen::type2::mirror;
+
+// Result of one Step 1 tree: the time (edge-action time included) and the profile in the DOF's
+// own frame, or Profile::None (1B/1C: no inoperative interval).
+template <class T>
+struct TreeTime {
+  Status status = Status::ok;
+  Profile profile = Profile::None;
+  T time{};
+  int leaf = -1;  // node index of the leaf reached
+};
+
+template <class Tree, class T, class Probe>
+TreeTime<T> run_time_tree(const DofProblem<T>& q, Probe& probe) {
+  TreeTime<T> r;
+  Context<T> c = Context<T>::from(q);
+  const auto leaf = Tree::evaluate(c, probe);
+  if (!leaf.ok()) { r.status = Status::action_failed; return r; }
+  r.leaf = leaf.node;
+  for (int k = 0; k < leaf.count; ++k) {
+    const Profile prof = leaf.profiles[k];
+    if (prof == Profile::None) { r.profile = Profile::None; return r; }
+    T t;
+    if (solve_time(prof, Tree::computes, c, t)) {
+      r.profile = c.sign < T(0) ? mirror(prof) : prof;
+      r.time = c.elapsed + t;
+      return r;
+    }
+  }
+  r.status = Status::no_solution;
+  return r;
+}
+
+// Step 1 of one DOF: t_min (tree 1A) and the inoperative interval (trees 1B, 1C).
+template <class T>
+struct DofStep1 {
+  Status status = Status::ok;
+  T t_min{};
+  bool has_interval = false;
+  T t_begin{}, t_end{};
+  Profile profile_min = Profile::None;
+};
+
+template <class T, class P1A = const NoProbe, class P1B = const NoProbe, class P1C = const NoProbe>
+DofStep1<T> step1(const DofProblem<T>& q, P1A& pa, P1B& pb, P1C& pc) {
+  DofStep1<T> r;
+  const auto a = run_time_tree<gen::type2::Tree1A>(q, pa);
+  if (a.status != Status::ok) { r.status = a.status; return r; }
+  if (a.profile == Profile::None) { r.status = Status::inconsistent; return r; }
+  r.t_min = a.time;
+  r.profile_min = a.profile;
+  const auto b = run_time_tree<gen::type2::Tree1B>(q, pb);
+  if (b.status != Status::ok) { r.status = b.status; return r; }
+  const auto c = run_time_tree<gen::type2::Tree1C>(q, pc);
+  if (c.status != Status::ok) { r.status = c.status; return r; }
+  if ((b.profile == Profile::None) != (c.profile == Profile::None)) {
+    r.status = Status::inconsistent;
+    return r;
+  }
+  if (b.profile != Profile::None) {
+    // t_min <= t_begin <= t_end (paper Sec. VI-A.2), up to rounding where two of them meet
+    // (e.g. t_begin = t_min when the target lies where the direct velocity change ends)
+    const T slack = num::loose_tol(c.time);
+    if (b.time < r.t_min - slack || c.time < b.time - slack) {
+      r.status = Status::inconsistent;
+      return r;
+    }
+    r.t_begin = b.time < r.t_min ? r.t_min : b.time;
+    r.t_end = c.time < r.t_begin ? r.t_begin : c.time;
+    r.has_interval = r.t_end > r.t_begin;  // equal ends: an empty interval
+  }
+  return r;
+}
+
+template <class T>
+DofStep1<T> step1(const DofProblem<T>& q) {
+  const NoProbe n;
+  return step1(q, n, n, n);
+}
+
+// Step 2 of one DOF: the profile reaching (pt, vt) exactly at t_sync, written to `traj`.
+template <class T, class Probe = const NoProbe>
+Status step2(const DofProblem<T>& q, const T& t_sync, DofTrajectory<T>& traj, Profile& profile,
+             Probe& probe) {
+  traj.clear();
+  Context<T> c = Context<T>::from(q, t_sync);
+  c.sink = &traj;
+  const auto leaf = gen::type2::Tree2::evaluate(c, probe);
+  if (!leaf.ok()) return Status::action_failed;
+  const Context<T> at_leaf = c;
+  const int segments_before = traj.count;
+  for (int k = 0; k < leaf.count; ++k) {
+    if (solve_profile(leaf.profiles[k], c)) {
+      profile = c.sign < T(0) ? mirror(leaf.profiles[k]) : leaf.profiles[k];
+      traj.duration = t_sync;
+      traj.end = {q.pt, q.vt, T(0)};
+      return Status::ok;
+    }
+    c = at_leaf;  // undo a failed candidate
+    traj.count = segments_before;
+  }
+  return Status::no_solution;
+}
+
+template <class T>
+Status step2(const DofProblem<T>& q, const T& t_sync, DofTrajectory<T>& traj, Profile& profile) {
+  const NoProbe n;
+  return step2(q, t_sync, traj, profile, n);
+}
+
+}  // namespace otg::type2

@@ -1,0 +1,55 @@
+# cmake -DOTG_CODEGEN=exe -DSOURCE_ROOT=dir -DFAMILIES=a,b -DWORK_DIR=dir -P check_generated.cmake
+# Generates the headers of FAMILIES into WORK_DIR and compares them byte-wise with the committed
+# copy in SOURCE_ROOT/runtime/include/otg/generated/<family>/.
+cmake_minimum_required(VERSION 3.25)
+
+foreach(_var OTG_CODEGEN SOURCE_ROOT FAMILIES WORK_DIR)
+  if(NOT DEFINED ${_var})
+    message(FATAL_ERROR "check_generated.cmake: -D${_var}=... is required")
+  endif()
+endforeach()
+string(REPLACE "," ";" FAMILIES "${FAMILIES}")
+
+file(REMOVE_RECURSE "${WORK_DIR}")
+set(_dirs)
+foreach(_family IN LISTS FAMILIES)
+  list(APPEND _dirs "${SOURCE_ROOT}/trees/${_family}")
+endforeach()
+execute_process(
+  COMMAND "${OTG_CODEGEN}" --source-root "${SOURCE_ROOT}" --out "${WORK_DIR}" ${_dirs}
+  RESULT_VARIABLE _rc ERROR_VARIABLE _err OUTPUT_VARIABLE _out)
+if(NOT _rc EQUAL 0)
+  message(FATAL_ERROR "otg-codegen failed (exit ${_rc}):\n${_out}${_err}")
+endif()
+
+set(_problems)
+foreach(_family IN LISTS FAMILIES)
+  set(_fresh_dir "${WORK_DIR}/${_family}")
+  set(_committed_dir "${SOURCE_ROOT}/runtime/include/otg/generated/${_family}")
+  file(GLOB _fresh RELATIVE "${_fresh_dir}" "${_fresh_dir}/*")
+  file(GLOB _committed RELATIVE "${_committed_dir}" "${_committed_dir}/*")
+  foreach(_f IN LISTS _fresh)
+    set(_path "runtime/include/otg/generated/${_family}/${_f}")
+    if(NOT EXISTS "${_committed_dir}/${_f}")
+      list(APPEND _problems "${_path}: missing (it is generated from trees/${_family})")
+    else()
+      file(SHA256 "${_fresh_dir}/${_f}" _a)
+      file(SHA256 "${_committed_dir}/${_f}" _b)
+      if(NOT _a STREQUAL _b)
+        list(APPEND _problems "${_path}: differs from a fresh generation (stale or edited by hand)")
+      endif()
+    endif()
+  endforeach()
+  foreach(_f IN LISTS _committed)
+    if(NOT _f IN_LIST _fresh)
+      list(APPEND _problems "runtime/include/otg/generated/${_family}/${_f}: not generated any more (delete it)")
+    endif()
+  endforeach()
+endforeach()
+
+if(_problems)
+  list(JOIN _problems "\n  " _text)
+  message(FATAL_ERROR "The committed generated headers are out of date:\n  ${_text}\n"
+                      "Run: cmake --build build --target otg-regenerate")
+endif()
+message(STATUS "generated headers up to date (${FAMILIES})")

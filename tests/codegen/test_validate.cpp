@@ -1,0 +1,335 @@
+// One test per validation error. Each builds a tiny family in a temporary directory, breaks one
+// thing and asserts that a message names the file and the node (or field) and the problem.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include "otg/codegen/model.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+using namespace otg::codegen;
+
+Json tiny_family() {
+  return Json::parse(R"json({
+    "format": "otg-family/1", "family": "tiny", "doc": "test family", "control": "a",
+    "variables": { "p": "", "v": "", "pt": "", "vt": "", "vmax": "", "amax": "", "t": "" },
+    "step2_variables": ["t"],
+    "profiles": { "PosNeg": "up, down", "NegPos": "down, up", "PosZeroNeg": "", "NegZeroPos": "" },
+    "trees": ["X.json"]
+  })json");
+}
+
+// X.001 decides, X.002 and X.003 are leaves.
+Json tiny_tree(const std::string& computes = "t_min") {
+  Json t = Json::parse(R"json({
+    "format": "otg-tree/1", "tree": "X", "family": "tiny", "computes": "t_min", "doc": "test tree",
+    "derived": [ { "name": "d", "expr": "v^2 / (2 * amax)", "doc": "stopping distance" } ],
+    "root": "X.001",
+    "nodes": [
+      { "id": "X.001", "doc": "above the limit?", "if": "v > vmax",
+        "then": { "actions": [ { "phase": { "u": "-amax", "duration": "(v - vmax) / amax" } } ], "to": "X.002" },
+        "else": { "actions": ["negate"], "to": "X.003" } },
+      { "id": "X.002", "doc": "leaf", "leaf": ["PosNeg"], "domain": ["v <= vmax", "pt - p >= d"] },
+      { "id": "X.003", "doc": "leaf", "leaf": ["NegPos"], "domain": [] }
+    ]
+  })json");
+  t["computes"] = computes;
+  return t;
+}
+
+class Validation : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() /
+           ("otg_codegen_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  static void write(const fs::path& p, const Json& j) { std::ofstream(p, std::ios::binary) << j.dump(2) << "\n"; }
+
+  // Writes the family and its tree(s), loads and validates; paths are relative to the temp dir.
+  Diagnostics check(const Json& tree, Json family = tiny_family()) {
+    write(dir_ / "family.json", family);
+    write(dir_ / "X.json", tree);
+    Diagnostics diags;
+    load_checked_family(dir_, dir_, diags);
+    return diags;
+  }
+
+  fs::path dir_;
+};
+
+std::string all(const Diagnostics& diags) {
+  std::string s;
+  for (const Diagnostic& d : diags) s += "  " + d.to_string() + "\n";
+  return s.empty() ? "  (no messages)\n" : s;
+}
+
+// Asserts that some message is "FILE: SUBJECT: ...FRAGMENT...".
+void expect_message(const Diagnostics& diags, const std::string& file, const std::string& subject,
+                    const std::string& fragment) {
+  for (const Diagnostic& d : diags) {
+    std::string line = d.to_string();
+    if (d.file == file && d.subject == subject && line.find(fragment) != std::string::npos &&
+        line.rfind(file + ": " + subject + ": ", 0) == 0)
+      return;
+  }
+  ADD_FAILURE() << "expected a message '" << file << ": " << subject << ": ..." << fragment << "...', got:\n" << all(diags);
+}
+
+TEST_F(Validation, TinyFamilyIsValid) {
+  Diagnostics d = check(tiny_tree());
+  EXPECT_TRUE(d.empty()) << all(d);
+}
+
+TEST_F(Validation, UnknownEdgeTarget) {
+  Json t = tiny_tree();
+  t["nodes"][0]["then"]["to"] = "X.099";
+  expect_message(check(t), "X.json", "node X.001", "edge 'then' goes to unknown node 'X.099'");
+}
+
+TEST_F(Validation, UnknownVariable) {
+  Json t = tiny_tree();
+  t["nodes"][0]["if"] = "v > vmx";
+  expect_message(check(t), "X.json", "node X.001", "unknown variable or derived quantity 'vmx' (column 5)");
+}
+
+TEST_F(Validation, UnknownDerived) {
+  Json t = tiny_tree();
+  t["nodes"][1]["domain"][1] = "pt - p >= d_stop";
+  expect_message(check(t), "X.json", "node X.002", "unknown variable or derived quantity 'd_stop'");
+}
+
+TEST_F(Validation, UnknownFunction) {
+  Json t = tiny_tree();
+  t["nodes"][0]["then"]["actions"][0]["phase"]["duration"] = "sqr(v - vmax) / amax";
+  expect_message(check(t), "X.json", "node X.001", "unknown function 'sqr'");
+}
+
+TEST_F(Validation, UnknownProfile) {
+  Json t = tiny_tree();
+  t["nodes"][2]["leaf"] = Json::array({"NegPos", "PosPos"});
+  expect_message(check(t), "X.json", "node X.003", "unknown profile 'PosPos'");
+}
+
+TEST_F(Validation, Step2VariableInStep1Tree) {
+  Json t = tiny_tree("t_begin");
+  t["nodes"][0]["if"] = "t > 0";
+  expect_message(check(t), "X.json", "node X.001", "'t' is a Step 2 variable");
+  Json d = tiny_tree("t_min");
+  d["derived"][0]["expr"] = "v * t";
+  expect_message(check(d), "X.json", "field derived.d", "'t' is a Step 2 variable");
+}
+
+TEST_F(Validation, Step2VariableInProfileTreeIsFine) {
+  Json t = tiny_tree("profile");
+  t["nodes"][0]["if"] = "t > 0";
+  Diagnostics d = check(t);
+  EXPECT_TRUE(d.empty()) << all(d);
+}
+
+TEST_F(Validation, NoneLeafInTminTree) {
+  Json t = tiny_tree("t_min");
+  t["nodes"][2]["leaf"] = Json::array({"None"});
+  expect_message(check(t), "X.json", "node X.003", "profile 'None' may only be a leaf of t_begin and t_end trees");
+}
+
+TEST_F(Validation, NoneLeafInProfileTree) {
+  Json t = tiny_tree("profile");
+  t["nodes"][2]["leaf"] = Json::array({"None"});
+  expect_message(check(t), "X.json", "node X.003", "profile 'None' may only be a leaf");
+}
+
+TEST_F(Validation, NoneLeafInTbeginAndTendTreesIsFine) {
+  for (const char* kind : {"t_begin", "t_end"}) {
+    Json t = tiny_tree(kind);
+    t["nodes"][2]["leaf"] = Json::array({"None"});
+    Diagnostics d = check(t);
+    EXPECT_TRUE(d.empty()) << kind << ":\n" << all(d);
+  }
+}
+
+TEST_F(Validation, UnreachableNode) {
+  Json t = tiny_tree();
+  t["nodes"].push_back(Json::parse(R"json({ "id": "X.004", "doc": "orphan", "leaf": ["PosNeg"], "domain": [] })json"));
+  expect_message(check(t), "X.json", "node X.004", "unreachable from the root 'X.001'");
+}
+
+TEST_F(Validation, Cycle) {
+  Json t = tiny_tree();
+  t["nodes"][1] = Json::parse(R"json({ "id": "X.002", "doc": "loops back", "if": "v < 0",
+                                   "then": { "to": "X.001" }, "else": { "to": "X.003" } })json");
+  Diagnostics d = check(t);
+  bool named = false;
+  for (const Diagnostic& m : d)
+    named = named || ((m.subject == "node X.001" || m.subject == "node X.002") && m.problem.find("cycle") != std::string::npos);
+  EXPECT_TRUE(named) << all(d);
+  expect_message(d, "X.json", "node X.001", "is on a cycle: X.001 -> X.002 -> X.001");
+}
+
+TEST_F(Validation, MissingThen) {
+  Json t = tiny_tree();
+  t["nodes"][0].erase("then");
+  expect_message(check(t), "X.json", "node X.001", "decision node has no 'then' edge");
+}
+
+TEST_F(Validation, MissingElse) {
+  Json t = tiny_tree();
+  t["nodes"][0].erase("else");
+  expect_message(check(t), "X.json", "node X.001", "decision node has no 'else' edge");
+}
+
+TEST_F(Validation, MissingIf) {
+  Json t = tiny_tree();
+  t["nodes"][0].erase("if");
+  expect_message(check(t), "X.json", "node X.001", "decision node has no 'if'");
+}
+
+TEST_F(Validation, MissingLeafDomain) {
+  Json t = tiny_tree();
+  t["nodes"][2].erase("domain");
+  expect_message(check(t), "X.json", "node X.003", "leaf has no 'domain'");
+}
+
+TEST_F(Validation, NodeBothDecisionAndLeaf) {
+  Json t = tiny_tree();
+  t["nodes"][0]["leaf"] = Json::array({"PosNeg"});
+  expect_message(check(t), "X.json", "node X.001", "both a decision");
+}
+
+TEST_F(Validation, MalformedExpression) {
+  Json t = tiny_tree();
+  t["nodes"][0]["if"] = "v > (vmax";
+  expect_message(check(t), "X.json", "node X.001", "malformed predicate at column 10");
+  Json d = tiny_tree();
+  d["derived"][0]["expr"] = "v^2 / (2 * amax";
+  expect_message(check(d), "X.json", "field derived.d", "malformed expression at column 16");
+  Json a = tiny_tree();
+  a["nodes"][0]["then"]["actions"][0]["phase"]["u"] = "-amax *";
+  expect_message(check(a), "X.json", "node X.001", "edge 'then' action 1 phase u '-amax *': malformed expression at column 8");
+}
+
+TEST_F(Validation, EqualityComparison) {
+  Json t = tiny_tree();
+  t["nodes"][1]["domain"][0] = "v == vmax";
+  expect_message(check(t), "X.json", "node X.002", "malformed predicate at column 3: '==' is not allowed");
+}
+
+TEST_F(Validation, DuplicateId) {
+  Json t = tiny_tree();
+  t["nodes"][2]["id"] = "X.002";
+  expect_message(check(t), "X.json", "node X.002", "duplicate id");
+}
+
+TEST_F(Validation, IdNotPrefixedWithTreeName) {
+  Json t = tiny_tree();
+  t["nodes"][2]["id"] = "Y.003";
+  t["nodes"][0]["else"]["to"] = "Y.003";
+  expect_message(check(t), "X.json", "node Y.003", "id must start with the tree name 'X.'");
+}
+
+TEST_F(Validation, MalformedId) {
+  Json t = tiny_tree();
+  t["nodes"][2]["id"] = "X.3";
+  t["nodes"][0]["else"]["to"] = "X.3";
+  expect_message(check(t), "X.json", "node X.3", "id must have the form 'X.NNN'");
+}
+
+TEST_F(Validation, DerivedForwardReference) {
+  Json t = tiny_tree();
+  t["derived"] = Json::parse(R"json([ { "name": "a", "expr": "b + 1" }, { "name": "b", "expr": "v" } ])json");
+  expect_message(check(t), "X.json", "field derived.a", "derived quantity 'b' is used before its definition");
+}
+
+TEST_F(Validation, DerivedCycle) {
+  Json t = tiny_tree();
+  t["derived"] = Json::parse(R"json([ { "name": "a", "expr": "b + 1" }, { "name": "b", "expr": "a * 2" } ])json");
+  expect_message(check(t), "X.json", "field derived.a", "'b' is used before its definition");
+  Json s = tiny_tree();
+  s["derived"] = Json::parse(R"json([ { "name": "a", "expr": "a + 1" } ])json");
+  expect_message(check(s), "X.json", "field derived.a", "derived quantity 'a' refers to itself");
+}
+
+TEST_F(Validation, WrongTreeFormat) {
+  Json t = tiny_tree();
+  t["format"] = "otg-tree/2";
+  expect_message(check(t), "X.json", "field format", "expected 'otg-tree/1', got 'otg-tree/2'");
+}
+
+TEST_F(Validation, WrongFamilyFormat) {
+  Json f = tiny_family();
+  f["format"] = "otg-family/9";
+  expect_message(check(tiny_tree(), f), "family.json", "field format", "expected 'otg-family/1'");
+}
+
+TEST_F(Validation, FamilyMismatch) {
+  Json t = tiny_tree();
+  t["family"] = "type9";
+  expect_message(check(t), "X.json", "field family", "'type9' does not match the family 'tiny'");
+}
+
+TEST_F(Validation, TreeNameMustMatchFileName) {
+  Json t = tiny_tree();
+  t["tree"] = "Y";
+  expect_message(check(t), "X.json", "field tree", "'Y' does not match the file name 'X.json'");
+}
+
+TEST_F(Validation, UnknownRoot) {
+  Json t = tiny_tree();
+  t["root"] = "X.000";
+  expect_message(check(t), "X.json", "field root", "unknown node 'X.000'");
+}
+
+TEST_F(Validation, UnknownField) {
+  Json t = tiny_tree();
+  t["nodes"][0]["than"] = t["nodes"][0]["then"];
+  expect_message(check(t), "X.json", "node X.001", "unknown field 'than'");
+}
+
+TEST_F(Validation, ProfilesNotClosedUnderMirror) {
+  Json f = tiny_family();
+  f["profiles"].erase("NegZeroPos");
+  expect_message(check(tiny_tree(), f), "family.json", "field profiles",
+                 "profile 'PosZeroNeg' has no mirror image 'NegZeroPos'");
+}
+
+TEST_F(Validation, UnknownStep2Variable) {
+  Json f = tiny_family();
+  f["step2_variables"] = Json::array({"tau"});
+  expect_message(check(tiny_tree(), f), "family.json", "field step2_variables", "'tau' is not one of");
+}
+
+TEST_F(Validation, InvalidJson) {
+  std::ofstream(dir_ / "family.json") << tiny_family().dump();
+  std::ofstream(dir_ / "X.json") << "{ \"format\": ";
+  Diagnostics d;
+  load_checked_family(dir_, dir_, d);
+  ASSERT_EQ(d.size(), 1u) << all(d);
+  EXPECT_EQ(d[0].file, "X.json");
+  EXPECT_NE(d[0].problem.find("invalid JSON"), std::string::npos);
+}
+
+TEST_F(Validation, ReportsAllErrors) {
+  Json t = tiny_tree();
+  t["nodes"][0]["if"] = "v == vmax";
+  t["nodes"][1]["leaf"] = Json::array({"Nope"});
+  t["nodes"][2]["domain"] = Json::array({"q > 0"});
+  Diagnostics d = check(t);
+  EXPECT_EQ(d.size(), 3u) << all(d);
+  expect_message(d, "X.json", "node X.001", "'=='");
+  expect_message(d, "X.json", "node X.002", "unknown profile 'Nope'");
+  expect_message(d, "X.json", "node X.003", "'q'");
+}
+
+}  // namespace

@@ -1,0 +1,238 @@
+// The Type II checks, shared by the property tests (tests/verify) and `otg verify`:
+// each takes one random problem (and the random choices it needs) and returns a failure
+// message, or nothing when the check passes. Tolerances are stated and justified in
+// tests/verify/type2_properties.cpp and README ("Tolerances").
+#pragma once
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <boost/multiprecision/cpp_bin_float.hpp>
+
+#include <otg/type2/steps.hpp>
+#include <otg/verify/probes.hpp>
+#include <otg/verify/type2_inputs.hpp>
+#include <otg/verify/type2_oracle.hpp>
+
+namespace otg::verify::type2 {
+
+using Big = boost::multiprecision::cpp_bin_float_50;
+using Failure = std::optional<std::string>;
+
+struct Probes {
+  CoverageProbe<gen::type2::Tree1A> t1a;
+  CoverageProbe<gen::type2::Tree1B> t1b;
+  CoverageProbe<gen::type2::Tree1C> t1c;
+  CoverageProbe<gen::type2::Tree2> t2;
+};
+
+inline DofProblem<double> problem(const Draw& d) {
+  DofProblem<double> q;
+  q.p = d.p; q.v = d.v; q.a = 0; q.pt = d.pt; q.vt = d.vt; q.vmax = d.vmax; q.amax = d.amax;
+  q.jmax = std::numeric_limits<double>::infinity();
+  return q;
+}
+
+inline std::ostream& operator<<(std::ostream& os, const Draw& d);
+
+// The problem as an `otg solve` input line (replays a counterexample).
+inline std::string to_json(const Draw& d) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "{\"current_position\":[%.17g],\"current_velocity\":[%.17g],"
+                "\"target_position\":[%.17g],\"target_velocity\":[%.17g],"
+                "\"max_velocity\":[%.17g],\"max_acceleration\":[%.17g]}",
+                d.p, d.v, d.pt, d.vt, d.vmax, d.amax);
+  return buf;
+}
+
+inline std::ostream& operator<<(std::ostream& os, const Draw& d) { return os << to_json(d); }
+
+// Time tolerance: 1e-9 (1 + t) for the rounding of sums of a few terms, plus the loss at a
+// double root, where the time is a square root of the input: sqrt(eps S)/amax per root.
+inline double time_tol(const Draw& d, double t) {
+  const double S = d.v * d.v + d.vt * d.vt + d.amax * std::fabs(d.pt - d.p);
+  return 1e-9 * (1 + t) + 4 * std::sqrt(std::numeric_limits<double>::epsilon() * S) / d.amax;
+}
+
+inline Type2Oracle<Big> oracle(const Draw& d) {
+  return Type2Oracle<Big>(oracle_problem<Big>(d), Big(1e-30));
+}
+
+template <class... A>
+std::string message(const A&... a) {
+  std::ostringstream s;
+  s.precision(17);
+  (s << ... << a);
+  return s.str();
+}
+
+// Position slack of the precision contract (runtime/include/otg/numeric.hpp) for a motion of
+// duration t: 1000 eps (1 + |p| + |pt| + (|v| + |vt| + vmax) t).
+inline double position_slack(const Draw& d, double t) {
+  return 1000 * std::numeric_limits<double>::epsilon() *
+         (1 + std::fabs(d.p) + std::fabs(d.pt) + (std::fabs(d.v) + std::fabs(d.vt) + d.vmax) * t);
+}
+
+// Velocity slack of the precision contract for a motion of duration t:
+// 1000 eps (1 + vmax + |v| + |vt| + amax t).
+inline double velocity_slack(const Draw& d, double t = 0) {
+  return 1000 * std::numeric_limits<double>::epsilon() *
+         (1 + d.vmax + std::fabs(d.v) + std::fabs(d.vt) + d.amax * t);
+}
+
+// 1A equals the oracle's t_min; 1B/1C equal its inoperative interval (or both have none),
+// in the sense of backward stability: the trees' results must be the exact results (within the
+// time tolerance) of the given problem or of a problem whose target position differs by at most
+// the position precision of the contract (runtime/include/otg/numeric.hpp). This is what the
+// trees promise where a switching surface is decided within eps_p (1A.007, 1B.005, 1B.009): t_min
+// and the interval ends are discontinuous or square-root-like functions of pt there, so a miss
+// of eps_p may move them far more than time_tol. The oracle is solved at pt - s, pt and pt + s;
+// each result must lie within time_tol of the range those three give, and an interval reported
+// (or not) must be reported (or not) by one of them.
+inline Failure check_step1(const Draw& d, Probes& pr) {
+  const auto r = otg::type2::step1(problem(d), pr.t1a, pr.t1b, pr.t1c);
+  if (r.status != Status::ok) return message("step 1 failed: ", status_name(r.status));
+  const auto base = oracle(d);
+  const auto o0 = base.solve();
+  if (o0.t_min < Big(0)) return message("oracle found no feasible duration");
+  if (o0.intervals > 1) return message("oracle found ", o0.intervals, " intervals");
+  const Big s(position_slack(d, static_cast<double>(o0.t_min) + r.t_min));
+  // the sample targets: pt -+ s, and the switching surfaces of the direct velocity change and of
+  // coming to rest where they lie within s (there t_min and the interval are not monotone in pt)
+  const Big pt(d.pt);
+  const Big shift = pt - base.inside().pt;  // the oracle's inside frame equals the input's frame
+  std::vector<OracleResult<Big>> o{o0};
+  for (const Big& target : {Big(pt - s), Big(pt + s), Big(base.direct_surface() + shift),
+                            Big(base.stop_surface() + shift)}) {
+    if (abs(target - pt) <= s) o.push_back(base.with_target(target).solve());
+  }
+  const double tol = time_tol(d, static_cast<double>(o0.t_min));
+  auto describe_min = [&]() {
+    std::string m;
+    for (const auto& ok : o) m += message(" ", static_cast<double>(ok.t_min));
+    return m;
+  };
+  auto in_range = [&](double x, auto get, bool need_interval) {
+    double lo = 1e300, hi = -1e300;
+    for (const auto& ok : o) {
+      if (need_interval && !ok.has_interval) continue;
+      lo = std::fmin(lo, static_cast<double>(get(ok)));
+      hi = std::fmax(hi, static_cast<double>(get(ok)));
+    }
+    return lo - tol <= x && x <= hi + tol;
+  };
+  if (!in_range(r.t_min, [](const auto& x) { return x.t_min; }, false))
+    return message("t_min ", r.t_min, " (tree 1A) != ", static_cast<double>(o0.t_min),
+                   " (oracle; at pt and targets within ", s, ":", describe_min(), "), tol ", tol);
+  bool some_with = false, some_without = false;
+  for (const auto& ok : o) (ok.has_interval ? some_with : some_without) = true;
+  auto describe = [&]() {
+    std::string m;
+    for (const auto& ok : o)
+      m += ok.has_interval ? message(" (", static_cast<double>(ok.t_begin), ", ",
+                                     static_cast<double>(ok.t_end), ")")
+                           : std::string(" none");
+    return m;
+  };
+  if (r.has_interval) {
+    const bool empty = r.t_end - r.t_begin <= 2 * tol;
+    if (!empty && (!some_with || !in_range(r.t_begin, [](const auto& x) { return x.t_begin; }, true) ||
+                   !in_range(r.t_end, [](const auto& x) { return x.t_end; }, true)))
+      return message("interval (", r.t_begin, ", ", r.t_end, "), oracle at pt and nearby targets:", describe());
+  } else if (!some_without) {
+    bool all_empty = true;
+    for (const auto& ok : o) all_empty = all_empty && static_cast<double>(ok.t_end - ok.t_begin) <= 2 * tol;
+    if (!all_empty) return message("trees found no interval, oracle at pt and nearby targets:", describe());
+  }
+  return {};
+}
+
+// Check a Step 2 trajectory: contiguous segments, limits, target reached at t_sync.
+inline Failure check_trajectory(const Draw& d, const DofTrajectory<double>& tr, double t_sync) {
+  const double vlim = d.vmax + velocity_slack(d, t_sync);
+  double t = 0;
+  MotionState<double> s{d.p, d.v, 0};
+  for (int k = 0; k < tr.count; ++k) {
+    const auto& g = tr.segments[static_cast<std::size_t>(k)];
+    if (!(std::fabs(g.t0 - t) <= 1e-9 * (1 + t))) return message("segment ", k, " starts at ", g.t0);
+    if (!(std::fabs(g.p - s.p) <= 1e-8) || !(std::fabs(g.v - s.v) <= 1e-9))
+      return message("segment ", k, " is not contiguous");
+    if (!(std::fabs(g.a) <= d.amax) || g.j != 0.0) return message("segment ", k, " exceeds amax");
+    const double t1 = k + 1 < tr.count ? tr.segments[static_cast<std::size_t>(k) + 1].t0 : t_sync;
+    if (t1 < g.t0 - 1e-9 * (1 + t1)) return message("segment ", k, " has negative duration");
+    s = g.at(t1);
+    // velocity is monotone in a segment, so checking its ends suffices; the limit phase that
+    // brings an out-of-limit velocity back starts outside by definition
+    if (std::fabs(g.v) <= vlim && !(std::fabs(s.v) <= vlim))
+      return message("segment ", k, " exceeds vmax: ", s.v);
+    t = t1;
+  }
+  if (!(std::fabs(t - t_sync) <= 1e-9 * (1 + t_sync))) return message("ends at ", t, " not ", t_sync);
+  if (!(std::fabs(s.p - d.pt) <= 1e-8)) return message("final position error ", s.p - d.pt);
+  if (!(std::fabs(s.v - d.vt) <= 1e-9)) return message("final velocity error ", s.v - d.vt);
+  return {};
+}
+
+// Durations for the Step 2 check: which = 0 t_min, 1-2 beyond it, 3 t_begin, 4 t_end,
+// 5 after t_end; never strictly inside the interval.
+inline double step2_time(const otg::type2::DofStep1<double>& r, int which, double u) {
+  double t = r.t_min;
+  if (which == 1) t = r.t_min + u * (1 + r.t_min);
+  if (which == 2) t = r.t_min * (1 + 10 * u) + 100 * u;
+  if (r.has_interval) {
+    if (which == 3) t = r.t_begin;
+    if (which == 4) t = r.t_end;
+    if (which == 5) t = r.t_end + u * (r.t_end - r.t_begin + 1);
+    if (r.t_begin < t && t < r.t_end) t = r.t_end + u;
+  }
+  return t;
+}
+
+// Step 2 reaches the target exactly at every duration >= t_min outside the interval.
+inline Failure check_step2_outside(const Draw& d, int which, double u, Probes& pr) {
+  const auto q = problem(d);
+  const auto r = otg::type2::step1(q);
+  if (r.status != Status::ok) return message("step 1 failed: ", status_name(r.status));
+  const double t = step2_time(r, which, u);
+  DofTrajectory<double> tr;
+  gen::type2::Profile prof{};
+  const Status s = otg::type2::step2(q, t, tr, prof, pr.t2);
+  if (s != Status::ok) return message("step 2 at t = ", t, " failed: ", status_name(s));
+  if (auto f = check_trajectory(d, tr, t)) return message("step 2 at t = ", t, ": ", *f);
+  return {};
+}
+
+// Strictly inside the interval Step 2 has no profile, and the oracle agrees that no motion
+// exists. Returns "discard" through `applicable` when the problem has no interval of length
+// > 1e-6 (1 + t_end).
+inline Failure check_step2_inside(const Draw& d, double u, Probes& pr, bool& applicable) {
+  const auto q = problem(d);
+  const auto r = otg::type2::step1(q);
+  applicable = r.status == Status::ok && r.has_interval && r.t_end - r.t_begin > 1e-6 * (1 + r.t_end);
+  if (!applicable) return {};
+  const double t = r.t_begin + (0.001 + 0.998 * u) * (r.t_end - r.t_begin);
+  DofTrajectory<double> tr;
+  gen::type2::Profile prof{};
+  const Status s = otg::type2::step2(q, t, tr, prof, pr.t2);
+  const auto o = oracle(d);
+  if (o.feasible(Big(t))) return message("oracle finds t = ", t, " feasible");
+  if (s == Status::no_solution) return {};
+  if (s != Status::ok) return message("step 2 inside the interval returned ", status_name(s));
+  // A profile was returned: allowed only where it is one by the precision contract
+  // (runtime/include/otg/numeric.hpp), i.e. the oracle reaches the target within the position
+  // precision 1000 eps (1 + |p| + |pt| + (|v| + |vt| + vmax) t); then check that profile.
+  const double slack = position_slack(d, t);
+  if (!o.feasible(Big(t), Big(slack), Big(velocity_slack(d))))
+    return message("step 2 returned a profile at t = ", t, " strictly inside (", r.t_begin, ", ",
+                   r.t_end, ") where none exists within the precision ", slack);
+  if (auto f = check_trajectory(d, tr, t)) return message("step 2 at t = ", t, ": ", *f);
+  return {};
+}
+
+}  // namespace otg::verify::type2
