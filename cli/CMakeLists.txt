@@ -6,9 +6,12 @@ add_library(otg_cli STATIC
   problem_json.cpp
   result_json.cpp
   solve.cpp
-  solve_help.cpp)
+  solve_help.cpp
+  verify_cmd.cpp
+  report_cmd.cpp)
 target_include_directories(otg_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(otg_cli PUBLIC otg::runtime nlohmann_json::nlohmann_json)
+target_link_libraries(otg_cli PUBLIC otg::runtime nlohmann_json::nlohmann_json otg_verify_run
+                      otg_reports)
 
 add_executable(otg main.cpp)
 set_target_properties(otg PROPERTIES OUTPUT_NAME otg)
@@ -18,4 +21,8 @@ target_compile_definitions(otg PRIVATE OTG_VERSION="${PROJECT_VERSION}")
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(otg_cli PRIVATE -Wall -Wextra -Wpedantic)
   target_compile_options(otg PRIVATE -Wall -Wextra -Wpedantic)
+endif()
+
+if(OTG_INSTALL)
+  install(TARGETS otg RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()

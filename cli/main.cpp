@@ -9,6 +9,7 @@
 
 #include "command.hpp"
 #include "solve.hpp"
+#include "tool_commands.hpp"
 
 #ifndef OTG_VERSION
 #define OTG_VERSION "unknown"
@@ -21,6 +22,12 @@ namespace {
 constexpr Command kCommands[] = {
     {"solve", "calculate the trajectory of every problem of a JSON Lines stream", run_solve,
      solve_help},
+    {"verify", "run the checks of a tree family on random inputs, write the result", run_verify,
+     verify_help},
+    {"report", "merge verification results, write the HTML report with tree drawings",
+     run_report, report_help},
+    {"plot-tree", "draw a tree with Graphviz, optionally with edge coverage", run_plot_tree,
+     plot_tree_help},
 };
 
 const Command* find_command(std::string_view name) {

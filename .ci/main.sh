@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# The main job of README.md: install what is missing, regenerate the tree code, build, run the
+# paper's examples, run a short verification and write the report to build/report/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash .ci/deps.sh
+samples=${OTG_VERIFY_SAMPLES:-20000}
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+cmake --build build --target otg-regenerate
+cmake --build build -j"$(nproc)"
+out=build/report
+mkdir -p "$out/examples"
+echo "== paper examples"
+build/examples/otg_example_fig06 "$out/examples/fig06.svg"
+echo '{"current_position":[50],"current_velocity":[80],"target_position":[300],"target_velocity":[70],"max_velocity":[1000],"max_acceleration":[20]}' \
+  | build/cli/otg solve | tee "$out/examples/fig06-solve.json"
+echo "== verification ($samples cases per check)"
+status=0
+build/cli/otg verify --samples "$samples" --seed 1 --quiet --output "$out/verify-type2.json" || status=$?
+build/cli/otg report html "$out/verify-type2.json" --output "$out" --source-root .
+echo "report: $out/index.html"
+exit $status

@@ -1,0 +1,132 @@
+#include <fstream>
+#include <sstream>
+
+#include "report.hpp"
+
+namespace otg::reports {
+
+namespace {
+
+std::string esc(const std::string& s) {
+  std::string r;
+  for (char c : s) {
+    switch (c) {
+      case '&': r += "&amp;"; break;
+      case '<': r += "&lt;"; break;
+      case '>': r += "&gt;"; break;
+      case '"': r += "&quot;"; break;
+      default: r += c;
+    }
+  }
+  return r;
+}
+
+std::string num(const nlohmann::json& j) { return j.is_number_unsigned() ? std::to_string(j.get<std::uint64_t>()) : j.dump(); }
+
+constexpr const char* kStyle = R"(
+body { font-family: sans-serif; margin: 2em; color: #222; }
+table { border-collapse: collapse; margin: 0.5em 0 1.5em; }
+th, td { border: 1px solid #ccc; padding: 0.25em 0.6em; text-align: left; }
+td.n { text-align: right; font-variant-numeric: tabular-nums; }
+.ok { color: #0a0; font-weight: bold; } .bad { color: #c00; font-weight: bold; }
+code, pre { background: #f4f4f4; padding: 0.1em 0.3em; }
+pre { padding: 0.5em; overflow-x: auto; white-space: pre-wrap; }
+img.tree { max-width: 100%; border: 1px solid #ddd; }
+)";
+
+}  // namespace
+
+bool write_report(const nlohmann::json& merged, const std::filesystem::path& source_root,
+                  const std::filesystem::path& out_dir, std::string& error) {
+  try {
+    std::filesystem::create_directories(out_dir);
+    const std::string family = merged.at("family").get<std::string>();
+    std::uint64_t failures = 0, unhit = 0, violations = 0;
+    for (const auto& c : merged.at("checks")) failures += c.at("failed").get<std::uint64_t>();
+    for (const auto& t : merged.at("trees")) {
+      violations += t.at("domain_violations").get<std::uint64_t>();
+      for (const auto& e : t.at("edges")) unhit += e.at("hits").get<std::uint64_t>() == 0;
+    }
+    const bool pass = failures == 0 && unhit == 0 && violations == 0;
+
+    std::ostringstream h;
+    h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
+      << "<title>otg verification: " << esc(family) << "</title><style>" << kStyle
+      << "</style></head><body>\n";
+    h << "<h1>otg verification report: " << esc(family) << "</h1>\n";
+    h << "<p>Status: <span class=\"" << (pass ? "ok\">PASS" : "bad\">FAIL") << "</span> — "
+      << failures << " failed cases, " << unhit << " edges never hit, " << violations
+      << " leaf-domain violations. Seed " << num(merged.at("seed")) << ", "
+      << num(merged.at("samples_per_check")) << " cases per check, shards "
+      << esc(merged.at("shard").dump()) << ".</p>\n";
+
+    h << "<h2>Checks</h2>\n<table><tr><th>check</th><th>what it shows</th><th>cases</th>"
+         "<th>failed</th><th>discarded</th></tr>\n";
+    for (const auto& c : merged.at("checks"))
+      h << "<tr><td><code>" << esc(c.at("name")) << "</code></td><td>" << esc(c.at("doc"))
+        << "</td><td class=\"n\">" << num(c.at("cases")) << "</td><td class=\"n "
+        << (c.at("failed").get<std::uint64_t>() ? "bad" : "ok") << "\">" << num(c.at("failed"))
+        << "</td><td class=\"n\">" << num(c.at("discarded")) << "</td></tr>\n";
+    h << "</table>\n";
+
+    h << "<h2>Failures</h2>\n";
+    if (failures == 0) h << "<p>None.</p>\n";
+    for (const auto& c : merged.at("checks"))
+      for (const auto& f : c.at("failures"))
+        h << "<h3><code>" << esc(c.at("name")) << "</code></h3><p>" << esc(f.at("message"))
+          << "</p><p>Replay:</p><pre>" << esc(f.value("replay", "")) << "</pre>\n";
+
+    h << "<h2>Trees</h2>\n";
+    for (const auto& t : merged.at("trees")) {
+      const std::string name = t.at("tree").get<std::string>();
+      const std::string source = t.at("source").get<std::string>();
+      const std::string svg_rel = "trees/" + family + "/" + name + ".svg";
+      std::string plot_error;
+      const bool drawn = plot_tree(source_root / source, &merged, source_root, out_dir / svg_rel,
+                                   plot_error);
+      std::uint64_t tree_unhit = 0;
+      for (const auto& e : t.at("edges")) tree_unhit += e.at("hits").get<std::uint64_t>() == 0;
+      h << "<h3>Tree " << esc(name) << " <small>(<code>" << esc(source) << "</code>, sha256 "
+        << esc(t.at("sha256").get<std::string>().substr(0, 12)) << "…)</small></h3>\n";
+      h << "<p>" << t.at("edges").size() << " edges, <span class=\""
+        << (tree_unhit ? "bad" : "ok") << "\">" << tree_unhit << " never hit</span>; "
+        << num(t.at("domain_checks")) << " leaf-domain checks, <span class=\""
+        << (t.at("domain_violations").get<std::uint64_t>() ? "bad" : "ok") << "\">"
+        << num(t.at("domain_violations")) << " violations</span>.</p>\n";
+      if (drawn)
+        h << "<p><img class=\"tree\" src=\"" << esc(svg_rel) << "\" alt=\"tree " << esc(name)
+          << " with edge hit counts\"></p>\n";
+      else
+        h << "<p class=\"bad\">Drawing failed: " << esc(plot_error) << "</p>\n";
+      h << "<table><tr><th>edge</th><th>branch</th><th>hits</th></tr>\n";
+      for (const auto& e : t.at("edges")) {
+        const bool zero = e.at("hits").get<std::uint64_t>() == 0;
+        h << "<tr><td>" << esc(e.at("from")) << " → " << esc(e.at("to")) << "</td><td>"
+          << esc(e.at("branch")) << "</td><td class=\"n" << (zero ? " bad" : "") << "\">"
+          << num(e.at("hits")) << "</td></tr>\n";
+      }
+      h << "</table>\n<table><tr><th>leaf</th><th>profiles</th><th>hits</th></tr>\n";
+      for (const auto& l : t.at("leaves"))
+        h << "<tr><td>" << esc(l.at("node")) << "</td><td>" << esc(l.at("profiles"))
+          << "</td><td class=\"n\">" << num(l.at("hits")) << "</td></tr>\n";
+      h << "</table>\n";
+      for (const auto& x : t.at("domain_violation_examples"))
+        h << "<p class=\"bad\">domain violated: " << esc(x.get<std::string>()) << "</p>\n";
+    }
+    h << "<p><a href=\"result.json\">result.json</a> (format <code>"
+      << esc(merged.at("format").get<std::string>()) << "</code>)</p>\n</body></html>\n";
+
+    std::ofstream(out_dir / "index.html") << h.str();
+    std::ofstream(out_dir / "result.json") << merged.dump(2) << "\n";
+    if (!std::ifstream(out_dir / "index.html")) {
+      error = "cannot write " + (out_dir / "index.html").string();
+      return false;
+    }
+  } catch (const std::exception& e) {
+    error = std::string("malformed result document: ") + e.what();
+    return false;
+  }
+  return true;
+}
+
+}  // namespace otg::reports

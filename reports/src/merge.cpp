@@ -1,0 +1,80 @@
+#include <map>
+
+#include "report.hpp"
+
+namespace otg::reports {
+
+namespace {
+constexpr const char* kFormat = "otg-verify-result/1";
+
+std::string edge_key(const nlohmann::json& e) {
+  return e.at("from").get<std::string>() + ">" + e.at("to").get<std::string>() + ":" +
+         e.at("branch").get<std::string>();
+}
+}  // namespace
+
+bool merge_results(const std::vector<nlohmann::json>& results, nlohmann::json& merged,
+                   std::string& error) {
+  if (results.empty()) { error = "no result documents"; return false; }
+  try {
+    merged = results.front();
+    merged["shard"] = nlohmann::json::array();
+    for (std::size_t i = 0; i < results.size(); ++i) {
+      const auto& r = results[i];
+      if (r.value("format", "") != kFormat) {
+        error = "input " + std::to_string(i + 1) + ": format is not " + kFormat;
+        return false;
+      }
+      if (r.at("family") != merged.at("family")) {
+        error = "input " + std::to_string(i + 1) + ": family " + r.at("family").dump() +
+                " differs from " + merged.at("family").dump();
+        return false;
+      }
+      merged["shard"].push_back(r.at("shard"));
+      if (i == 0) continue;
+      // checks by name
+      for (const auto& c : r.at("checks")) {
+        bool found = false;
+        for (auto& m : merged["checks"]) {
+          if (m.at("name") != c.at("name")) continue;
+          found = true;
+          for (const char* k : {"cases", "failed", "discarded"})
+            m[k] = m.at(k).get<std::uint64_t>() + c.at(k).get<std::uint64_t>();
+          for (const auto& f : c.at("failures"))
+            if (m["failures"].size() < 50) m["failures"].push_back(f);
+        }
+        if (!found) merged["checks"].push_back(c);
+      }
+      // trees by name, edges by (from, to, branch), leaves by node
+      for (const auto& t : r.at("trees")) {
+        bool found = false;
+        for (auto& m : merged["trees"]) {
+          if (m.at("tree") != t.at("tree")) continue;
+          found = true;
+          if (m.at("sha256") != t.at("sha256")) {
+            error = "tree " + t.at("tree").get<std::string>() +
+                    ": the inputs were made from different versions of the tree (sha256 differs)";
+            return false;
+          }
+          std::map<std::string, std::uint64_t> hits;
+          for (const auto& e : t.at("edges")) hits[edge_key(e)] += e.at("hits").get<std::uint64_t>();
+          for (auto& e : m["edges"]) e["hits"] = e.at("hits").get<std::uint64_t>() + hits[edge_key(e)];
+          std::map<std::string, std::uint64_t> leaf_hits;
+          for (const auto& l : t.at("leaves")) leaf_hits[l.at("node")] += l.at("hits").get<std::uint64_t>();
+          for (auto& l : m["leaves"]) l["hits"] = l.at("hits").get<std::uint64_t>() + leaf_hits[l.at("node")];
+          for (const char* k : {"domain_checks", "domain_violations"})
+            m[k] = m.at(k).get<std::uint64_t>() + t.at(k).get<std::uint64_t>();
+          for (const auto& x : t.at("domain_violation_examples"))
+            if (m["domain_violation_examples"].size() < 20) m["domain_violation_examples"].push_back(x);
+        }
+        if (!found) merged["trees"].push_back(t);
+      }
+    }
+  } catch (const nlohmann::json::exception& e) {
+    error = std::string("malformed result document: ") + e.what();
+    return false;
+  }
+  return true;
+}
+
+}  // namespace otg::reports

@@ -1,0 +1,106 @@
+// otg verify, otg report and otg plot-tree, through the built binary.
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "otg_process.hpp"
+
+namespace {
+
+using otg::cli::test::run_otg;
+using otg::cli::test::temp_path;
+
+nlohmann::json read_json(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(CliVerify, ShortRunPassesAndReportsEveryCheckAndTree) {
+  const auto out = temp_path("verify-short.json");
+  // 20000 cases: enough to hit the rarest edge (1C.010, about 3 in 10^4 cases) with this seed
+  const auto r = run_otg({"verify", "--samples", "20000", "--seed", "5", "--quiet", "--output", out.string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto doc = read_json(out);
+  EXPECT_EQ(doc.at("format"), "otg-verify-result/1");
+  ASSERT_EQ(doc.at("checks").size(), 3u);
+  for (const auto& c : doc.at("checks")) {
+    EXPECT_EQ(c.at("failed"), 0) << c.at("name");
+    EXPECT_GT(c.at("cases").get<int>(), 1000) << c.at("name");
+  }
+  ASSERT_EQ(doc.at("trees").size(), 4u);
+  for (const auto& t : doc.at("trees"))
+    for (const auto& e : t.at("edges")) EXPECT_GT(e.at("hits").get<int>(), 0) << t.at("tree") << " " << e.dump();
+}
+
+TEST(CliVerify, ShardsMergeIntoTheUnshardedRun) {
+  const auto full = temp_path("full.json"), s0 = temp_path("s0.json"), s1 = temp_path("s1.json"),
+             s2 = temp_path("s2.json"), merged = temp_path("merged.json");
+  ASSERT_LE(run_otg({"verify", "--samples", "900", "--quiet", "--output", full.string()}).status, 1);
+  // shards may miss edges on their own (exit 0 is only about failures then)
+  EXPECT_EQ(run_otg({"verify", "--samples", "900", "--shard", "0/3", "--quiet", "--output", s0.string()}).status, 0);
+  EXPECT_EQ(run_otg({"verify", "--samples", "900", "--shard", "1/3", "--quiet", "--output", s1.string()}).status, 0);
+  EXPECT_EQ(run_otg({"verify", "--samples", "900", "--shard", "2/3", "--quiet", "--output", s2.string()}).status, 0);
+  const auto r = run_otg({"report", "merge", s0.string(), s1.string(), s2.string(), "--output", merged.string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto a = read_json(full), b = read_json(merged);
+  for (std::size_t i = 0; i < a.at("checks").size(); ++i) {
+    EXPECT_EQ(a["checks"][i]["cases"], b["checks"][i]["cases"]);
+    EXPECT_EQ(a["checks"][i]["discarded"], b["checks"][i]["discarded"]);
+  }
+  for (std::size_t i = 0; i < a.at("trees").size(); ++i) EXPECT_EQ(a["trees"][i]["edges"], b["trees"][i]["edges"]);
+}
+
+TEST(CliVerify, UsageErrors) {
+  EXPECT_EQ(run_otg({"verify", "--samples", "0"}).status, 2);
+  EXPECT_EQ(run_otg({"verify", "--shard", "3/3"}).status, 2);
+  EXPECT_EQ(run_otg({"verify", "--family", "type9"}).status, 2);
+  EXPECT_EQ(run_otg({"verify", "--bogus"}).status, 2);
+  const auto h = run_otg({"verify", "--help"});
+  EXPECT_EQ(h.status, 0);
+  EXPECT_NE(h.out.find("--shard I/N"), std::string::npos);
+}
+
+TEST(CliReport, HtmlWithEveryTreeDrawn) {
+  const auto res = temp_path("for-report.json"), dir = temp_path("report");
+  ASSERT_EQ(run_otg({"verify", "--samples", "20000", "--quiet", "--output", res.string()}).status, 0);
+  const auto r = run_otg({"report", "html", res.string(), "--output", dir.string(), "--source-root", OTG_SOURCE_DIR});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string html = read_text(dir / "index.html");
+  EXPECT_NE(html.find("PASS"), std::string::npos);
+  for (const char* t : {"1A", "1B", "1C", "2"}) {
+    const auto svg = dir / "trees" / "type2" / (std::string(t) + ".svg");
+    ASSERT_TRUE(std::filesystem::exists(svg)) << svg;
+    EXPECT_NE(read_text(svg).find("<svg"), std::string::npos);
+    EXPECT_NE(html.find("trees/type2/" + std::string(t) + ".svg"), std::string::npos);
+  }
+  EXPECT_EQ(run_otg({"report", "html", res.string()}).status, 2);  // --output missing
+}
+
+TEST(CliPlotTree, CoverageColoursAndStaleCoverageIsRefused) {
+  const auto res = temp_path("for-plot.json"), svg = temp_path("1a.svg");
+  const std::string tree = std::string(OTG_SOURCE_DIR) + "/trees/type2/1A.json";
+  // 500 cases may leave rare edges unhit (exit status 1); the drawing shows them red
+  ASSERT_LE(run_otg({"verify", "--samples", "500", "--quiet", "--output", res.string()}).status, 1);
+  auto r = run_otg({"plot-tree", tree, "--coverage", res.string(), "--output", svg.string(), "--source-root", OTG_SOURCE_DIR});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(read_text(svg).find("hits"), std::string::npos);
+  // a coverage document made from another version of the tree is refused, naming the tree
+  auto doc = read_json(res);
+  for (auto& t : doc["trees"]) t["sha256"] = "0000";
+  const auto stale = temp_path("stale.json");
+  std::ofstream(stale) << doc.dump();
+  r = run_otg({"plot-tree", tree, "--coverage", stale.string(), "--output", svg.string(), "--source-root", OTG_SOURCE_DIR});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("1A.json"), std::string::npos) << r.err;
+  EXPECT_EQ(run_otg({"plot-tree", "no-such-tree.json", "--output", svg.string()}).status, 2);
+}
+
+}  // namespace

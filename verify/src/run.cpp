@@ -1,0 +1,144 @@
+#include "run.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <sstream>
+#include <tuple>
+
+#include <rapidcheck.h>
+
+#include <otg/verify/type2_checks.hpp>
+
+#include "tree_coverage_json.hpp"
+
+namespace otg::verify {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// One check over the budget: draws cases from `gen`, calls `check` (which returns a failure
+// message, or nothing; `applicable` false discards the case).
+struct CheckCounts {
+  std::uint64_t cases = 0, failed = 0, discarded = 0;
+  nlohmann::json failures = nlohmann::json::array();
+};
+
+template <class Case, class Check, class Describe>
+CheckCounts run_one(const std::string& name, const RunOptions& o, const rc::Gen<Case>& gen,
+                    std::uint64_t salt, Check&& check, Describe&& describe) {
+  CheckCounts c;
+  rc::Random random(o.seed * 0x9E3779B97F4A7C15ull + salt);
+  const auto start = Clock::now();
+  const double budget = o.seconds > 0 ? o.seconds : 0;
+  auto last_report = start;
+  // case i is drawn from the i-th split of one seeded generator, so shards of a run draw exactly
+  // the cases of the unsharded run, and merging their results gives the same counts
+  for (std::uint64_t index = 0; index < o.samples; ++index) {
+    rc::Random r = random.split();
+    if (index % o.shards != o.shard) continue;
+    // sizes cycle through 0..100 as in RapidCheck's own runs
+    const Case value = gen(r, static_cast<int>(index % 101)).value();
+    bool applicable = true;
+    const auto failure = check(value, applicable);
+    if (!applicable) { ++c.discarded; continue; }
+    ++c.cases;
+    if (failure) {
+      ++c.failed;
+      if (c.failures.size() < 20) {
+        nlohmann::json f = describe(value);
+        f["message"] = *failure;
+        f["case_index"] = index;
+        c.failures.push_back(f);
+      }
+    }
+    const auto now = Clock::now();
+    if (o.progress && now - last_report > std::chrono::seconds(1)) {
+      last_report = now;
+      std::ostringstream s;
+      s << name << ": " << c.cases << " cases, " << c.failed << " failed";
+      o.progress(s.str());
+    }
+    if (budget > 0 && std::chrono::duration<double>(now - start).count() > budget) break;
+  }
+  return c;
+}
+
+nlohmann::json check_json(const std::string& name, const std::string& doc, const CheckCounts& c) {
+  return {{"name", name}, {"doc", doc}, {"cases", c.cases}, {"failed", c.failed},
+          {"discarded", c.discarded}, {"failures", c.failures}};
+}
+
+nlohmann::json run_type2(const RunOptions& o) {
+  namespace t2 = type2;
+  t2::Probes probes;
+  const double share = o.seconds > 0 ? o.seconds / 3 : 0;
+  RunOptions each = o;
+  each.seconds = share;
+  auto replay = [](const t2::Draw& d) { return "echo '" + t2::to_json(d) + "' | otg solve"; };
+  auto describe_draw = [&](const t2::Draw& d) {
+    return nlohmann::json{{"input", nlohmann::json::parse(t2::to_json(d))}, {"replay", replay(d)}};
+  };
+  using WithTime = std::tuple<t2::Draw, int, double>;
+  auto describe_timed = [&](const WithTime& x) {
+    auto j = describe_draw(std::get<0>(x));
+    j["choice"] = std::get<1>(x);
+    j["u"] = std::get<2>(x);
+    return j;
+  };
+  const auto with_time = rc::gen::tuple(t2::problems(), rc::gen::inRange(0, 6), t2::unit());
+
+  nlohmann::json checks = nlohmann::json::array();
+  const auto c1 = run_one<t2::Draw>(
+      "step1_oracle", each, t2::problems(), 1,
+      [&](const t2::Draw& d, bool&) { return t2::check_step1(d, probes); }, describe_draw);
+  checks.push_back(check_json("step1_oracle",
+                              "completeness and optimality: trees 1A/1B/1C reach a leaf whose "
+                              "solver succeeds, and t_min and the inoperative interval equal the "
+                              "independent oracle's (backward stable within the position precision)",
+                              c1));
+  const auto c2 = run_one<WithTime>(
+      "step2_outside", each, with_time, 2,
+      [&](const WithTime& x, bool&) {
+        return t2::check_step2_outside(std::get<0>(x), std::get<1>(x), std::get<2>(x), probes);
+      },
+      describe_timed);
+  checks.push_back(check_json("step2_outside",
+                              "consistency: tree 2 reaches the target exactly, within the limits, "
+                              "at t_min, t_begin, t_end and beyond, outside the interval",
+                              c2));
+  const auto c3 = run_one<WithTime>(
+      "step2_inside", each, with_time, 3,
+      [&](const WithTime& x, bool& applicable) {
+        return t2::check_step2_inside(std::get<0>(x), std::get<2>(x), probes, applicable);
+      },
+      describe_timed);
+  checks.push_back(check_json("step2_inside",
+                              "holes: strictly inside the interval tree 2 finds no profile and "
+                              "the oracle confirms that none exists",
+                              c3));
+  nlohmann::json trees = nlohmann::json::array();
+  trees.push_back(tree_coverage_json(probes.t1a));
+  trees.push_back(tree_coverage_json(probes.t1b));
+  trees.push_back(tree_coverage_json(probes.t1c));
+  trees.push_back(tree_coverage_json(probes.t2));
+  return {{"checks", checks}, {"trees", trees}};
+}
+
+}  // namespace
+
+bool known_family(const std::string& family) { return family == "type2"; }
+
+nlohmann::json run_checks(const RunOptions& o) {
+  nlohmann::json body = run_type2(o);
+  nlohmann::json doc = {{"format", "otg-verify-result/1"},
+                        {"family", o.family},
+                        {"seed", o.seed},
+                        {"samples_per_check", o.samples},
+                        {"shard", {o.shard, o.shards}}};
+  doc["checks"] = body["checks"];
+  doc["trees"] = body["trees"];
+  return doc;
+}
+
+}  // namespace otg::verify

@@ -1,0 +1,29 @@
+// `otg verify`: run every check of a tree family on a budget of random inputs and return the
+// result document (format: verify/RESULT_FORMAT.md).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace otg::verify {
+
+struct RunOptions {
+  std::string family = "type2";
+  std::uint64_t samples = 10000;   // cases per check, over all shards
+  double seconds = 0;              // > 0: stop each check after this share of the time budget
+  std::uint64_t seed = 1;
+  std::uint32_t shard = 0, shards = 1;  // this run draws the cases i with i % shards == shard
+  std::function<void(const std::string&)> progress;  // called with a progress line, may be empty
+};
+
+// The families `otg verify` knows.
+bool known_family(const std::string& family);
+
+// Runs the checks; the result document is returned (never throws for failing checks: they are
+// reported in the document).
+nlohmann::json run_checks(const RunOptions& options);
+
+}  // namespace otg::verify
