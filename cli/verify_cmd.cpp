@@ -30,6 +30,10 @@ format otg-verify-result/1, documented in verify/RESULT_FORMAT.md):
   step2_outside  tree 2 reaches the target exactly, within the limits, at t_min, t_begin,
                  t_end and beyond, outside the inoperative interval
   step2_inside   strictly inside the interval tree 2 finds no profile (the holes, eq. 29)
+  boundary       on every decision boundary of tree 2 (located by bisection on random
+                 segments) both sides give the same trajectory (eq. 31)
+  precision      the double path against the cpp_bin_float_50 path: decisions taken
+                 differently (counted) and the largest difference of the results
 and, on every case, the leaf-domain obligations (the path condition implies the leaf's declared
 domain) and the hit count of every edge of every tree.
 

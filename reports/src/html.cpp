@@ -68,6 +68,13 @@ bool write_report(const nlohmann::json& merged, const std::filesystem::path& sou
         << (c.at("failed").get<std::uint64_t>() ? "bad" : "ok") << "\">" << num(c.at("failed"))
         << "</td><td class=\"n\">" << num(c.at("discarded")) << "</td></tr>\n";
     h << "</table>\n";
+    for (const auto& c : merged.at("checks"))
+      if (c.contains("decisions_differ"))
+        h << "<p>Precision: the double and the cpp_bin_float_50 path took different decisions in "
+          << num(c.at("decisions_differ")) << " of " << num(c.at("cases"))
+          << " cases (double roundings on a decision boundary); with the same decisions the "
+             "largest time difference was "
+          << c.at("max_time_difference").get<double>() << " s.</p>\n";
 
     h << "<h2>Failures</h2>\n";
     if (failures == 0) h << "<p>None.</p>\n";

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <map>
 
 #include "report.hpp"
@@ -40,6 +41,12 @@ bool merge_results(const std::vector<nlohmann::json>& results, nlohmann::json& m
           found = true;
           for (const char* k : {"cases", "failed", "discarded"})
             m[k] = m.at(k).get<std::uint64_t>() + c.at(k).get<std::uint64_t>();
+          if (c.contains("decisions_differ"))
+            m["decisions_differ"] = m.value("decisions_differ", std::uint64_t{0}) +
+                                    c.at("decisions_differ").get<std::uint64_t>();
+          if (c.contains("max_time_difference"))
+            m["max_time_difference"] = std::max(m.value("max_time_difference", 0.0),
+                                                c.at("max_time_difference").get<double>());
           for (const auto& f : c.at("failures"))
             if (m["failures"].size() < 50) m["failures"].push_back(f);
         }

@@ -30,7 +30,7 @@ TEST(CliVerify, ShortRunPassesAndReportsEveryCheckAndTree) {
   ASSERT_EQ(r.status, 0) << r.err;
   const auto doc = read_json(out);
   EXPECT_EQ(doc.at("format"), "otg-verify-result/1");
-  ASSERT_EQ(doc.at("checks").size(), 3u);
+  ASSERT_EQ(doc.at("checks").size(), 5u);
   for (const auto& c : doc.at("checks")) {
     EXPECT_EQ(c.at("failed"), 0) << c.at("name");
     EXPECT_GT(c.at("cases").get<int>(), 1000) << c.at("name");

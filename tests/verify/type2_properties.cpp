@@ -19,7 +19,7 @@
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 
-#include <otg/verify/type2_checks.hpp>
+#include <otg/verify/type2_boundary_checks.hpp>
 
 namespace {
 
@@ -52,6 +52,33 @@ TEST(Type2, Step2HasNoProfileInsideInterval) {
     RC_PRE(applicable);
     if (f) RC_FAIL(t2::to_json(d) + "\n" + *f);
   }));
+}
+
+TEST(Type2, Tree2BoundariesAgree) {
+  int located = 0;
+  EXPECT_TRUE(rc::check("both sides of every tree 2 boundary give the same trajectory",
+                        [&](const t2::Draw& d) {
+    const int which = *rc::gen::inRange(0, 6);
+    const double u = *t2::unit();
+    const double rel = *rc::gen::element(1e-6, 1e-3, 1e-1);
+    bool applicable = false;
+    const auto f = t2::check_boundary(t2::boundary_case(d, which, u, rel), probes, applicable);
+    located += applicable;  // (most segments cross no boundary: not a failure, not counted)
+    if (f) RC_FAIL(*f);
+  }));
+  std::printf("boundary points located and compared: %d\n", located);
+  EXPECT_GT(located, 1000);
+}
+
+TEST(Type2, DoubleAgreesWithCppBinFloat50) {
+  t2::PrecisionStats stats;
+  EXPECT_TRUE(rc::check("double and cpp_bin_float_50 paths agree", [&](const t2::Draw& d) {
+    const auto f = t2::check_precision(d, stats);
+    if (f) RC_FAIL(t2::to_json(d) + "\n" + *f);
+  }));
+  std::printf("precision: decisions taken differently in %llu cases; largest time difference "
+              "with the same decisions %.3g s\n",
+              static_cast<unsigned long long>(stats.decisions_differ), stats.max_time_difference);
 }
 
 template <class Probe>

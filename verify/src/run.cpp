@@ -7,7 +7,7 @@
 
 #include <rapidcheck.h>
 
-#include <otg/verify/type2_checks.hpp>
+#include <otg/verify/type2_boundary_checks.hpp>
 
 #include "tree_coverage_json.hpp"
 
@@ -72,7 +72,7 @@ nlohmann::json check_json(const std::string& name, const std::string& doc, const
 nlohmann::json run_type2(const RunOptions& o) {
   namespace t2 = type2;
   t2::Probes probes;
-  const double share = o.seconds > 0 ? o.seconds / 3 : 0;
+  const double share = o.seconds > 0 ? o.seconds / 5 : 0;
   RunOptions each = o;
   each.seconds = share;
   auto replay = [](const t2::Draw& d) { return "echo '" + t2::to_json(d) + "' | otg solve"; };
@@ -117,6 +117,40 @@ nlohmann::json run_type2(const RunOptions& o) {
                               "holes: strictly inside the interval tree 2 finds no profile and "
                               "the oracle confirms that none exists",
                               c3));
+  using Segment = std::tuple<t2::Draw, int, double, double>;
+  const auto segments = rc::gen::tuple(t2::problems(), rc::gen::inRange(0, 6), t2::unit(),
+                                       rc::gen::element(1e-6, 1e-3, 1e-1));
+  const auto c4 = run_one<Segment>(
+      "boundary", each, segments, 4,
+      [&](const Segment& x, bool& applicable) {
+        return t2::check_boundary(
+            t2::boundary_case(std::get<0>(x), std::get<1>(x), std::get<2>(x), std::get<3>(x)),
+            probes, applicable);
+      },
+      [&](const Segment& x) {
+        auto j = describe_draw(std::get<0>(x));
+        j["choice"] = std::get<1>(x);
+        j["u"] = std::get<2>(x);
+        j["relative_segment"] = std::get<3>(x);
+        return j;
+      });
+  checks.push_back(check_json("boundary",
+                              "boundary agreement (eq. 31): a decision boundary of tree 2 located "
+                              "by bisection on a short random segment; both sides give the same "
+                              "trajectory (discarded: segments that cross no boundary)",
+                              c4));
+  t2::PrecisionStats stats;
+  const auto c5 = run_one<t2::Draw>(
+      "precision", each, t2::problems(), 5,
+      [&](const t2::Draw& d, bool&) { return t2::check_precision(d, stats); }, describe_draw);
+  auto pj = check_json("precision",
+                       "precision: the double path against the cpp_bin_float_50 path of the same "
+                       "trees; with the same decisions the times agree within the tolerance",
+                       c5);
+  pj["decisions_differ"] = stats.decisions_differ;
+  pj["max_time_difference"] = stats.max_time_difference;
+  checks.push_back(pj);
+
   nlohmann::json trees = nlohmann::json::array();
   trees.push_back(tree_coverage_json(probes.t1a));
   trees.push_back(tree_coverage_json(probes.t1b));

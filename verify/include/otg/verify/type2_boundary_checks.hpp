@@ -1,0 +1,133 @@
+// Two more Type II checks, shared by the property tests and `otg verify`:
+//  - boundary agreement (paper eq. 31): on every decision boundary of tree 2 both sides give
+//    the same trajectory. A boundary is located by bisection on a short random segment between
+//    two problems (all inputs and t_sync move along it) whose Step 2 paths end in different
+//    leaves; the trajectories on the two sides of the located point (one ulp apart in the
+//    segment parameter) are compared at 17 times.
+//  - precision: the double path against the cpp_bin_float_50 path of the same generated trees:
+//    how often a decision is taken differently, and the largest difference of the results.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include <otg/verify/type2_checks.hpp>
+
+namespace otg::verify::type2 {
+
+// Tolerances of the boundary check: the two sides differ in their inputs by about one ulp of
+// the segment; the worst conditioning of Type II is a square root (a double root), under which
+// such a change moves a velocity by up to ~sqrt(eps S) = 1.5e-8 sqrt(S). So: positions within
+// 1e-7 (1 + |p| + |pt|), velocities within 1e-7 (1 + vmax + |v|).
+inline double boundary_position_tol(const Draw& d) { return 1e-7 * (1 + std::fabs(d.p) + std::fabs(d.pt)); }
+inline double boundary_velocity_tol(const Draw& d) { return 1e-7 * (1 + d.vmax + std::fabs(d.v)); }
+
+struct BoundaryCase {
+  Draw a, b;       // segment ends
+  double ta, tb;   // t_sync at the ends
+};
+
+inline Draw lerp(const Draw& a, const Draw& b, double s) {
+  auto m = [s](double x, double y) { return x + s * (y - x); };
+  return {m(a.p, b.p), m(a.v, b.v), m(a.pt, b.pt), m(a.vt, b.vt), m(a.vmax, b.vmax), m(a.amax, b.amax)};
+}
+
+// The leaf of tree 2 reached for problem d at t_sync t (-1 when an action fails).
+inline int tree2_leaf(const Draw& d, double t) {
+  auto c = otg::type2::Context<double>::from(problem(d), t);
+  return gen::type2::Tree2::evaluate(c).node;
+}
+
+// A segment from a random problem to a perturbation of it, t_sync chosen outside the interval
+// of the first end.
+inline BoundaryCase boundary_case(const Draw& d, int which, double u, double rel) {
+  BoundaryCase c;
+  c.a = d;
+  const auto r = otg::type2::step1(problem(d));
+  c.ta = step2_time(r, which, u);
+  c.b = d;
+  c.b.v = d.v + rel * (d.vmax + std::fabs(d.v)) * (u - 0.5);
+  c.b.vt = std::clamp(d.vt + rel * d.vmax * (0.5 - u), -d.vmax, d.vmax);
+  c.b.pt = d.pt + rel * (1 + std::fabs(d.pt - d.p)) * (u - 0.3);
+  c.tb = c.ta * (1 + rel * (u - 0.5));
+  return c;
+}
+
+inline Failure check_boundary(const BoundaryCase& bc, Probes& pr, bool& applicable) {
+  applicable = false;
+  const int la = tree2_leaf(bc.a, bc.ta), lb = tree2_leaf(bc.b, bc.tb);
+  if (la < 0 || lb < 0 || la == lb) return {};
+  double lo = 0, hi = 1;
+  int leaf_lo = la;
+  for (int i = 0; i < 200 && hi - lo > 4 * std::numeric_limits<double>::epsilon(); ++i) {
+    const double mid = (lo + hi) / 2;
+    const int lm = tree2_leaf(lerp(bc.a, bc.b, mid), bc.ta + mid * (bc.tb - bc.ta));
+    if (lm == leaf_lo) lo = mid;
+    else hi = mid;
+  }
+  const Draw dl = lerp(bc.a, bc.b, lo), dh = lerp(bc.a, bc.b, hi);
+  const double tl = bc.ta + lo * (bc.tb - bc.ta), th = bc.ta + hi * (bc.tb - bc.ta);
+  const int l1 = tree2_leaf(dl, tl), l2 = tree2_leaf(dh, th);
+  if (l1 == l2) return {};  // (several boundaries in the segment; the bisection found none)
+  DofTrajectory<double> ra, rb;
+  gen::type2::Profile pa{}, pb{};
+  // both sides must be feasible durations (the segment may leave the feasible set)
+  if (otg::type2::step2(problem(dl), tl, ra, pa, pr.t2) != Status::ok) return {};
+  if (otg::type2::step2(problem(dh), th, rb, pb, pr.t2) != Status::ok) return {};
+  applicable = true;
+  const double ptol = boundary_position_tol(dl), vtol = boundary_velocity_tol(dl);
+  for (int k = 0; k <= 16; ++k) {
+    const double t = tl * k / 16;
+    const auto sa = ra.at(t), sb = rb.at(t);
+    if (!(std::fabs(sa.p - sb.p) <= ptol) || !(std::fabs(sa.v - sb.v) <= vtol))
+      return message("boundary ", gen::type2::Tree2::nodes[l1].id, " | ",
+                     gen::type2::Tree2::nodes[l2].id, " (", gen::type2::profile_name(pa), " | ",
+                     gen::type2::profile_name(pb), ") at t_sync ", tl, ": at t = ", t,
+                     " positions ", sa.p, " / ", sb.p, ", velocities ", sa.v, " / ", sb.v,
+                     "; problem ", to_json(dl));
+  }
+  return {};
+}
+
+// Precision statistics over a run.
+struct PrecisionStats {
+  std::uint64_t decisions_differ = 0;  // cases where some tree reached another leaf in Big
+  double max_time_difference = 0;      // over the cases with the same leaves
+};
+
+// The same generated trees in double and in cpp_bin_float_50. A decision taken differently is
+// counted (a double rounding on a boundary), not failed; with the same leaves every time must
+// agree within time_tol.
+inline Failure check_precision(const Draw& d, PrecisionStats& stats) {
+  NoProbe n;
+  const auto qd = problem(d);
+  const DofProblem<Big> qb{Big(d.p), Big(d.v), Big(0), Big(d.pt), Big(d.vt), Big(d.vmax), Big(d.amax),
+                           std::numeric_limits<Big>::infinity()};
+  using namespace otg::type2;
+  const auto a1 = run_time_tree<gen::type2::Tree1A>(qd, n);
+  const auto b1 = run_time_tree<gen::type2::Tree1A>(qb, n);
+  const auto a2 = run_time_tree<gen::type2::Tree1B>(qd, n);
+  const auto b2 = run_time_tree<gen::type2::Tree1B>(qb, n);
+  const auto a3 = run_time_tree<gen::type2::Tree1C>(qd, n);
+  const auto b3 = run_time_tree<gen::type2::Tree1C>(qb, n);
+  if (a1.leaf != b1.leaf || a2.leaf != b2.leaf || a3.leaf != b3.leaf) {
+    ++stats.decisions_differ;
+    return {};
+  }
+  const double tol = time_tol(d, a1.time);
+  const std::pair<double, Big> times[] = {{a1.time, b1.time}, {a2.time, b2.time}, {a3.time, b3.time}};
+  const bool present[] = {true, a2.profile != gen::type2::Profile::None,
+                          a3.profile != gen::type2::Profile::None};
+  for (int k = 0; k < 3; ++k) {
+    if (!present[k]) continue;
+    if (a1.status != Status::ok || b1.status != Status::ok) return message("a solver failed");
+    const double diff = std::fabs(times[k].first - static_cast<double>(times[k].second));
+    stats.max_time_difference = std::max(stats.max_time_difference, diff);
+    if (!(diff <= tol))
+      return message("tree ", k == 0 ? "1A" : k == 1 ? "1B" : "1C", ": double ", times[k].first,
+                     " vs cpp_bin_float_50 ", static_cast<double>(times[k].second), ", tol ", tol);
+  }
+  return {};
+}
+
+}  // namespace otg::verify::type2
