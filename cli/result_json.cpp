@@ -62,6 +62,10 @@ LineError error_of_diagnostic(const DynInput& in, const otg::Diagnostic& d) {
       return {LineErrorCode::target_velocity_exceeds_limit,
               what + " exceeds " + named_value(in, "max_velocity", d.dof) + " in magnitude"};
     case otg::ErrorCode::out_of_range: {
+      if (field == "duration")
+        return {LineErrorCode::out_of_range,
+                "the synchronization time exceeds the supported " + format_number(otg::kMaxDuration) +
+                    " s; scale the units"};
       const double low = is_limit(field) ? otg::kMinLimit : -otg::kMaxMagnitude;
       std::string range = "[";
       range += format_number(low);

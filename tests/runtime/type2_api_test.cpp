@@ -52,6 +52,13 @@ TEST(Validation, ExplicitCodesNameDofAndField) {
   EXPECT_EQ(diagnose(in, otg::Result::error_invalid_input).code, otg::ErrorCode::out_of_range);
 
   in = one_dof();
+  in.target_position[0] = 1e6;
+  in.max_velocity[0] = 1e-6;  // 1e12 s: beyond the supported duration
+  d = diagnose(in, otg::Result::error_invalid_input);
+  EXPECT_EQ(d.code, otg::ErrorCode::out_of_range);
+  EXPECT_STREQ(d.field, "duration");
+
+  in = one_dof();
   in.max_jerk[0] = -1;
   EXPECT_EQ(diagnose(in, otg::Result::error_invalid_input).code, otg::ErrorCode::non_positive_limit);
 

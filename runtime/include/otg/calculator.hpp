@@ -75,6 +75,10 @@ Result calculate(const Input<N, T>& in, Trajectory<N, T>& out, Diagnostic& diag)
     return out.timing[k];
   });
   out.duration = t_sync;
+  if (t_sync > T(kMaxDuration)) {
+    diag = {ErrorCode::out_of_range, -1, "duration"};
+    return Result::error_invalid_input;
+  }
 
   // Step 2
   for (std::size_t k = 0; k < n; ++k) {

@@ -14,6 +14,8 @@ namespace otg {
 // units of a problem that lies outside it.
 inline constexpr double kMaxMagnitude = 1e6;
 inline constexpr double kMinLimit = 1e-6;
+// Longest synchronization time accepted [s]; beyond it times lose the precision README states.
+inline constexpr double kMaxDuration = 1e7;
 
 template <std::size_t N, class T>
 Diagnostic validate(const Input<N, T>& in) noexcept {
