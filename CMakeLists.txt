@@ -18,10 +18,15 @@ endif()
 option(OTG_BUILD_TOOLS "Build otg-codegen, the otg CLI and the verifier" ${OTG_TOP_LEVEL})
 option(OTG_BUILD_TESTS "Build the tests" ${OTG_TOP_LEVEL})
 option(OTG_BUILD_EXAMPLES "Build the examples" ${OTG_TOP_LEVEL})
+option(OTG_INSTALL "Generate the install rules (headers, tools, CMake package, otg.pc)" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)  # before runtime/: its INSTALL_INTERFACE uses CMAKE_INSTALL_INCLUDEDIR
 
 add_subdirectory(runtime)
+if(OTG_INSTALL)
+  include(${PROJECT_SOURCE_DIR}/cmake/otgInstall.cmake)
+endif()
 
 if(OTG_BUILD_TOOLS)
   find_package(nlohmann_json 3 REQUIRED)

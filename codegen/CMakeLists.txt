@@ -43,3 +43,7 @@ add_custom_target(otg-regenerate
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
   COMMENT "Regenerating tree headers from trees/ (${OTG_TREE_FAMILIES})"
   VERBATIM)
+
+if(OTG_INSTALL)
+  install(TARGETS otg-codegen RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()

@@ -1,6 +1,13 @@
-foreach(name type2_paper_test type2_online_test type2_api_test)
+foreach(name type2_paper_test type2_online_test type2_api_test no_allocation_test)
   add_executable(otg_${name} ${name}.cpp)
   target_link_libraries(otg_${name} PRIVATE otg::runtime Boost::headers GTest::gtest_main)
   target_compile_options(otg_${name} PRIVATE -Wall -Wextra)
   gtest_discover_tests(otg_${name})
 endforeach()
+
+# The container adapters and the optional Eigen support.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+add_executable(otg_adapters_test adapters_test.cpp)
+target_link_libraries(otg_adapters_test PRIVATE otg::runtime Eigen3::Eigen GTest::gtest_main)
+target_compile_options(otg_adapters_test PRIVATE -Wall -Wextra)
+gtest_discover_tests(otg_adapters_test)

@@ -1,0 +1,83 @@
+// Real-time property: Generator::update() and calculate() allocate nothing on the heap, for a
+// fixed DOF count (std::array storage) and for a run-time DOF count (storage sized at
+// construction). A counting global operator new sees every allocation of the process.
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include <gtest/gtest.h>
+
+#include <otg/otg.hpp>
+
+namespace {
+std::atomic<long> g_allocations{0};
+}
+
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace {
+
+template <std::size_t N>
+void run_online(otg::Input<N>& in, otg::Output<N>& out, otg::Generator<N>& gen, long& allocations) {
+  const long before = g_allocations.load();
+  int cycles = 0;
+  otg::Result r = otg::Result::working;
+  while (r == otg::Result::working && cycles < 100000) {
+    r = gen.update(in, out);
+    out.pass_to_input(in);
+    if (cycles == 1000) in.target_position[0] = -in.target_position[0];  // a target switch
+    ++cycles;
+  }
+  allocations = g_allocations.load() - before;
+  EXPECT_EQ(r, otg::Result::finished);
+  EXPECT_GT(cycles, 1000);
+}
+
+template <class In>
+void fill(In& in) {
+  for (std::size_t k = 0; k < in.dofs(); ++k) {
+    in.current_position[k] = 0.1 * static_cast<double>(k);
+    in.current_velocity[k] = k % 2 ? 3.0 : -0.5;  // DOF 1 starts beyond its limit
+    in.target_position[k] = 1.0 + static_cast<double>(k);
+    in.target_velocity[k] = k % 3 ? 0.2 : 0.0;
+    in.max_velocity[k] = 1.0;
+    in.max_acceleration[k] = 2.0;
+  }
+}
+
+TEST(NoAllocation, FixedSizeUpdate) {
+  otg::Input<6> in;
+  fill(in);
+  otg::Output<6> out;
+  otg::Generator<6> gen(0.001);
+  long allocations = -1;
+  run_online(in, out, gen, allocations);
+  EXPECT_EQ(allocations, 0);
+}
+
+TEST(NoAllocation, DynamicSizeUpdate) {
+  otg::Input<0> in(7);
+  fill(in);
+  otg::Output<0> out(7);
+  otg::Generator<0> gen(0.001, 7);
+  long allocations = -1;
+  run_online(in, out, gen, allocations);
+  EXPECT_EQ(allocations, 0);
+}
+
+TEST(NoAllocation, CounterSeesAllocations) {  // the test could fail: the counter works
+  const long before = g_allocations.load();
+  otg::Input<0> in(3);
+  EXPECT_GT(g_allocations.load(), before);
+}
+
+}  // namespace
