@@ -18,6 +18,7 @@ endif()
 option(OTG_BUILD_TOOLS "Build otg-codegen, the otg CLI and the verifier" ${OTG_TOP_LEVEL})
 option(OTG_BUILD_TESTS "Build the tests" ${OTG_TOP_LEVEL})
 option(OTG_BUILD_EXAMPLES "Build the examples" ${OTG_TOP_LEVEL})
+option(OTG_BUILD_BENCHMARKS "Build the benchmarks (bench/, needs OTG_BUILD_TOOLS)" ${OTG_TOP_LEVEL})
 option(OTG_INSTALL "Generate the install rules (headers, tools, CMake package, otg.pc)" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
@@ -34,6 +35,10 @@ if(OTG_BUILD_TOOLS)
   add_subdirectory(verify)
   add_subdirectory(reports)
   add_subdirectory(cli)
+endif()
+
+if(OTG_BUILD_BENCHMARKS AND OTG_BUILD_TOOLS)
+  add_subdirectory(bench)
 endif()
 
 if(OTG_BUILD_EXAMPLES)

@@ -35,6 +35,19 @@ DofProblem<T> problem_of(const Input<N, T>& in, std::size_t k) noexcept {
 }
 }  // namespace detail
 
+// Time precision of a DOF at the begin of its inoperative interval: a duration longer than
+// t_begin by dt moves the end of the motion by about |v| dt, or, where the velocities vanish
+// (a double root), by amax dt^2 / 4; both are kept within the position precision.
+template <class T>
+T time_precision(const DofProblem<T>& q) noexcept {
+  using std::abs;
+  using std::sqrt;
+  const T eps_p = num::position_precision(q.p, q.pt, q.v, q.vt, q.vmax, q.amax);
+  const T speed = abs(q.v) > abs(q.vt) ? T(abs(q.v)) : T(abs(q.vt));
+  const T at_root = 2 * sqrt(T(eps_p / q.amax));
+  return speed * at_root > eps_p ? T(eps_p / speed) : at_root;
+}
+
 // Calculate the trajectory for `in`. On success returns Result::finished and fills `out`; on
 // failure returns an error and describes it in `diag`. Allocates nothing; throws nothing.
 template <std::size_t N, class T>
@@ -69,6 +82,7 @@ Result calculate(const Input<N, T>& in, Trajectory<N, T>& out, Diagnostic& diag)
     tk.has_interval = s1.has_interval;
     tk.t_begin = s1.t_begin;
     tk.t_end = s1.t_end;
+    tk.t_precision = time_precision(detail::problem_of(in, k));
     out.profile_min[k] = gen::type2::profile_name(s1.profile_min);
   }
   const T t_sync = synchronize<T>(n, [&](std::size_t k) -> const DofTiming<T>& {

@@ -28,6 +28,10 @@ struct DofTrajectory {
   }
 
   // State at time t (clamped to t >= 0); after `duration` the end velocity is held.
+  // The last segment is evaluated backward from the end state, the target itself: online, the
+  // state fed back during the last phase is then the target minus the rest of the phase, every
+  // cycle anew, instead of the sum of all the increments so far, whose correlated rounding
+  // would carry the state off the switching surface it travels on.
   MotionState<T> at(const T& t) const noexcept {
     if (!(t < duration)) {
       const T tau = t - duration;
@@ -37,7 +41,12 @@ struct DofTrajectory {
     int k = 0;
     while (k + 1 < count && !(t < segments[static_cast<std::size_t>(k + 1)].t0)) ++k;
     const T tt = t < T(0) ? T(0) : t;
-    return segments[static_cast<std::size_t>(k)].at(tt);
+    const Segment<T>& s = segments[static_cast<std::size_t>(k)];
+    if (k + 1 < count) return s.at(tt);
+    const T tau = tt - duration;                      // <= 0
+    const T a_end = s.a + s.j * (duration - s.t0);     // acceleration at the end of the segment
+    return {end.p + tau * (end.v + tau * (a_end / 2 + tau * s.j / 6)),
+            end.v + tau * (a_end + tau * s.j / 2), a_end + tau * s.j};
   }
 };
 

@@ -15,10 +15,11 @@ namespace detail {
 
 // Root of x^2 + b x + c = 0: the larger one when `larger`, else the smaller; avoids cancellation.
 // A discriminant that is negative within `tol` is taken as 0 (the tangent case at t_begin/t_end).
+// `disc` returns the discriminant used.
 template <class T>
-inline bool quadratic_root(const T& b, const T& c, bool larger, const T& tol, T& x) {
+inline bool quadratic_root(const T& b, const T& c, bool larger, const T& tol, T& x, T& disc) {
   using std::sqrt;
-  T disc = b * b - 4 * c;
+  disc = b * b - 4 * c;
   if (!num::clamp_nonnegative(disc, tol)) return false;
   if (disc == T(0)) {  // double root (possibly by clamping, where c / q would not be a root)
     x = -b / 2;
@@ -56,69 +57,102 @@ inline bool apply_cruise_profile(Context<T>& c, const T& vc) {
   const T p_scale = abs(c.p) + abs(c.pt) + (abs(c.v) + abs(c.vt) + c.vmax) * c.t;
   const T v_scale = c.vmax + abs(c.v) + abs(c.vt) + c.amax * c.t;
   if (!(c.phase(u1, t1) && c.phase(T(0), tc) && c.phase(u2, t2))) return false;
-  return abs(c.p - c.pt) <= num::precision(p_scale) && abs(c.v - c.vt) <= num::precision(v_scale);
+  const T p_prec = c.eps_p > num::precision(p_scale) ? c.eps_p : num::precision(p_scale);
+  return abs(c.p - c.pt) <= p_prec && abs(c.v - c.vt) <= num::precision(v_scale);
 }
 
-}  // namespace detail
-
-// PosZeroPos (v <= vt): vc in [v, vt]; the distance is linear in vc:
+// The cruise velocity of each Step 2 family (v <= vt, as tree 2 arranges by mirroring), or false
+// when the family's equation has no root in its own range [lo, hi] (within rounding, clamped).
+//
+// PosZeroPos: vc in [v, vt]; the distance is linear in vc:
 //   pt - p = (vt^2 - v^2) / (2 amax) + vc * tau,  tau = t - (vt - v) / amax.
 template <class T>
-bool solve_pos_zero_pos(Context<T>& c) {
+bool cruise_between(const Context<T>& c, T& vc) {
   using std::abs;
-  const T vtol = num::loose_tol(T(c.vmax + abs(c.v) + abs(c.vt)));
+  const T vtol = num::tol(T(c.vmax + abs(c.v) + abs(c.vt)));
   T tau = c.t - (c.vt - c.v) / c.amax;
   if (!num::clamp_nonnegative(tau, num::loose_tol(c.t))) return false;
-  T vc = c.v;
-  if (tau > T(0)) vc = (c.pt - c.p - (c.vt * c.vt - c.v * c.v) / (2 * c.amax)) / tau;
+  if (!(tau > T(0))) {
+    vc = c.v;
+    return true;
+  }
+  vc = (c.pt - c.p - (c.vt * c.vt - c.v * c.v) / (2 * c.amax)) / tau;
   // for a short cruise vc is ill-determined (a rounding of the distance over tau), but so is
   // its effect on the position: allow what moves the end by the position precision
   const T p_prec = num::precision(T(abs(c.p) + abs(c.pt) + (abs(c.v) + abs(c.vt)) * c.t));
-  const T vc_tol = tau > T(0) ? T(vtol + p_prec / tau) : vtol;
-  if (!(tau > T(0)) || !num::clamp_into(vc, c.v, c.vt, vc_tol)) {
-    if (!(tau > T(0))) vc = c.v;
-    else return false;
-  }
-  return detail::apply_cruise_profile(c, vc);
+  return num::clamp_into(vc, c.v, c.vt, T(vtol + p_prec / tau));
 }
 
-// PosZeroNeg (vc >= vt >= v) and NegZeroPos (vc <= v <= vt): with tc = t - t1 - t2 the distance
+// PosZeroNeg (vc >= vt >= v, `up`) and NegZeroPos (vc <= v <= vt): with tc = t - t1 - t2 the
+// distance
 //   up:   -vc^2/amax + vc (t + (v + vt)/amax) - (v^2 + vt^2)/(2 amax)
 //   down: +vc^2/amax + vc (t - (v + vt)/amax) + (v^2 + vt^2)/(2 amax)
 // equals pt - p. On the valid range (tc >= 0) the distance is monotone in vc, so exactly one root
 // qualifies: the smaller one going up, the larger one going down. No real root means t lies in
 // an inoperative interval (a hole, eq. 29).
 template <class T>
-bool solve_cruise_beyond(Context<T>& c, bool up) {
+bool cruise_beyond(const Context<T>& c, bool up, T& vc) {
   using std::abs;
+  using std::sqrt;
   const T A = c.amax;
   const T dp = c.pt - c.p;
   const T sum2 = (c.v * c.v + c.vt * c.vt) / 2;
-  const T vscale = c.vmax + abs(c.v) + abs(c.vt) + A * c.t;
-  const T vtol = num::loose_tol(vscale);
+  const T vtol = num::tol(T(c.vmax + abs(c.v) + abs(c.vt) + A * c.t));
   // monic form x^2 + b x + k = 0
   const T b = up ? T(-(A * c.t + c.v + c.vt)) : T(A * c.t - c.v - c.vt);
   const T k = up ? T(sum2 + A * dp) : T(sum2 - A * dp);
-  T vc;
-  const T disc_scale = b * b + 4 * abs(k);
-  if (!detail::quadratic_root(b, k, !up, num::loose_tol(disc_scale), vc)) return false;
-  // near a double root the rounding of the discriminant moves vc by its square root
-  using std::sqrt;
-  const T vc_tol = vtol + sqrt(T(num::tol(disc_scale) * disc_scale));
-  const bool ok = up ? num::clamp_into(vc, c.vt, c.vmax, vc_tol)
-                     : num::clamp_into(vc, T(-c.vmax), c.v, vc_tol);
-  return ok && detail::apply_cruise_profile(c, vc);
+  // the discriminant b^2 - 4k is a difference of terms of this size (sum2 and amax |dp| cancel
+  // in the tangent cases), so its rounding is a few hundred ulps of it
+  const T disc_err = 256 * std::numeric_limits<T>::epsilon() * (b * b + 4 * (sum2 + A * abs(dp)));
+  T disc;
+  if (!quadratic_root(b, k, !up, T(num::loose_tol(T(1)) * (b * b + 4 * (sum2 + A * abs(dp)))), vc, disc))
+    return false;
+  // the rounding of the discriminant moves the root by disc_err / (2 sqrt(disc)), at most by
+  // sqrt(disc_err) / 2 at a double root
+  const T root_tol = vtol + disc_err / sqrt(disc > disc_err ? disc : disc_err);
+  return up ? num::clamp_into(vc, c.vt, c.vmax, root_tol)
+            : num::clamp_into(vc, T(-c.vmax), c.v, root_tol);
 }
 
+}  // namespace detail
+
 // Apply profile `prof` for the time c.t; false when it has no solution there.
+// The three families are one shape, "change to vc, cruise, change to vt", with vc above, between
+// or below v and vt. The tree picks the family; on a decision boundary, where rounding may have
+// put the state on the wrong side, the neighbouring family's equation is tried next (both give
+// the same trajectory there, eq. 31), so a boundary case never fails for a rounding.
 template <class T>
 bool solve_profile(Profile prof, Context<T>& c) {
+  using detail::cruise_beyond;
+  using detail::cruise_between;
+  Profile order[3];
   switch (prof) {
-    case Profile::PosZeroPos: return solve_pos_zero_pos(c);
-    case Profile::PosZeroNeg: return solve_cruise_beyond(c, true);
-    case Profile::NegZeroPos: return solve_cruise_beyond(c, false);
+    case Profile::PosZeroPos: order[0] = prof; order[1] = Profile::PosZeroNeg; order[2] = Profile::NegZeroPos; break;
+    case Profile::PosZeroNeg: order[0] = prof; order[1] = Profile::PosZeroPos; order[2] = Profile::None; break;
+    case Profile::NegZeroPos: order[0] = prof; order[1] = Profile::PosZeroPos; order[2] = Profile::None; break;
     default: return false;  // not a Step 2 profile of Type II
   }
+  const Context<T> start = c;
+  const int segments = c.sink ? c.sink->count : 0;
+  for (const Profile f : order) {
+    T vc{};
+    const bool root = f == Profile::PosZeroPos   ? cruise_between(c, vc)
+                      : f == Profile::PosZeroNeg ? cruise_beyond(c, true, vc)
+                      : f == Profile::NegZeroPos ? cruise_beyond(c, false, vc)
+                                                 : false;
+    if (root && detail::apply_cruise_profile(c, vc)) return true;
+    c = start;
+    if (c.sink) c.sink->count = segments;
+  }
+  // No family reaches the target exactly: the state lies beyond a switching surface by no more
+  // than rounding (online, fed-back states do), and the families' common limits, a cruise at v or
+  // at vt, are the best profiles; they count when they reach the target within the precision.
+  for (const T& vc : {T(start.v), T(start.vt)}) {
+    if (detail::apply_cruise_profile(c, vc)) return true;
+    c = start;
+    if (c.sink) c.sink->count = segments;
+  }
+  return false;
 }
 
 }  // namespace otg::type2

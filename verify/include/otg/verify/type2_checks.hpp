@@ -74,9 +74,12 @@ std::string message(const A&... a) {
 
 // Position slack of the precision contract (runtime/include/otg/numeric.hpp) for a motion of
 // duration t: 1000 eps (1 + |p| + |pt| + (|v| + |vt| + vmax) t).
+// The contract's position precision of the DOF (README "Tolerances"): the distance scale is that
+// of the motion (duration t) or of the longest phase (2 vmax / amax), whichever is larger.
 inline double position_slack(const Draw& d, double t) {
+  const double phase = std::fmax(t, 2 * d.vmax / d.amax);
   return 1000 * std::numeric_limits<double>::epsilon() *
-         (1 + std::fabs(d.p) + std::fabs(d.pt) + (std::fabs(d.v) + std::fabs(d.vt) + d.vmax) * t);
+         (1 + std::fabs(d.p) + std::fabs(d.pt) + (std::fabs(d.v) + std::fabs(d.vt) + d.vmax) * phase);
 }
 
 // Velocity slack of the precision contract for a motion of duration t:
