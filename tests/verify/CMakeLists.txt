@@ -7,3 +7,12 @@ add_test(NAME type2_properties COMMAND otg_type2_properties)
 set_tests_properties(type2_properties PROPERTIES
   ENVIRONMENT "RC_PARAMS=max_success=${OTG_PROPERTY_SAMPLES} seed=20261212 max_size=100"
   TIMEOUT 1200)
+
+# Type IV oracle against the reference durations in shared/reference (beside the clone; the test
+# fails, with a message, when the files are missing).
+add_executable(otg_type4_oracle_test type4_oracle_test.cpp)
+target_link_libraries(otg_type4_oracle_test PRIVATE otg::verify GTest::gtest_main)
+target_compile_definitions(otg_type4_oracle_test PRIVATE
+  OTG_TYPE4_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/../shared/reference")
+add_test(NAME type4_oracle COMMAND otg_type4_oracle_test)
+set_tests_properties(type4_oracle PROPERTIES TIMEOUT 600)

@@ -124,16 +124,13 @@ std::vector<T> real_roots(Poly<T, N> p, const T& lo, const T& hi, const T& slack
   p.normalize();
   if (p.deg < 1 || !(lo <= hi)) return out;
   const T eps = std::numeric_limits<T>::epsilon();
-  // drop leading coefficients that cannot matter anywhere on [lo, hi]
+  // drop leading coefficients below the rounding level everywhere on [lo, hi]
   {
     const T X = max(T(1), max(abs(lo), abs(hi)));
     while (p.deg >= 1) {
       T lead = abs(p.c[p.deg]);
-      for (int i = 0; i < p.deg; ++i) lead /= X;  // |c_n| X^n / X^n ... compared below
-      T total = p.magnitude(X);
-      T lead_full = abs(p.c[p.deg]);
-      for (int i = 0; i < p.deg; ++i) lead_full *= X;
-      if (lead_full <= eps * eps * total) { p.c[p.deg] = T(0); p.normalize(); } else break;
+      for (int i = 0; i < p.deg; ++i) lead *= X;
+      if (lead <= eps * p.magnitude(X)) { p.c[p.deg] = T(0); p.normalize(); } else break;
     }
     if (p.deg < 1) return out;
   }
