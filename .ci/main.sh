@@ -14,6 +14,8 @@ echo "== paper examples"
 build/examples/otg_example_fig06 "$out/examples/fig06.svg"
 echo '{"current_position":[50],"current_velocity":[80],"target_position":[300],"target_velocity":[70],"max_velocity":[1000],"max_acceleration":[20]}' \
   | build/cli/otg solve | tee "$out/examples/fig06-solve.json"
+build/cli/otg simulate examples/scenarios/fig19_type2.json --csv "$out/examples/fig19_type2.csv" \
+  --summary "$out/examples/fig19_type2.json" --plot "$out/examples/fig19_type2.svg"
 echo "== verification ($samples cases per check)"
 status=0
 build/cli/otg verify --samples "$samples" --seed 1 --quiet --output "$out/verify-type2.json" || status=$?

@@ -7,11 +7,15 @@ add_library(otg_cli STATIC
   result_json.cpp
   solve.cpp
   solve_help.cpp
+  simulate.cpp
+  simulate_help.cpp
+  simulate_scenario.cpp
   verify_cmd.cpp
   report_cmd.cpp)
+include(${PROJECT_SOURCE_DIR}/reports/svg_plot.cmake)
 target_include_directories(otg_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(otg_cli PUBLIC otg::runtime nlohmann_json::nlohmann_json otg_verify_run
-                      otg_reports)
+                      otg_reports otg_svg_plot)
 
 add_executable(otg main.cpp)
 set_target_properties(otg PROPERTIES OUTPUT_NAME otg)

@@ -8,6 +8,7 @@
 #include <otg/tree_support.hpp>
 
 #include "command.hpp"
+#include "simulate.hpp"
 #include "solve.hpp"
 #include "tool_commands.hpp"
 
@@ -22,6 +23,8 @@ namespace {
 constexpr Command kCommands[] = {
     {"solve", "calculate the trajectory of every problem of a JSON Lines stream", run_solve,
      solve_help},
+    {"simulate", "run the online loop for a scenario with events, write CSV, summary, plot",
+     run_simulate, simulate_help},
     {"verify", "run the checks of a tree family on random inputs, write the result", run_verify,
      verify_help},
     {"report", "merge verification results, write the HTML report with tree drawings",

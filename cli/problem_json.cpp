@@ -83,17 +83,7 @@ bool is_known_key(std::string_view key) {
 }
 
 LineError unknown_key_error(std::string_view key) {
-  std::string m = "unknown field " + json_string(key);
-  std::string_view best;
-  std::size_t best_distance = 4;  // suggest only close matches
-  for (std::string_view k : kProblemKeys) {
-    const std::size_t d = edit_distance(key, k);
-    if (d < best_distance) { best = k; best_distance = d; }
-  }
-  if (!best.empty()) m += " (did you mean \"" + std::string(best) + "\"?)";
-  else m += " (known fields: current_position, current_velocity, current_acceleration, "
-            "target_position, target_velocity, max_velocity, max_acceleration, max_jerk, enabled)";
-  return {LineErrorCode::unknown_field, m};
+  return {LineErrorCode::unknown_field, unknown_field_message(key, kProblemKeys)};
 }
 
 // Parse the text; on success `out` is the value. Duplicate top-level keys are rejected: the
@@ -144,9 +134,15 @@ std::string entries(std::size_t n) {
   return std::to_string(n) + (n == 1 ? " entry" : " entries");
 }
 
+// What fixes the DOF count, for length messages: "current_position has 2 entries".
+std::string dof_source_of(std::string_view source, std::size_t dofs) {
+  return std::string(source) + " has " + entries(dofs);
+}
+
 // `value` must be an array of `dofs` entries (dofs = the length of current_position).
 Failure check_array(const json& value, std::string_view key, std::size_t dofs,
-                    std::string_view entry_kind) {
+                    std::string_view entry_kind,
+                    std::string_view dof_source = "current_position") {
   if (!value.is_array()) {
     std::string m = std::string(key) + " must be an array of " + std::string(entry_kind) +
                     ", one per DOF; got " + describe(value);
@@ -156,8 +152,8 @@ Failure check_array(const json& value, std::string_view key, std::size_t dofs,
   }
   if (value.size() != dofs)
     return LineError{LineErrorCode::wrong_length,
-                     std::string(key) + " has " + entries(value.size()) +
-                         " but current_position has " + entries(dofs) + " (one per DOF)"};
+                     std::string(key) + " has " + entries(value.size()) + " but " +
+                         dof_source_of(dof_source, dofs) + " (one per DOF)"};
   return std::nullopt;
 }
 
@@ -183,10 +179,11 @@ Failure read_number(const json& v, std::string_view key, std::size_t k, bool all
 }
 
 Failure read_numbers(const json& obj, std::string_view key, std::size_t dofs, bool allow_inf,
-                     std::vector<double>& out) {
+                     std::string_view dof_source, std::vector<double>& out) {
   const auto it = obj.find(key);
   if (it == obj.end()) return std::nullopt;  // keep the default
-  if (auto f = check_array(*it, key, dofs, allow_inf ? "numbers or \"inf\"" : "numbers"))
+  if (auto f = check_array(*it, key, dofs, allow_inf ? "numbers or \"inf\"" : "numbers",
+                           dof_source))
     return f;
   for (std::size_t k = 0; k < dofs; ++k)
     if (auto f = read_number((*it)[k], key, k, allow_inf, out[k])) return f;
@@ -194,7 +191,8 @@ Failure read_numbers(const json& obj, std::string_view key, std::size_t dofs, bo
 }
 
 // max_jerk: absent or "inf" = no jerk limit (Type II) for every DOF, or one entry per DOF.
-Failure read_max_jerk(const json& obj, std::size_t dofs, std::vector<double>& out) {
+Failure read_max_jerk(const json& obj, std::size_t dofs, std::string_view dof_source,
+                      std::vector<double>& out) {
   const auto it = obj.find("max_jerk");
   if (it == obj.end()) return std::nullopt;
   if (it->is_string()) {
@@ -206,13 +204,14 @@ Failure read_max_jerk(const json& obj, std::size_t dofs, std::vector<double>& ou
       return LineError{LineErrorCode::not_finite,
                        "max_jerk = " + excerpt(*it) + " is not allowed (only \"inf\" is)"};
   }
-  return read_numbers(obj, "max_jerk", dofs, true, out);
+  return read_numbers(obj, "max_jerk", dofs, true, dof_source, out);
 }
 
-Failure read_enabled(const json& obj, std::size_t dofs, std::vector<bool>& out) {
+Failure read_enabled(const json& obj, std::size_t dofs, std::string_view dof_source,
+                     std::vector<bool>& out) {
   const auto it = obj.find("enabled");
   if (it == obj.end()) return std::nullopt;
-  if (auto f = check_array(*it, "enabled", dofs, "booleans")) return f;
+  if (auto f = check_array(*it, "enabled", dofs, "booleans", dof_source)) return f;
   for (std::size_t k = 0; k < dofs; ++k) {
     const json& v = (*it)[k];
     if (!v.is_boolean())
@@ -220,6 +219,23 @@ Failure read_enabled(const json& obj, std::size_t dofs, std::vector<bool>& out) 
                        element("enabled", k) + " must be true or false, got " + describe(v)};
     out[k] = v.get<bool>();
   }
+  return std::nullopt;
+}
+
+// Read every key of `obj` that is present into `in` (whose DOF count is fixed); keys that are
+// absent keep their values in `in`.
+Failure read_fields(const json& obj, std::string_view dof_source, DynInput& in) {
+  const std::size_t dofs = in.dofs();
+  struct Field { std::string_view key; std::vector<double>& values; };
+  const Field fields[] = {
+      {"current_position", in.current_position}, {"current_velocity", in.current_velocity},
+      {"current_acceleration", in.current_acceleration},
+      {"target_position", in.target_position},   {"target_velocity", in.target_velocity},
+      {"max_velocity", in.max_velocity},         {"max_acceleration", in.max_acceleration}};
+  for (const Field& f : fields)
+    if (auto e = read_numbers(obj, f.key, dofs, false, dof_source, f.values)) return e;
+  if (auto e = read_max_jerk(obj, dofs, dof_source, in.max_jerk)) return e;
+  if (auto e = read_enabled(obj, dofs, dof_source, in.enabled)) return e;
   return std::nullopt;
 }
 
@@ -232,36 +248,61 @@ Failure read_problem(const json& obj, std::optional<DynInput>& result) {
     return LineError{LineErrorCode::wrong_length,
                      "current_position has 0 entries but at least 1 DOF is required"};
   DynInput in(dofs);
-  struct Field { std::string_view key; std::vector<double>& values; };
-  const Field fields[] = {
-      {"current_position", in.current_position}, {"current_velocity", in.current_velocity},
-      {"current_acceleration", in.current_acceleration},
-      {"target_position", in.target_position},   {"target_velocity", in.target_velocity},
-      {"max_velocity", in.max_velocity},         {"max_acceleration", in.max_acceleration}};
-  for (const Field& f : fields)
-    if (auto e = read_numbers(obj, f.key, dofs, false, f.values)) return e;
-  if (auto e = read_max_jerk(obj, dofs, in.max_jerk)) return e;
-  if (auto e = read_enabled(obj, dofs, in.enabled)) return e;
+  if (auto e = read_fields(obj, "current_position", in)) return e;
   result = std::move(in);
   return std::nullopt;
 }
 
-}  // namespace
+Failure not_an_object_error(const json& value) {
+  return LineError{LineErrorCode::not_an_object,
+                   "expected a JSON object {\"current_position\": [...], ...}, got " +
+                       describe(value)};
+}
 
-ParsedProblem parse_problem(std::string_view text) {
+ParsedProblem parsed_problem(const json& value, Failure f) {
   ParsedProblem r;
-  json value;
-  Failure f = parse_json(text, value);
-  if (!f && !value.is_object())
-    f = LineError{LineErrorCode::not_an_object,
-                  "expected a JSON object {\"current_position\": [...], ...}, got " +
-                      describe(value)};
+  if (!f && !value.is_object()) f = not_an_object_error(value);
   if (!f) f = read_problem(value, r.input);
   if (f) {
     r.input.reset();
     r.error = std::move(*f);
   }
   return r;
+}
+
+}  // namespace
+
+std::string unknown_field_message(std::string_view key, std::span<const std::string_view> known) {
+  std::string m = "unknown field " + json_string(key);
+  std::string_view best;
+  std::size_t best_distance = 4;  // suggest only close matches
+  for (std::string_view k : known) {
+    const std::size_t d = edit_distance(key, k);
+    if (d < best_distance) { best = k; best_distance = d; }
+  }
+  if (!best.empty()) return m + " (did you mean \"" + std::string(best) + "\"?)";
+  m += " (known fields: ";
+  for (std::size_t i = 0; i < known.size(); ++i) m += (i ? ", " : "") + std::string(known[i]);
+  return m + ")";
+}
+
+ParsedProblem parse_problem(std::string_view text) {
+  json value;
+  Failure f = parse_json(text, value);
+  return parsed_problem(value, std::move(f));
+}
+
+ParsedProblem parse_problem(const nlohmann::json& value) { return parsed_problem(value, {}); }
+
+std::optional<LineError> update_problem(const nlohmann::json& changes,
+                                        std::string_view dof_source, DynInput& in) {
+  if (!changes.is_object()) return not_an_object_error(changes);
+  for (const auto& item : changes.items())
+    if (!is_known_key(item.key())) return unknown_key_error(item.key());
+  DynInput updated = in;  // `in` stays unchanged on failure
+  if (auto e = read_fields(changes, dof_source, updated)) return e;
+  in = std::move(updated);
+  return std::nullopt;
 }
 
 }  // namespace otg::cli

@@ -2,7 +2,11 @@
 #pragma once
 
 #include <optional>
+#include <span>
+#include <string>
 #include <string_view>
+
+#include <nlohmann/json_fwd.hpp>
 
 #include <otg/parameters.hpp>
 
@@ -33,5 +37,19 @@ struct ParsedProblem {
 // means no jerk limit). Value checks (limits > 0, ranges, ...) are otg::validate's, done by
 // otg::calculate.
 ParsedProblem parse_problem(std::string_view text);
+
+// The same for a value already parsed (e.g. the "input" object of an `otg simulate` scenario).
+ParsedProblem parse_problem(const nlohmann::json& value);
+
+// "unknown field \"kee\" (did you mean \"key\"?)", or the list of the `known` fields when none
+// is close.
+std::string unknown_field_message(std::string_view key, std::span<const std::string_view> known);
+
+// Apply the keys present in the object `changes` (any of kProblemKeys, none required) to `in`,
+// whose DOF count stays as it is; checked like parse_problem. `dof_source` names what fixed the
+// DOF count, for length messages ("max_velocity has 3 entries but <dof_source> has 2
+// entries"). On failure `in` is unchanged.
+std::optional<LineError> update_problem(const nlohmann::json& changes,
+                                        std::string_view dof_source, DynInput& in);
 
 }  // namespace otg::cli

@@ -6,7 +6,7 @@
 
 #include <otg/otg.hpp>
 
-#include "svg_plot.hpp"
+#include <otg/svg_plot.hpp>
 
 int main(int argc, char** argv) {
   const std::string out = argc > 1 ? argv[1] : "fig06.svg";
@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
   std::printf("  t_min   = %.4f s   (paper: 2820 ms)\n", s1.t_min);
   std::printf("  t_begin = %.4f s   (paper: 4950 ms)\n", s1.t_begin);
   std::printf("  t_end   = %.4f s   (paper: 10050 ms)\n", s1.t_end);
-  std::vector<otg::examples::Panel> panels{{"position", {}}, {"velocity", {}}, {"acceleration", {}}};
+  std::vector<otg::svg::Panel> panels{{"position", {}}, {"velocity", {}}, {"acceleration", {}}};
   std::vector<double> t;
   for (int i = 0; i <= 1100; ++i) t.push_back(i * 0.01);
   for (const double ts : {s1.t_min, s1.t_begin, s1.t_end}) {
@@ -30,14 +30,14 @@ int main(int argc, char** argv) {
     char label[64];
     std::snprintf(label, sizeof label, "%s %.3f s", otg::gen::type2::profile_name(prof), ts);
     std::printf("  Step 2 at %.4f s: %s\n", ts, otg::gen::type2::profile_name(prof));
-    otg::examples::Series sp{label, {}}, sv{label, {}}, sa{label, {}};
+    otg::svg::Series sp{label, {}}, sv{label, {}}, sa{label, {}};
     for (double x : t) {
       const auto s = tr.at(x);
       sp.y.push_back(s.p); sv.y.push_back(s.v); sa.y.push_back(s.a);
     }
     panels[0].series.push_back(sp); panels[1].series.push_back(sv); panels[2].series.push_back(sa);
   }
-  if (!otg::examples::write_svg(out, t, panels)) {
+  if (!otg::svg::write_svg(out, t, panels)) {
     std::fprintf(stderr, "fig06: cannot write %s\n", out.c_str());
     return 1;
   }

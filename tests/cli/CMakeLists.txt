@@ -9,7 +9,8 @@ add_executable(otg_cli_tests
   solve_ok_test.cpp
   solve_errors_test.cpp
   usage_test.cpp
-  tools_test.cpp)
+  tools_test.cpp
+  simulate_test.cpp)
 target_link_libraries(otg_cli_tests PRIVATE otg_cli GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(otg_cli_tests PRIVATE
   OTG_BINARY="$<TARGET_FILE:otg>"
