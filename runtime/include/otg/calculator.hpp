@@ -42,7 +42,7 @@ template <class T>
 T time_precision(const DofProblem<T>& q) noexcept {
   using std::abs;
   using std::sqrt;
-  const T eps_p = num::position_precision(q.p, q.pt, q.v, q.vt, q.vmax, q.amax);
+  const T eps_p = type2::Context<T>::from(q).eps_p;
   const T speed = abs(q.v) > abs(q.vt) ? T(abs(q.v)) : T(abs(q.vt));
   const T at_root = 2 * sqrt(T(eps_p / q.amax));
   return speed * at_root > eps_p ? T(eps_p / speed) : at_root;

@@ -40,16 +40,15 @@ inline T precision(const T& scale) {
 }
 
 // Position precision of one DOF: what a state may miss a switching surface or a target by and
-// still count as on it: precision() of the positions and of the distance one phase can cover
-// (a phase lasts at most 2 vmax / amax). Online, fed-back states travel on a switching surface
-// during the last phase; DofTrajectory::at evaluates that phase from the target backward, so
-// their rounding does not accumulate there.
+// still count as on it: precision() of the positions and of the distance the longest phase of
+// the family can cover (Type II: 2 vmax / amax). Online, fed-back states travel on a switching
+// surface during the last phase; DofTrajectory::at evaluates that phase from the target
+// backward, so their rounding does not accumulate there.
 template <class T>
 inline T position_precision(const T& p, const T& pt, const T& v, const T& vt, const T& vmax,
-                            const T& amax) {
+                            const T& longest_phase) {
   using std::abs;
-  const T phase = 2 * vmax / amax;
-  return precision(T(1 + abs(p) + abs(pt) + (abs(v) + abs(vt) + vmax) * phase));
+  return precision(T(1 + abs(p) + abs(pt) + (abs(v) + abs(vt) + vmax) * longest_phase));
 }
 
 template <class T>

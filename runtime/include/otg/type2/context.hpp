@@ -27,7 +27,7 @@ struct Context {
     c.p = q.p; c.v = q.v; c.pt = q.pt; c.vt = q.vt; c.vmax = q.vmax; c.amax = q.amax;
     c.t = t_left;
     using std::abs;
-    c.eps_p = num::position_precision(q.p, q.pt, q.v, q.vt, q.vmax, q.amax);
+    c.eps_p = num::position_precision(q.p, q.pt, q.v, q.vt, q.vmax, T(2 * q.vmax / q.amax));
     return c;
   }
 
