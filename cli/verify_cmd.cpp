@@ -1,7 +1,9 @@
 #include <charconv>
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 
+#include <mutants.hpp>
 #include <run.hpp>
 
 #include "option_parser.hpp"
@@ -22,6 +24,8 @@ bool parse_number(std::string_view s, N& out) {
 std::string_view verify_help() noexcept {
   return R"(Usage: otg verify [--family NAME] [--samples N | --time SECONDS] [--seed S]
                   [--shard I/N] [--output FILE] [--quiet]
+       otg verify --mutants [--samples N] [--seed S] [--mutant-filter PREFIX] [--trees DIR]
+                  [--equivalents FILE] [--jobs N] [--output FILE] [--quiet]
 
 Runs every check of a tree family on random inputs and writes the result document (JSON,
 format otg-verify-result/1, documented in verify/RESULT_FORMAT.md):
@@ -51,32 +55,116 @@ Options:
 
 Every failure in the result carries a replay command (the problem as an 'otg solve' line).
 
-Exit status: 0 no failure (and, for an unsharded run, every edge hit); 1 failures or edges never
-hit; 2 usage error.
+Mutation testing (--mutants): seeded faults are applied to copies of the JSON trees (every
+decision: flip the comparison, shift the threshold up and down by a relative 1e-3, swap the
+targets of then and else; every leaf: each other profile; every edge action: drop it), each
+mutant is validated, interpreted and run through step1_oracle, step2_outside, step2_inside and
+boundary (with the leaf-domain obligations) on N cases per check (the cases of 'otg verify' with
+the same seed). A mutant is killed when a check fails. Writes a JSON document (format
+otg-mutants-result/1, verify/RESULT_FORMAT.md) and prints a summary per tree and every survivor;
+survivors proven equivalent are listed with the proof in verify/MUTANTS.md.
+  --mutants              run the mutation test instead of the checks
+  --samples N            cases per check (default 2000 with --mutants)
+  --mutant-filter PREFIX only the mutants whose id starts with PREFIX (e.g. 1A, 2.004, 1B.005:flip)
+  --trees DIR            the family's tree folder (default: trees/type2 of the source tree)
+  --equivalents FILE     the equivalence table (default: verify/MUTANTS.md of the source tree)
+  --jobs N               worker threads (default: one per core)
 
-Example:
+Exit status: 0 no failure (and, for an unsharded run, every edge hit); 1 failures or edges never
+hit; 2 usage error. With --mutants: 0 when every valid mutant is killed or listed as equivalent,
+1 otherwise (or when the unmutated trees fail a check), 2 usage error or unreadable trees.
+
+Examples:
   otg verify --samples 100000 --seed 7 --output nightly.json
+  otg verify --mutants --output mutants.json
 )";
 }
 
+namespace {
+
+// `otg verify --mutants`: the summary on `err`, the document on `out`.
+int run_mutants(verify::mutants::Options m, const std::string& output, bool quiet, Streams io,
+                OptionParser& p) {
+  std::ofstream file;
+  if (!output.empty()) {
+    file.open(output);
+    if (!file) {
+      p.fail("cannot write '" + output + "'");
+      return kExitUsage;
+    }
+  }
+  if (!quiet) m.progress = [&](const std::string& line) { io.err << "\r" << line << "          " << std::flush; };
+  nlohmann::json r;
+  try {
+    r = verify::mutants::run(m);
+  } catch (const std::exception& e) {
+    if (!quiet) io.err << "\n";
+    io.err << "otg verify: " << e.what() << "\n";
+    return kExitUsage;
+  }
+  if (!quiet) io.err << "\n";
+  (output.empty() ? io.out : file) << r.dump(2) << "\n";
+
+  const auto& base = r.at("baseline");
+  if (!base.at("passed").get<bool>()) {
+    const auto& f = base.at("failures").at(0);
+    io.err << "baseline FAILED: the unmutated trees fail " << base.at("failed") << " cases (left out of the mutant "
+           << "runs), e.g. " << f.at("check").get<std::string>() << " case " << f.at("case_index") << ": "
+           << f.at("message").get<std::string>() << "\n";
+  }
+  for (const auto& t : r.at("trees")) {
+    char rate[32];
+    std::snprintf(rate, sizeof rate, "%.1f%%", 100 * t.at("kill_rate").get<double>());
+    io.err << "tree " << t.at("tree").get<std::string>() << ": " << t.at("total") << " mutants, "
+           << t.at("killed") << " killed, " << t.at("survived") << " survived (" << t.at("equivalent")
+           << " equivalent, " << t.at("unexplained") << " unexplained), " << t.at("invalid") << " invalid; kill rate "
+           << rate << "\n";
+  }
+  for (const auto& x : r.at("mutants")) {
+    if (x.at("status") != "survived") continue;
+    io.err << "  survived " << x.at("id").get<std::string>() << ": " << x.at("description").get<std::string>() << "\n";
+    if (x.at("equivalent").get<bool>()) io.err << "    equivalent: " << x.at("reason").get<std::string>() << "\n";
+    else io.err << "    UNEXPLAINED: not listed in " << r.at("equivalents_file").get<std::string>() << "\n";
+  }
+  for (const auto& id : r.at("stale_equivalents"))
+    io.err << "warning: " << id.get<std::string>() << " is listed as equivalent but was killed\n";
+  for (const auto& id : r.at("unknown_equivalents"))
+    io.err << "warning: " << id.get<std::string>() << " is listed as equivalent but is no mutant of the trees\n";
+  return verify::mutants::passed(r) ? kExitOk : kExitLineErrors;
+}
+
+}  // namespace
+
 int run_verify(std::span<const std::string_view> args, Streams io) {
   verify::RunOptions o;
+  verify::mutants::Options m = verify::mutants::default_options();
   std::string output;
-  bool quiet = false;
+  bool quiet = false, mutants = false, samples_given = false, time_or_shard = false, mutant_only = false;
   OptionParser p("verify", args, io.err);
   const std::string_view with_value[] = {"--family", "--samples", "--time", "--seed", "--shard",
-                                         "--output"};
-  const std::string_view flags[] = {"--quiet", "--help", "-h"};
+                                         "--output", "--mutant-filter", "--trees", "--equivalents",
+                                         "--jobs"};
+  const std::string_view flags[] = {"--quiet", "--help", "-h", "--mutants"};
   bool help = false;
   const bool ok = p.parse(with_value, flags, [&](std::string_view name, std::string_view value) {
     if (name == "--help" || name == "-h") help = true;
     else if (name == "--quiet") quiet = true;
+    else if (name == "--mutants") mutants = true;
     else if (name == "--family") o.family = value;
     else if (name == "--output") output = value;
-    else if (name == "--samples") {
+    else if (name == "--mutant-filter") { m.filter = value; mutant_only = true; }
+    else if (name == "--trees") { m.trees_dir = std::string(value); mutant_only = true; }
+    else if (name == "--equivalents") { m.equivalents = std::string(value); mutant_only = true; }
+    else if (name == "--jobs") {
+      mutant_only = true;
+      if (!parse_number(value, m.jobs) || m.jobs == 0)
+        return p.fail("--jobs needs a positive integer, not '" + std::string(value) + "'");
+    } else if (name == "--samples") {
+      samples_given = true;
       if (!parse_number(value, o.samples) || o.samples == 0)
         return p.fail("--samples needs a positive integer, not '" + std::string(value) + "'");
     } else if (name == "--time") {
+      time_or_shard = true;
       if (!parse_number(value, o.seconds) || !(o.seconds > 0))
         return p.fail("--time needs a positive number of seconds, not '" + std::string(value) + "'");
       o.samples = ~std::uint64_t{0} >> 1;  // the time budget decides
@@ -84,6 +172,7 @@ int run_verify(std::span<const std::string_view> args, Streams io) {
       if (!parse_number(value, o.seed))
         return p.fail("--seed needs a non-negative integer, not '" + std::string(value) + "'");
     } else if (name == "--shard") {
+      time_or_shard = true;
       const auto slash = value.find('/');
       if (slash == std::string_view::npos || !parse_number(value.substr(0, slash), o.shard) ||
           !parse_number(value.substr(slash + 1), o.shards) || o.shards == 0 || o.shard >= o.shards)
@@ -102,6 +191,19 @@ int run_verify(std::span<const std::string_view> args, Streams io) {
   }
   if (!verify::known_family(o.family)) {
     p.fail("unknown family '" + o.family + "' (known: type2)");
+    return kExitUsage;
+  }
+  if (mutants) {
+    if (time_or_shard) {
+      p.fail("--time and --shard do not apply to --mutants");
+      return kExitUsage;
+    }
+    m.samples = samples_given ? o.samples : 2000;
+    m.seed = o.seed;
+    return run_mutants(m, output, quiet, io, p);
+  }
+  if (mutant_only) {
+    p.fail("--mutant-filter, --trees, --equivalents and --jobs need --mutants");
     return kExitUsage;
   }
   std::ofstream file;

@@ -16,3 +16,29 @@ target_compile_definitions(otg_type4_oracle_test PRIVATE
   OTG_TYPE4_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/../shared/reference")
 add_test(NAME type4_oracle COMMAND otg_type4_oracle_test)
 set_tests_properties(type4_oracle PROPERTIES TIMEOUT 600)
+
+# The tree interpreter against the generated code (bitwise), and the mutation test machinery.
+add_executable(otg_interpreter_test interpreter_test.cpp)
+target_link_libraries(otg_interpreter_test PRIVATE otg::verify otg_tree_interpreter GTest::gtest_main)
+target_compile_definitions(otg_interpreter_test PRIVATE
+  OTG_TREES_DIR="${PROJECT_SOURCE_DIR}/trees/type2" OTG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(otg_interpreter_test PRIVATE -Wall -Wextra)
+add_test(NAME interpreter_differential COMMAND otg_interpreter_test)
+set_tests_properties(interpreter_differential PROPERTIES TIMEOUT 600)
+
+add_executable(otg_mutants_test mutants_test.cpp)
+target_link_libraries(otg_mutants_test PRIVATE otg_verify_run GTest::gtest_main)
+target_compile_definitions(otg_mutants_test PRIVATE
+  OTG_TREES_DIR="${PROJECT_SOURCE_DIR}/trees/type2" OTG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(otg_mutants_test PRIVATE -Wall -Wextra)
+add_test(NAME mutants COMMAND otg_mutants_test)
+set_tests_properties(mutants PROPERTIES TIMEOUT 300)
+if(TARGET otg)
+  # `otg verify --mutants` end to end on one node's mutants (exit 0: all killed), and its help
+  add_test(NAME cli_verify_mutants_subset
+           COMMAND otg verify --mutants --mutant-filter 2.004 --samples 300 --quiet --output
+                   ${CMAKE_CURRENT_BINARY_DIR}/mutants-subset.json)
+  set_tests_properties(cli_verify_mutants_subset PROPERTIES TIMEOUT 120)
+  add_test(NAME cli_verify_help_mentions_mutants COMMAND otg verify --help)
+  set_tests_properties(cli_verify_help_mentions_mutants PROPERTIES PASS_REGULAR_EXPRESSION "--mutants")
+endif()

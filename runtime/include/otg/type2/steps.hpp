@@ -1,4 +1,12 @@
 // Type II Steps 1 and 2 for one DOF: evaluate the generated trees, then solve the leaf's profile.
+//
+// Every function has an overload taking a *tree set* first: an object with members t1a, t1b, t1c
+// (Step 1: computes t_min, t_begin, t_end) and t2 (Step 2: profile), each with
+//   LeafRef<Profile> evaluate(Context<T>&, Probe&)   and   TreeKind computes
+// (members or static members). The production path passes GeneratedTrees, whose members are the
+// empty generated structs: the calls resolve statically to the generated code, exactly as before.
+// The verifier passes interpreted trees (verify/include/otg/verify/interpreter.hpp) to run the
+// same steps on mutated copies of the JSON trees.
 #pragma once
 
 #include <otg/generated/type2/trees.hpp>
@@ -22,18 +30,27 @@ struct TreeTime {
   int leaf = -1;  // node index of the leaf reached
 };
 
-template <class Tree, class T, class Probe>
-TreeTime<T> run_time_tree(const DofProblem<T>& q, Probe& probe) {
+// The generated trees of Type II as a tree set (see the top of this file); empty.
+struct GeneratedTrees {
+  gen::type2::Tree1A t1a;
+  gen::type2::Tree1B t1b;
+  gen::type2::Tree1C t1c;
+  gen::type2::Tree2 t2;
+};
+
+// One Step 1 tree (any tree type with evaluate() and computes, e.g. gen::type2::Tree1A{}).
+template <class TreeT, class T, class Probe>
+TreeTime<T> run_time_tree(const TreeT& tree, const DofProblem<T>& q, Probe& probe) {
   TreeTime<T> r;
   Context<T> c = Context<T>::from(q);
-  const auto leaf = Tree::evaluate(c, probe);
+  const auto leaf = tree.evaluate(c, probe);
   if (!leaf.ok()) { r.status = Status::action_failed; return r; }
   r.leaf = leaf.node;
   for (int k = 0; k < leaf.count; ++k) {
     const Profile prof = leaf.profiles[k];
     if (prof == Profile::None) { r.profile = Profile::None; return r; }
     T t;
-    if (solve_time(prof, Tree::computes, c, t)) {
+    if (solve_time(prof, tree.computes, c, t)) {
       r.profile = c.sign < T(0) ? mirror(prof) : prof;
       r.time = c.elapsed + t;
       return r;
@@ -41,6 +58,11 @@ TreeTime<T> run_time_tree(const DofProblem<T>& q, Probe& probe) {
   }
   r.status = Status::no_solution;
   return r;
+}
+
+template <class Tree, class T, class Probe>
+TreeTime<T> run_time_tree(const DofProblem<T>& q, Probe& probe) {
+  return run_time_tree(Tree{}, q, probe);
 }
 
 // Step 1 of one DOF: t_min (tree 1A) and the inoperative interval (trees 1B, 1C).
@@ -53,17 +75,17 @@ struct DofStep1 {
   Profile profile_min = Profile::None;
 };
 
-template <class T, class P1A = const NoProbe, class P1B = const NoProbe, class P1C = const NoProbe>
-DofStep1<T> step1(const DofProblem<T>& q, P1A& pa, P1B& pb, P1C& pc) {
+template <class Trees, class T, class P1A, class P1B, class P1C>
+DofStep1<T> step1(const Trees& trees, const DofProblem<T>& q, P1A& pa, P1B& pb, P1C& pc) {
   DofStep1<T> r;
-  const auto a = run_time_tree<gen::type2::Tree1A>(q, pa);
+  const auto a = run_time_tree(trees.t1a, q, pa);
   if (a.status != Status::ok) { r.status = a.status; return r; }
   if (a.profile == Profile::None) { r.status = Status::inconsistent; return r; }
   r.t_min = a.time;
   r.profile_min = a.profile;
-  const auto b = run_time_tree<gen::type2::Tree1B>(q, pb);
+  const auto b = run_time_tree(trees.t1b, q, pb);
   if (b.status != Status::ok) { r.status = b.status; return r; }
-  const auto c = run_time_tree<gen::type2::Tree1C>(q, pc);
+  const auto c = run_time_tree(trees.t1c, q, pc);
   if (c.status != Status::ok) { r.status = c.status; return r; }
   if ((b.profile == Profile::None) != (c.profile == Profile::None)) {
     r.status = Status::inconsistent;
@@ -84,6 +106,11 @@ DofStep1<T> step1(const DofProblem<T>& q, P1A& pa, P1B& pb, P1C& pc) {
   return r;
 }
 
+template <class T, class P1A = const NoProbe, class P1B = const NoProbe, class P1C = const NoProbe>
+DofStep1<T> step1(const DofProblem<T>& q, P1A& pa, P1B& pb, P1C& pc) {
+  return step1(GeneratedTrees{}, q, pa, pb, pc);
+}
+
 template <class T>
 DofStep1<T> step1(const DofProblem<T>& q) {
   const NoProbe n;
@@ -91,13 +118,13 @@ DofStep1<T> step1(const DofProblem<T>& q) {
 }
 
 // Step 2 of one DOF: the profile reaching (pt, vt) exactly at t_sync, written to `traj`.
-template <class T, class Probe = const NoProbe>
-Status step2(const DofProblem<T>& q, const T& t_sync, DofTrajectory<T>& traj, Profile& profile,
-             Probe& probe) {
+template <class Trees, class T, class Probe>
+Status step2(const Trees& trees, const DofProblem<T>& q, const T& t_sync, DofTrajectory<T>& traj,
+             Profile& profile, Probe& probe) {
   traj.clear();
   Context<T> c = Context<T>::from(q, t_sync);
   c.sink = &traj;
-  const auto leaf = gen::type2::Tree2::evaluate(c, probe);
+  const auto leaf = trees.t2.evaluate(c, probe);
   if (!leaf.ok()) return Status::action_failed;
   const Context<T> at_leaf = c;
   const int segments_before = traj.count;
@@ -112,6 +139,12 @@ Status step2(const DofProblem<T>& q, const T& t_sync, DofTrajectory<T>& traj, Pr
     traj.count = segments_before;
   }
   return Status::no_solution;
+}
+
+template <class T, class Probe = const NoProbe>
+Status step2(const DofProblem<T>& q, const T& t_sync, DofTrajectory<T>& traj, Profile& profile,
+             Probe& probe) {
+  return step2(GeneratedTrees{}, q, t_sync, traj, profile, probe);
 }
 
 template <class T>

@@ -33,17 +33,24 @@ inline Draw lerp(const Draw& a, const Draw& b, double s) {
 }
 
 // The leaf of tree 2 reached for problem d at t_sync t (-1 when an action fails).
-inline int tree2_leaf(const Draw& d, double t) {
+// (Trees: a tree set, see type2_checks.hpp.)
+template <class Trees>
+int tree2_leaf(const Trees& trees, const Draw& d, double t) {
   auto c = otg::type2::Context<double>::from(problem(d), t);
-  return gen::type2::Tree2::evaluate(c).node;
+  NoProbe n;
+  return trees.t2.evaluate(c, n).node;
 }
+
+inline int tree2_leaf(const Draw& d, double t) { return tree2_leaf(otg::type2::GeneratedTrees{}, d, t); }
 
 // A segment from a random problem to a perturbation of it, t_sync chosen outside the interval
 // of the first end.
-inline BoundaryCase boundary_case(const Draw& d, int which, double u, double rel) {
+template <class Trees>
+BoundaryCase boundary_case(const Trees& trees, const Draw& d, int which, double u, double rel) {
   BoundaryCase c;
   c.a = d;
-  const auto r = otg::type2::step1(problem(d));
+  const NoProbe n;
+  const auto r = otg::type2::step1(trees, problem(d), n, n, n);
   c.ta = step2_time(r, which, u);
   c.b = d;
   c.b.v = d.v + rel * (d.vmax + std::fabs(d.v)) * (u - 0.5);
@@ -53,40 +60,48 @@ inline BoundaryCase boundary_case(const Draw& d, int which, double u, double rel
   return c;
 }
 
-inline Failure check_boundary(const BoundaryCase& bc, Probes& pr, bool& applicable) {
+inline BoundaryCase boundary_case(const Draw& d, int which, double u, double rel) {
+  return boundary_case(otg::type2::GeneratedTrees{}, d, which, u, rel);
+}
+
+template <class Trees, class P>
+Failure check_boundary(const Trees& trees, const BoundaryCase& bc, P& pr, bool& applicable) {
   applicable = false;
-  const int la = tree2_leaf(bc.a, bc.ta), lb = tree2_leaf(bc.b, bc.tb);
+  const int la = tree2_leaf(trees, bc.a, bc.ta), lb = tree2_leaf(trees, bc.b, bc.tb);
   if (la < 0 || lb < 0 || la == lb) return {};
   double lo = 0, hi = 1;
   int leaf_lo = la;
   for (int i = 0; i < 200 && hi - lo > 4 * std::numeric_limits<double>::epsilon(); ++i) {
     const double mid = (lo + hi) / 2;
-    const int lm = tree2_leaf(lerp(bc.a, bc.b, mid), bc.ta + mid * (bc.tb - bc.ta));
+    const int lm = tree2_leaf(trees, lerp(bc.a, bc.b, mid), bc.ta + mid * (bc.tb - bc.ta));
     if (lm == leaf_lo) lo = mid;
     else hi = mid;
   }
   const Draw dl = lerp(bc.a, bc.b, lo), dh = lerp(bc.a, bc.b, hi);
   const double tl = bc.ta + lo * (bc.tb - bc.ta), th = bc.ta + hi * (bc.tb - bc.ta);
-  const int l1 = tree2_leaf(dl, tl), l2 = tree2_leaf(dh, th);
+  const int l1 = tree2_leaf(trees, dl, tl), l2 = tree2_leaf(trees, dh, th);
   if (l1 == l2) return {};  // (several boundaries in the segment; the bisection found none)
   DofTrajectory<double> ra, rb;
   gen::type2::Profile pa{}, pb{};
   // both sides must be feasible durations (the segment may leave the feasible set)
-  if (otg::type2::step2(problem(dl), tl, ra, pa, pr.t2) != Status::ok) return {};
-  if (otg::type2::step2(problem(dh), th, rb, pb, pr.t2) != Status::ok) return {};
+  if (otg::type2::step2(trees, problem(dl), tl, ra, pa, pr.t2) != Status::ok) return {};
+  if (otg::type2::step2(trees, problem(dh), th, rb, pb, pr.t2) != Status::ok) return {};
   applicable = true;
   const double ptol = boundary_position_tol(dl), vtol = boundary_velocity_tol(dl);
   for (int k = 0; k <= 16; ++k) {
     const double t = tl * k / 16;
     const auto sa = ra.at(t), sb = rb.at(t);
     if (!(std::fabs(sa.p - sb.p) <= ptol) || !(std::fabs(sa.v - sb.v) <= vtol))
-      return message("boundary ", gen::type2::Tree2::nodes[l1].id, " | ",
-                     gen::type2::Tree2::nodes[l2].id, " (", gen::type2::profile_name(pa), " | ",
+      return message("boundary ", trees.t2.nodes[l1].id, " | ", trees.t2.nodes[l2].id, " (", gen::type2::profile_name(pa), " | ",
                      gen::type2::profile_name(pb), ") at t_sync ", tl, ": at t = ", t,
                      " positions ", sa.p, " / ", sb.p, ", velocities ", sa.v, " / ", sb.v,
                      "; problem ", to_json(dl));
   }
   return {};
+}
+
+inline Failure check_boundary(const BoundaryCase& bc, Probes& pr, bool& applicable) {
+  return check_boundary(otg::type2::GeneratedTrees{}, bc, pr, applicable);
 }
 
 // Precision statistics over a run.

@@ -2,6 +2,12 @@
 // each takes one random problem (and the random choices it needs) and returns a failure
 // message, or nothing when the check passes. Tolerances are stated and justified in
 // tests/verify/type2_properties.cpp and README ("Tolerances").
+//
+// Every check is generic over the trees it runs: the first argument is a tree set (members t1a,
+// t1b, t1c, t2; runtime/include/otg/type2/steps.hpp) and the probes argument has members of the
+// same names, each a probe for that tree. The overloads without a tree set run the generated
+// trees with CoverageProbe (Probes below); `otg verify --mutants` runs interpreted, mutated trees
+// (interpreter.hpp) with DynamicProbes.
 #pragma once
 
 #include <cmath>
@@ -98,8 +104,9 @@ inline double velocity_slack(const Draw& d, double t = 0) {
 // of eps_p may move them far more than time_tol. The oracle is solved at pt - s, pt and pt + s;
 // each result must lie within time_tol of the range those three give, and an interval reported
 // (or not) must be reported (or not) by one of them.
-inline Failure check_step1(const Draw& d, Probes& pr) {
-  const auto r = otg::type2::step1(problem(d), pr.t1a, pr.t1b, pr.t1c);
+template <class Trees, class P>
+Failure check_step1(const Trees& trees, const Draw& d, P& pr) {
+  const auto r = otg::type2::step1(trees, problem(d), pr.t1a, pr.t1b, pr.t1c);
   if (r.status != Status::ok) return message("step 1 failed: ", status_name(r.status));
   const auto base = oracle(d);
   const auto o0 = base.solve();
@@ -156,6 +163,10 @@ inline Failure check_step1(const Draw& d, Probes& pr) {
   return {};
 }
 
+inline Failure check_step1(const Draw& d, Probes& pr) {
+  return check_step1(otg::type2::GeneratedTrees{}, d, pr);
+}
+
 // Check a Step 2 trajectory: contiguous segments, limits, target reached at t_sync.
 inline Failure check_trajectory(const Draw& d, const DofTrajectory<double>& tr, double t_sync) {
   const double vlim = d.vmax + velocity_slack(d, t_sync);
@@ -198,31 +209,39 @@ inline double step2_time(const otg::type2::DofStep1<double>& r, int which, doubl
 }
 
 // Step 2 reaches the target exactly at every duration >= t_min outside the interval.
-inline Failure check_step2_outside(const Draw& d, int which, double u, Probes& pr) {
+template <class Trees, class P>
+Failure check_step2_outside(const Trees& trees, const Draw& d, int which, double u, P& pr) {
   const auto q = problem(d);
-  const auto r = otg::type2::step1(q);
+  const NoProbe n;
+  const auto r = otg::type2::step1(trees, q, n, n, n);
   if (r.status != Status::ok) return message("step 1 failed: ", status_name(r.status));
   const double t = step2_time(r, which, u);
   DofTrajectory<double> tr;
   gen::type2::Profile prof{};
-  const Status s = otg::type2::step2(q, t, tr, prof, pr.t2);
+  const Status s = otg::type2::step2(trees, q, t, tr, prof, pr.t2);
   if (s != Status::ok) return message("step 2 at t = ", t, " failed: ", status_name(s));
   if (auto f = check_trajectory(d, tr, t)) return message("step 2 at t = ", t, ": ", *f);
   return {};
 }
 
+inline Failure check_step2_outside(const Draw& d, int which, double u, Probes& pr) {
+  return check_step2_outside(otg::type2::GeneratedTrees{}, d, which, u, pr);
+}
+
 // Strictly inside the interval Step 2 has no profile, and the oracle agrees that no motion
 // exists. Returns "discard" through `applicable` when the problem has no interval of length
 // > 1e-6 (1 + t_end).
-inline Failure check_step2_inside(const Draw& d, double u, Probes& pr, bool& applicable) {
+template <class Trees, class P>
+Failure check_step2_inside(const Trees& trees, const Draw& d, double u, P& pr, bool& applicable) {
   const auto q = problem(d);
-  const auto r = otg::type2::step1(q);
+  const NoProbe n;
+  const auto r = otg::type2::step1(trees, q, n, n, n);
   applicable = r.status == Status::ok && r.has_interval && r.t_end - r.t_begin > 1e-6 * (1 + r.t_end);
   if (!applicable) return {};
   const double t = r.t_begin + (0.001 + 0.998 * u) * (r.t_end - r.t_begin);
   DofTrajectory<double> tr;
   gen::type2::Profile prof{};
-  const Status s = otg::type2::step2(q, t, tr, prof, pr.t2);
+  const Status s = otg::type2::step2(trees, q, t, tr, prof, pr.t2);
   const auto o = oracle(d);
   if (o.feasible(Big(t))) return message("oracle finds t = ", t, " feasible");
   if (s == Status::no_solution) return {};
@@ -236,6 +255,10 @@ inline Failure check_step2_inside(const Draw& d, double u, Probes& pr, bool& app
                    r.t_end, ") where none exists within the precision ", slack);
   if (auto f = check_trajectory(d, tr, t)) return message("step 2 at t = ", t, ": ", *f);
   return {};
+}
+
+inline Failure check_step2_inside(const Draw& d, double u, Probes& pr, bool& applicable) {
+  return check_step2_inside(otg::type2::GeneratedTrees{}, d, u, pr, applicable);
 }
 
 }  // namespace otg::verify::type2
