@@ -36,7 +36,7 @@ TEST(Type2, Step1MatchesOracle) {
 
 TEST(Type2, Step2ReachesTargetOutsideInterval) {
   EXPECT_TRUE(rc::check("Step 2 exact at any t outside the interval", [](const t2::Draw& d) {
-    const int which = *rc::gen::inRange(0, 6);
+    const int which = *t2::uniform_int(0, 7);
     const double u = *t2::unit();
     RC_TAG(which);
     const auto f = t2::check_step2_outside(d, which, u, probes);
@@ -58,7 +58,7 @@ TEST(Type2, Tree2BoundariesAgree) {
   int located = 0;
   EXPECT_TRUE(rc::check("both sides of every tree 2 boundary give the same trajectory",
                         [&](const t2::Draw& d) {
-    const int which = *rc::gen::inRange(0, 6);
+    const int which = *t2::uniform_int(0, 7);
     const double u = *t2::unit();
     const double rel = *rc::gen::element(1e-6, 1e-3, 1e-1);
     bool applicable = false;

@@ -233,8 +233,8 @@ std::vector<Case> draw(const rc::Gen<Case>& gen, std::uint64_t seed, std::uint64
 
 Cases draw_cases(std::uint64_t seed, std::uint64_t n) {
   Cases c;
-  const auto with_time = rc::gen::tuple(t2::problems(), rc::gen::inRange(0, 6), t2::unit());
-  const auto segments = rc::gen::tuple(t2::problems(), rc::gen::inRange(0, 6), t2::unit(),
+  const auto with_time = rc::gen::tuple(t2::problems(), t2::uniform_int(0, 7), t2::unit());
+  const auto segments = rc::gen::tuple(t2::problems(), t2::uniform_int(0, 7), t2::unit(),
                                        rc::gen::element(1e-6, 1e-3, 1e-1));
   c.step1 = draw<t2::Draw>(t2::problems(), seed, 1, n);
   c.outside = draw<WithTime>(with_time, seed, 2, n);

@@ -86,7 +86,7 @@ nlohmann::json run_type2(const RunOptions& o) {
     j["u"] = std::get<2>(x);
     return j;
   };
-  const auto with_time = rc::gen::tuple(t2::problems(), rc::gen::inRange(0, 6), t2::unit());
+  const auto with_time = rc::gen::tuple(t2::problems(), t2::uniform_int(0, 7), t2::unit());
 
   nlohmann::json checks = nlohmann::json::array();
   const auto c1 = run_one<t2::Draw>(
@@ -118,7 +118,7 @@ nlohmann::json run_type2(const RunOptions& o) {
                               "the oracle confirms that none exists",
                               c3));
   using Segment = std::tuple<t2::Draw, int, double, double>;
-  const auto segments = rc::gen::tuple(t2::problems(), rc::gen::inRange(0, 6), t2::unit(),
+  const auto segments = rc::gen::tuple(t2::problems(), t2::uniform_int(0, 7), t2::unit(),
                                        rc::gen::element(1e-6, 1e-3, 1e-1));
   const auto c4 = run_one<Segment>(
       "boundary", each, segments, 4,

@@ -36,8 +36,9 @@ DofProblem<T> problem_of(const Input<N, T>& in, std::size_t k) noexcept {
 }  // namespace detail
 
 // Time precision of a DOF at the begin of its inoperative interval: a duration longer than
-// t_begin by dt moves the end of the motion by about |v| dt, or, where the velocities vanish
-// (a double root), by amax dt^2 / 4; both are kept within the position precision.
+// t_begin by dt moves the end of the motion by up to max(|v|, |vt|) dt, or, where the
+// velocities vanish (a double root), by amax dt^2 / 4; both are kept within the position
+// precision, which Step 2 allows on top of the eps_p a state may lie off a surface.
 template <class T>
 T time_precision(const DofProblem<T>& q) noexcept {
   using std::abs;

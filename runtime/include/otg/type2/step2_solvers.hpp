@@ -57,7 +57,9 @@ inline bool apply_cruise_profile(Context<T>& c, const T& vc) {
   const T p_scale = abs(c.p) + abs(c.pt) + (abs(c.v) + abs(c.vt) + c.vmax) * c.t;
   const T v_scale = c.vmax + abs(c.v) + abs(c.vt) + c.amax * c.t;
   if (!(c.phase(u1, t1) && c.phase(T(0), tc) && c.phase(u2, t2))) return false;
-  const T p_prec = c.eps_p > num::precision(p_scale) ? c.eps_p : num::precision(p_scale);
+  // a state within eps_p of a surface counts as on it, and a t_sync within the time precision of
+  // t_begin as t_begin (calculator.hpp), each worth up to eps_p of the final position
+  const T p_prec = 2 * c.eps_p > num::precision(p_scale) ? T(2 * c.eps_p) : num::precision(p_scale);
   return abs(c.p - c.pt) <= p_prec && abs(c.v - c.vt) <= num::precision(v_scale);
 }
 
@@ -104,8 +106,13 @@ bool cruise_beyond(const Context<T>& c, bool up, T& vc) {
   // the discriminant b^2 - 4k is a difference of terms of this size (sum2 and amax |dp| cancel
   // in the tangent cases), so its rounding is a few hundred ulps of it
   const T disc_err = 256 * std::numeric_limits<T>::epsilon() * (b * b + 4 * (sum2 + A * abs(dp)));
+  // A negative discriminant is clamped to 0 (the tangent, vc at the vertex) within rounding, or
+  // where the vertex profile misses the target by at most the Step 2 precision: the miss of the
+  // vertex profile is -disc / (4 amax) (2 eps_p, as apply_cruise_profile accepts).
+  const T rounding = num::loose_tol(T(1)) * (b * b + 4 * (sum2 + A * abs(dp)));
+  const T by_position = 8 * A * c.eps_p;
   T disc;
-  if (!quadratic_root(b, k, !up, T(num::loose_tol(T(1)) * (b * b + 4 * (sum2 + A * abs(dp)))), vc, disc))
+  if (!quadratic_root(b, k, !up, rounding > by_position ? rounding : by_position, vc, disc))
     return false;
   // the rounding of the discriminant moves the root by disc_err / (2 sqrt(disc)), at most by
   // sqrt(disc_err) / 2 at a double root
@@ -116,13 +123,14 @@ bool cruise_beyond(const Context<T>& c, bool up, T& vc) {
 
 }  // namespace detail
 
-// Apply profile `prof` for the time c.t; false when it has no solution there.
+// Apply profile `prof` for the time c.t; false when it has no solution there. `solved` (if given)
+// receives the family whose equation gave the profile.
 // The three families are one shape, "change to vc, cruise, change to vt", with vc above, between
 // or below v and vt. The tree picks the family; on a decision boundary, where rounding may have
 // put the state on the wrong side, the neighbouring family's equation is tried next (both give
 // the same trajectory there, eq. 31), so a boundary case never fails for a rounding.
 template <class T>
-bool solve_profile(Profile prof, Context<T>& c) {
+bool solve_profile(Profile prof, Context<T>& c, Profile* solved = nullptr) {
   using detail::cruise_beyond;
   using detail::cruise_between;
   Profile order[3];
@@ -140,7 +148,10 @@ bool solve_profile(Profile prof, Context<T>& c) {
                       : f == Profile::PosZeroNeg ? cruise_beyond(c, true, vc)
                       : f == Profile::NegZeroPos ? cruise_beyond(c, false, vc)
                                                  : false;
-    if (root && detail::apply_cruise_profile(c, vc)) return true;
+    if (root && detail::apply_cruise_profile(c, vc)) {
+      if (solved) *solved = f;
+      return true;
+    }
     c = start;
     if (c.sink) c.sink->count = segments;
   }
@@ -148,7 +159,10 @@ bool solve_profile(Profile prof, Context<T>& c) {
   // than rounding (online, fed-back states do), and the families' common limits, a cruise at v or
   // at vt, are the best profiles; they count when they reach the target within the precision.
   for (const T& vc : {T(start.v), T(start.vt)}) {
-    if (detail::apply_cruise_profile(c, vc)) return true;
+    if (detail::apply_cruise_profile(c, vc)) {
+      if (solved) *solved = Profile::PosZeroPos;  // v <= vc <= vt
+      return true;
+    }
     c = start;
     if (c.sink) c.sink->count = segments;
   }

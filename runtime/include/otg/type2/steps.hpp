@@ -129,8 +129,9 @@ Status step2(const Trees& trees, const DofProblem<T>& q, const T& t_sync, DofTra
   const Context<T> at_leaf = c;
   const int segments_before = traj.count;
   for (int k = 0; k < leaf.count; ++k) {
-    if (solve_profile(leaf.profiles[k], c)) {
-      profile = c.sign < T(0) ? mirror(leaf.profiles[k]) : leaf.profiles[k];
+    Profile solved = leaf.profiles[k];  // the family actually solved (a neighbour on a boundary)
+    if (solve_profile(leaf.profiles[k], c, &solved)) {
+      profile = c.sign < T(0) ? mirror(solved) : solved;
       traj.duration = t_sync;
       traj.end = {q.pt, q.vt, T(0)};
       return Status::ok;

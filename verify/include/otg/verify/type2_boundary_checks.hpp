@@ -87,7 +87,9 @@ Failure check_boundary(const Trees& trees, const BoundaryCase& bc, P& pr, bool& 
   if (otg::type2::step2(trees, problem(dl), tl, ra, pa, pr.t2) != Status::ok) return {};
   if (otg::type2::step2(trees, problem(dh), th, rb, pb, pr.t2) != Status::ok) return {};
   applicable = true;
-  const double ptol = boundary_position_tol(dl), vtol = boundary_velocity_tol(dl);
+  // (a cruise velocity is fixed only up to the position precision over the time it lasts, at
+  // most t_sync: for very short motions the velocities may differ by ptol / t_sync)
+  const double ptol = boundary_position_tol(dl), vtol = boundary_velocity_tol(dl) + ptol / tl;
   for (int k = 0; k <= 16; ++k) {
     const double t = tl * k / 16;
     const auto sa = ra.at(t), sb = rb.at(t);

@@ -20,6 +20,7 @@
 
 #include <boost/multiprecision/cpp_bin_float.hpp>
 
+#include <otg/calculator.hpp>
 #include <otg/type2/steps.hpp>
 #include <otg/verify/probes.hpp>
 #include <otg/verify/type2_inputs.hpp>
@@ -152,8 +153,19 @@ Failure check_step1(const Trees& trees, const Draw& d, P& pr) {
   };
   if (r.has_interval) {
     const bool empty = r.t_end - r.t_begin <= 2 * tol;
-    if (!empty && (!some_with || !in_range(r.t_begin, [](const auto& x) { return x.t_begin; }, true) ||
-                   !in_range(r.t_end, [](const auto& x) { return x.t_end; }, true)))
+    // On a switching surface of the direct profile (1A.007, 1B.009) the trees report the direct
+    // time as t_min and an interval from it; where the exact target lies just on the turning-back
+    // side, the exact problem has no interval and its t_min is the trees' t_end (a problem whose
+    // target lies on the surface has the trees' interval, up to the square-root sensitivity of
+    // t_end there). So an interval that begins at the trees' t_min and ends at the t_min of an
+    // exact problem without interval is the same answer.
+    bool on_surface = false;
+    for (const auto& ok : o)
+      on_surface = on_surface || (!ok.has_interval && std::fabs(r.t_end - static_cast<double>(ok.t_min)) <= tol &&
+                                  std::fabs(r.t_begin - r.t_min) <= tol);
+    if (!empty && !on_surface &&
+        (!some_with || !in_range(r.t_begin, [](const auto& x) { return x.t_begin; }, true) ||
+         !in_range(r.t_end, [](const auto& x) { return x.t_end; }, true)))
       return message("interval (", r.t_begin, ", ", r.t_end, "), oracle at pt and nearby targets:", describe());
   } else if (!some_without) {
     bool all_empty = true;
@@ -168,6 +180,32 @@ inline Failure check_step1(const Draw& d, Probes& pr) {
 }
 
 // Check a Step 2 trajectory: contiguous segments, limits, target reached at t_sync.
+// The reported Step 2 profile is the trajectory's: the signs of the segments' accelerations after
+// the limit phase follow the profile name (Pos +, Zero 0, Neg -), zero-length phases omitted.
+inline Failure check_profile_name(const Draw& d, const DofTrajectory<double>& tr,
+                                  gen::type2::Profile profile) {
+  const std::string name = gen::type2::profile_name(profile);
+  std::vector<int> pattern;
+  for (std::size_t i = 0; i < name.size();) {
+    if (name.compare(i, 3, "Pos") == 0) { pattern.push_back(1); i += 3; }
+    else if (name.compare(i, 3, "Neg") == 0) { pattern.push_back(-1); i += 3; }
+    else if (name.compare(i, 4, "Zero") == 0) { pattern.push_back(0); i += 4; }
+    else return message("unknown profile name ", name);
+  }
+  const bool limit_phase = d.v > d.vmax || d.v < -d.vmax;
+  std::size_t next = 0;
+  for (int k = limit_phase ? 1 : 0; k < tr.count; ++k) {
+    const double a = tr.segments[static_cast<std::size_t>(k)].a;
+    const int sign = a > 0 ? 1 : a < 0 ? -1 : 0;
+    while (next < pattern.size() && pattern[next] != sign) ++next;
+    if (next == pattern.size())
+      return message("segments do not follow the reported profile ", name, " (segment ", k,
+                     " has acceleration ", a, ")");
+    ++next;
+  }
+  return {};
+}
+
 inline Failure check_trajectory(const Draw& d, const DofTrajectory<double>& tr, double t_sync) {
   const double vlim = d.vmax + velocity_slack(d, t_sync);
   double t = 0;
@@ -188,14 +226,20 @@ inline Failure check_trajectory(const Draw& d, const DofTrajectory<double>& tr, 
     t = t1;
   }
   if (!(std::fabs(t - t_sync) <= 1e-9 * (1 + t_sync))) return message("ends at ", t, " not ", t_sync);
-  if (!(std::fabs(s.p - d.pt) <= 1e-8)) return message("final position error ", s.p - d.pt);
-  if (!(std::fabs(s.v - d.vt) <= 1e-9)) return message("final velocity error ", s.v - d.vt);
+  // 1e-8 / 1e-9 absolute, or the precision contract where it is larger (long phases: large
+  // vmax / amax)
+  if (!(std::fabs(s.p - d.pt) <= std::fmax(1e-8, 2 * position_slack(d, t_sync))))
+    return message("final position error ", s.p - d.pt);
+  if (!(std::fabs(s.v - d.vt) <= std::fmax(1e-9, velocity_slack(d, t_sync))))
+    return message("final velocity error ", s.v - d.vt);
   return {};
 }
 
 // Durations for the Step 2 check: which = 0 t_min, 1-2 beyond it, 3 t_begin, 4 t_end,
-// 5 after t_end; never strictly inside the interval.
-inline double step2_time(const otg::type2::DofStep1<double>& r, int which, double u) {
+// 5 after t_end; never strictly inside the interval except within the time precision:
+// 6 t_begin + the DOF's time precision (what synchronize() still takes as t_begin).
+inline double step2_time(const otg::type2::DofStep1<double>& r, int which, double u,
+                         double time_precision = 0) {
   double t = r.t_min;
   if (which == 1) t = r.t_min + u * (1 + r.t_min);
   if (which == 2) t = r.t_min * (1 + 10 * u) + 100 * u;
@@ -203,6 +247,7 @@ inline double step2_time(const otg::type2::DofStep1<double>& r, int which, doubl
     if (which == 3) t = r.t_begin;
     if (which == 4) t = r.t_end;
     if (which == 5) t = r.t_end + u * (r.t_end - r.t_begin + 1);
+    if (which == 6) return std::fmin(r.t_begin + u * time_precision, r.t_end);
     if (r.t_begin < t && t < r.t_end) t = r.t_end + u;
   }
   return t;
@@ -215,12 +260,13 @@ Failure check_step2_outside(const Trees& trees, const Draw& d, int which, double
   const NoProbe n;
   const auto r = otg::type2::step1(trees, q, n, n, n);
   if (r.status != Status::ok) return message("step 1 failed: ", status_name(r.status));
-  const double t = step2_time(r, which, u);
+  const double t = step2_time(r, which, u, otg::time_precision(q));
   DofTrajectory<double> tr;
   gen::type2::Profile prof{};
   const Status s = otg::type2::step2(trees, q, t, tr, prof, pr.t2);
   if (s != Status::ok) return message("step 2 at t = ", t, " failed: ", status_name(s));
   if (auto f = check_trajectory(d, tr, t)) return message("step 2 at t = ", t, ": ", *f);
+  if (auto f = check_profile_name(d, tr, prof)) return message("step 2 at t = ", t, ": ", *f);
   return {};
 }
 
@@ -243,17 +289,28 @@ Failure check_step2_inside(const Trees& trees, const Draw& d, double u, P& pr, b
   gen::type2::Profile prof{};
   const Status s = otg::type2::step2(trees, q, t, tr, prof, pr.t2);
   const auto o = oracle(d);
-  if (o.feasible(Big(t))) return message("oracle finds t = ", t, " feasible");
+  if (o.feasible(Big(t))) {
+    // backward stability (as in check_step1): t must be infeasible for the problem with a target
+    // within the position precision, e.g. just across the switching surface the trees decided on
+    const Big sl(position_slack(d, t));
+    const Big pt(d.pt), shift = pt - o.inside().pt;
+    bool infeasible_nearby = false;
+    for (const Big& target : {Big(pt - sl), Big(pt + sl), Big(o.direct_surface() + shift),
+                              Big(o.stop_surface() + shift)})
+      if (abs(target - pt) <= sl && !o.with_target(target).feasible(Big(t))) infeasible_nearby = true;
+    if (!infeasible_nearby) return message("oracle finds t = ", t, " feasible");
+  }
   if (s == Status::no_solution) return {};
   if (s != Status::ok) return message("step 2 inside the interval returned ", status_name(s));
   // A profile was returned: allowed only where it is one by the precision contract
   // (runtime/include/otg/numeric.hpp), i.e. the oracle reaches the target within the position
   // precision 1000 eps (1 + |p| + |pt| + (|v| + |vt| + vmax) t); then check that profile.
-  const double slack = position_slack(d, t);
+  const double slack = 2 * position_slack(d, t);  // Step 2's acceptance (step2_solvers.hpp)
   if (!o.feasible(Big(t), Big(slack), Big(velocity_slack(d))))
     return message("step 2 returned a profile at t = ", t, " strictly inside (", r.t_begin, ", ",
                    r.t_end, ") where none exists within the precision ", slack);
   if (auto f = check_trajectory(d, tr, t)) return message("step 2 at t = ", t, ": ", *f);
+  if (auto f = check_profile_name(d, tr, prof)) return message("step 2 at t = ", t, ": ", *f);
   return {};
 }
 

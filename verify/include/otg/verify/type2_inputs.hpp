@@ -5,7 +5,9 @@
 // Distribution (per problem; all choices independent unless stated):
 //   vmax, amax   log-uniform in [0.05, 50]
 //   v            40% uniform in (-vmax, vmax), 20% beyond the limit (|v| in (vmax, 3 vmax)),
-//                10% exactly +-vmax, 10% zero, 20% same sign as vt (for intervals)
+//                5% exactly +-vmax, 5% near +-vmax (+-vmax (1 +- r), r log-uniform in
+//                [1e-12, 1e-2]: both sides of the limit decisions), 5% zero, 5% near zero
+//                (+-vmax r: both sides of the sign decisions), 20% same sign as vt (for intervals)
 //   vt           60% uniform in [-vmax, vmax], 15% zero, 10% +-vmax, 15% equal to v (clipped)
 //   p            uniform in [-10, 10]
 //   pt - p       30% "interval band": d_direct + u (d_stop - d_direct) (v, vt of one sign),
@@ -27,14 +29,21 @@ struct Draw {
   double p, v, pt, vt, vmax, amax;
 };
 
+// An integer uniform in [lo, hi) whatever the size parameter. (rc::gen::inRange scales its range
+// with the size: at size s it draws from [lo, lo + (hi - lo) s / 100], so with the sizes 0..100 of
+// a run its values lean towards lo. Found by `otg verify --mutants`: velocities just below +vmax,
+// the mirror image of common ones, were practically never drawn. The distribution documented
+// above holds only with the size fixed.)
+inline rc::Gen<int> uniform_int(int lo, int hi) { return rc::gen::resize(rc::kNominalSize, rc::gen::inRange<int>(lo, hi)); }
+
 inline rc::Gen<double> log_uniform(double lo, double hi) {
-  return rc::gen::map(rc::gen::inRange<int>(0, 1000001), [lo, hi](int k) {
+  return rc::gen::map(uniform_int(0, 1000001), [lo, hi](int k) {
     return lo * std::pow(hi / lo, k / 1000000.0);
   });
 }
 
 inline rc::Gen<double> unit() {
-  return rc::gen::map(rc::gen::inRange<int>(0, 1000001), [](int k) { return k / 1000000.0; });
+  return rc::gen::map(uniform_int(0, 1000001), [](int k) { return k / 1000000.0; });
 }
 
 inline rc::Gen<Draw> problems() {
@@ -43,9 +52,9 @@ inline rc::Gen<Draw> problems() {
     d.vmax = *log_uniform(0.05, 50);
     d.amax = *log_uniform(0.05, 50);
     const double u1 = *unit(), u2 = *unit(), u3 = *unit();
-    const int kv = *rc::gen::inRange(0, 100);
-    const int kt = *rc::gen::inRange(0, 100);
-    const int kd = *rc::gen::inRange(0, 100);
+    const int kv = *uniform_int(0, 100);
+    const int kt = *uniform_int(0, 100);
+    const int kd = *uniform_int(0, 100);
     const double sgn = *rc::gen::element(-1.0, 1.0);
     // target velocity
     if (kt < 60) d.vt = (2 * u1 - 1) * d.vmax;
@@ -55,8 +64,10 @@ inline rc::Gen<Draw> problems() {
     // current velocity
     if (kv < 40) d.v = (2 * u2 - 1) * d.vmax;
     else if (kv < 60) d.v = sgn * d.vmax * (1 + 2 * u2);
-    else if (kv < 70) d.v = sgn * d.vmax;
-    else if (kv < 80) d.v = 0;
+    else if (kv < 65) d.v = sgn * d.vmax;
+    else if (kv < 70) d.v = sgn * d.vmax * (1 + (*rc::gen::element(-1.0, 1.0)) * std::pow(10.0, -12 + 10 * u2));
+    else if (kv < 75) d.v = 0;
+    else if (kv < 80) d.v = sgn * d.vmax * std::pow(10.0, -12 + 10 * u2);
     else d.v = (d.vt == 0 ? sgn : (d.vt > 0 ? 1.0 : -1.0)) * u2 * d.vmax * 1.2;
     if (kt >= 85) d.vt = std::fmax(-d.vmax, std::fmin(d.vmax, d.v));
     d.p = 20 * u3 - 10;
@@ -80,7 +91,7 @@ inline rc::Gen<Draw> problems() {
       const double base = *rc::gen::element(d_direct, d_stop);
       dist = base + (*rc::gen::element(-1e-13, -3e-14, 3e-14, 1e-13));
     } else {
-      dist = *rc::gen::map(rc::gen::inRange<int>(-3000000, 3000001),
+      dist = *rc::gen::map(uniform_int(-3000000, 3000001),
                            [](int k) { return k / 1000000.0; }) * scale;
     }
     d.pt = d.p + pin_shift + dist;
