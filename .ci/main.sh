@@ -20,5 +20,8 @@ echo "== verification ($samples cases per check)"
 status=0
 build/cli/otg verify --samples "$samples" --seed 1 --quiet --output "$out/verify-type2.json" || status=$?
 build/cli/otg report html "$out/verify-type2.json" --output "$out" --source-root .
+echo "== mutation testing"
+build/cli/otg verify --mutants --seed 1 --output "$out/mutants-type2.json" 2>"$out/mutants-type2.log" || status=$?
+grep -E "^tree|UNEXPLAINED" "$out/mutants-type2.log"
 echo "report: $out/index.html"
 exit $status

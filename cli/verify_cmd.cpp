@@ -64,7 +64,8 @@ the same seed). A mutant is killed when a check fails. Writes a JSON document (f
 otg-mutants-result/1, verify/RESULT_FORMAT.md) and prints a summary per tree and every survivor;
 survivors proven equivalent are listed with the proof in verify/MUTANTS.md.
   --mutants              run the mutation test instead of the checks
-  --samples N            cases per check (default 2000 with --mutants)
+  --samples N            cases per check (default 20000 with --mutants: enough to reach
+                         the rarest edge, 1C.010, about 6 times)
   --mutant-filter PREFIX only the mutants whose id starts with PREFIX (e.g. 1A, 2.004, 1B.005:flip)
   --trees DIR            the family's tree folder (default: trees/type2 of the source tree)
   --equivalents FILE     the equivalence table (default: verify/MUTANTS.md of the source tree)
@@ -198,7 +199,7 @@ int run_verify(std::span<const std::string_view> args, Streams io) {
       p.fail("--time and --shard do not apply to --mutants");
       return kExitUsage;
     }
-    m.samples = samples_given ? o.samples : 2000;
+    m.samples = samples_given ? o.samples : 20000;
     m.seed = o.seed;
     return run_mutants(m, output, quiet, io, p);
   }

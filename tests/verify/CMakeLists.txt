@@ -39,6 +39,12 @@ if(TARGET otg)
            COMMAND otg verify --mutants --mutant-filter 2.004 --samples 300 --quiet --output
                    ${CMAKE_CURRENT_BINARY_DIR}/mutants-subset.json)
   set_tests_properties(cli_verify_mutants_subset PROPERTIES TIMEOUT 120)
+  # the full mutation run (issue: every mutant killed except the equivalent ones in
+  # verify/MUTANTS.md): exit 0 only then
+  add_test(NAME cli_verify_mutants_full
+           COMMAND otg verify --mutants --seed 1 --quiet --output
+                   ${CMAKE_CURRENT_BINARY_DIR}/mutants-full.json)
+  set_tests_properties(cli_verify_mutants_full PROPERTIES TIMEOUT 600)
   add_test(NAME cli_verify_help_mentions_mutants COMMAND otg verify --help)
   set_tests_properties(cli_verify_help_mentions_mutants PROPERTIES PASS_REGULAR_EXPRESSION "--mutants")
 endif()

@@ -69,16 +69,18 @@ inline bool apply_cruise_profile(Context<T>& c, const T& vc) {
 // PosZeroPos: vc in [v, vt]; the distance is linear in vc:
 //   pt - p = (vt^2 - v^2) / (2 amax) + vc * tau,  tau = t - (vt - v) / amax.
 template <class T>
-bool cruise_between(const Context<T>& c, T& vc) {
+bool cruise_between(const Context<T>& c, T& vc, T& outside) {
   using std::abs;
   const T vtol = num::tol(T(c.vmax + abs(c.v) + abs(c.vt)));
   T tau = c.t - (c.vt - c.v) / c.amax;
   if (!num::clamp_nonnegative(tau, num::loose_tol(c.t))) return false;
+  outside = T(0);
   if (!(tau > T(0))) {
     vc = c.v;
     return true;
   }
   vc = (c.pt - c.p - (c.vt * c.vt - c.v * c.v) / (2 * c.amax)) / tau;
+  outside = vc < c.v ? T(c.v - vc) : vc > c.vt ? T(vc - c.vt) : T(0);
   // for a short cruise vc is ill-determined (a rounding of the distance over tau), but so is
   // its effect on the position: allow what moves the end by the position precision
   const T p_prec = num::precision(T(abs(c.p) + abs(c.pt) + (abs(c.v) + abs(c.vt)) * c.t));
@@ -93,7 +95,7 @@ bool cruise_between(const Context<T>& c, T& vc) {
 // qualifies: the smaller one going up, the larger one going down. No real root means t lies in
 // an inoperative interval (a hole, eq. 29).
 template <class T>
-bool cruise_beyond(const Context<T>& c, bool up, T& vc) {
+bool cruise_beyond(const Context<T>& c, bool up, T& vc, T& outside) {
   using std::abs;
   using std::sqrt;
   const T A = c.amax;
@@ -112,8 +114,11 @@ bool cruise_beyond(const Context<T>& c, bool up, T& vc) {
   const T rounding = num::loose_tol(T(1)) * (b * b + 4 * (sum2 + A * abs(dp)));
   const T by_position = 8 * A * c.eps_p;
   T disc;
+  outside = std::numeric_limits<T>::infinity();
   if (!quadratic_root(b, k, !up, rounding > by_position ? rounding : by_position, vc, disc))
     return false;
+  outside = up ? (vc < c.vt ? T(c.vt - vc) : vc > c.vmax ? T(vc - c.vmax) : T(0))
+               : (vc > c.v ? T(vc - c.v) : vc < -c.vmax ? T(-c.vmax - vc) : T(0));
   // the rounding of the discriminant moves the root by disc_err / (2 sqrt(disc)), at most by
   // sqrt(disc_err) / 2 at a double root
   const T root_tol = vtol + disc_err / sqrt(disc > disc_err ? disc : disc_err);
@@ -142,18 +147,24 @@ bool solve_profile(Profile prof, Context<T>& c, Profile* solved = nullptr) {
   }
   const Context<T> start = c;
   const int segments = c.sink ? c.sink->count : 0;
+  // the neighbours only where the tree's family misses its range by little: a state near the
+  // decision boundary (1e-6 of the velocities: far above rounding, far below any real error of a
+  // tree, which the verifier would then see as a failure)
+  using std::abs;
+  const T near = T(1e-6) * (c.vmax + abs(c.v) + abs(c.vt));
   for (const Profile f : order) {
-    T vc{};
-    const bool root = f == Profile::PosZeroPos   ? cruise_between(c, vc)
-                      : f == Profile::PosZeroNeg ? cruise_beyond(c, true, vc)
-                      : f == Profile::NegZeroPos ? cruise_beyond(c, false, vc)
-                                                 : false;
+    if (f == Profile::None) break;
+    T vc{}, outside{};
+    const bool root = f == Profile::PosZeroPos   ? cruise_between(c, vc, outside)
+                      : f == Profile::PosZeroNeg ? cruise_beyond(c, true, vc, outside)
+                                                 : cruise_beyond(c, false, vc, outside);
     if (root && detail::apply_cruise_profile(c, vc)) {
       if (solved) *solved = f;
       return true;
     }
     c = start;
     if (c.sink) c.sink->count = segments;
+    if (f == prof && !(outside <= near)) break;  // far from a boundary: no neighbour
   }
   // No family reaches the target exactly: the state lies beyond a switching surface by no more
   // than rounding (online, fed-back states do), and the families' common limits, a cruise at v or
