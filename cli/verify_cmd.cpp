@@ -53,7 +53,12 @@ Options:
   --quiet          no progress line on standard error
   -h, --help       print this help
 
-Every failure in the result carries a replay command (the problem as an 'otg solve' line).
+Every failure in the result carries two replay commands: "replay" (the problem as an
+'otg solve' line) and "replay_check" ('otg verify --replay CHECK --case JSON', which reruns the
+check on exactly that case); failures are shrunk (RapidCheck's shrink trees) and the smallest
+failing case is recorded under "shrunk" with its own replay command.
+  --replay CHECK --case JSON   rerun one check on one case and print the outcome (exit 1 if it
+                               fails)
 
 Mutation testing (--mutants): seeded faults are applied to copies of the JSON trees (every
 decision: flip the comparison, shift the threshold up and down by a relative 1e-3, swap the
@@ -141,16 +146,19 @@ int run_verify(std::span<const std::string_view> args, Streams io) {
   verify::mutants::Options m = verify::mutants::default_options();
   std::string output;
   bool quiet = false, mutants = false, samples_given = false, time_or_shard = false, mutant_only = false;
+  std::string replay, replay_case;
   OptionParser p("verify", args, io.err);
   const std::string_view with_value[] = {"--family", "--samples", "--time", "--seed", "--shard",
                                          "--output", "--mutant-filter", "--trees", "--equivalents",
-                                         "--jobs"};
+                                         "--jobs", "--replay", "--case"};
   const std::string_view flags[] = {"--quiet", "--help", "-h", "--mutants"};
   bool help = false;
   const bool ok = p.parse(with_value, flags, [&](std::string_view name, std::string_view value) {
     if (name == "--help" || name == "-h") help = true;
     else if (name == "--quiet") quiet = true;
     else if (name == "--mutants") mutants = true;
+    else if (name == "--replay") replay = value;
+    else if (name == "--case") replay_case = value;
     else if (name == "--family") o.family = value;
     else if (name == "--output") output = value;
     else if (name == "--mutant-filter") { m.filter = value; mutant_only = true; }
@@ -193,6 +201,30 @@ int run_verify(std::span<const std::string_view> args, Streams io) {
   if (!verify::known_family(o.family)) {
     p.fail("unknown family '" + o.family + "' (known: type2)");
     return kExitUsage;
+  }
+  if (!replay.empty() || !replay_case.empty()) {
+    if (replay.empty() || replay_case.empty()) {
+      p.fail("--replay CHECK and --case JSON go together");
+      return kExitUsage;
+    }
+    const nlohmann::json c = nlohmann::json::parse(replay_case, nullptr, false);
+    if (c.is_discarded() || !c.is_object() || !c.contains("input") || !c.at("input").is_object()) {
+      p.fail("--case needs a JSON object with \"input\" (as in a failure of the result document)");
+      return kExitUsage;
+    }
+    nlohmann::json r;
+    try {
+      r = verify::replay_check(replay, c);
+    } catch (const nlohmann::json::exception& e) {
+      p.fail(std::string("--case: ") + e.what());
+      return kExitUsage;
+    }
+    if (r.contains("error")) {
+      p.fail("unknown check '" + replay + "' (step1_oracle, step2_outside, step2_inside, boundary, precision)");
+      return kExitUsage;
+    }
+    io.out << r.dump() << "\n";
+    return r.at("failed").get<bool>() ? kExitLineErrors : kExitOk;
   }
   if (mutants) {
     if (time_or_shard) {

@@ -45,6 +45,13 @@ if(TARGET otg)
            COMMAND otg verify --mutants --seed 1 --quiet --output
                    ${CMAKE_CURRENT_BINARY_DIR}/mutants-full.json)
   set_tests_properties(cli_verify_mutants_full PROPERTIES TIMEOUT 600)
+  # replaying one case of a check (the command every failure of a result carries)
+  add_test(NAME cli_verify_replay_case
+           COMMAND otg verify --replay step2_outside --case
+                   "{\"input\":{\"current_position\":[50],\"current_velocity\":[80],\"target_position\":[300],\"target_velocity\":[70],\"max_velocity\":[1000],\"max_acceleration\":[20]},\"choice\":3,\"u\":0.5}")
+  set_tests_properties(cli_verify_replay_case PROPERTIES PASS_REGULAR_EXPRESSION "\"failed\":false")
+  add_test(NAME cli_verify_replay_needs_case COMMAND otg verify --replay step1_oracle)
+  set_tests_properties(cli_verify_replay_needs_case PROPERTIES WILL_FAIL ON)
   add_test(NAME cli_verify_help_mentions_mutants COMMAND otg verify --help)
   set_tests_properties(cli_verify_help_mentions_mutants PROPERTIES PASS_REGULAR_EXPRESSION "--mutants")
 endif()

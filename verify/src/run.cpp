@@ -24,9 +24,17 @@ struct CheckCounts {
   nlohmann::json failures = nlohmann::json::array();
 };
 
+// The one-line command that reruns check `name` on one case (see replay_check).
+std::string replay_command(const std::string& name, const nlohmann::json& described) {
+  nlohmann::json c = {{"input", described.at("input")}};
+  for (const char* k : {"choice", "u", "relative_segment"})
+    if (described.contains(k)) c[k] = described.at(k);
+  return "otg verify --replay " + name + " --case '" + c.dump() + "'";
+}
+
 template <class Case, class Check, class Describe>
 CheckCounts run_one(const std::string& name, const RunOptions& o, const rc::Gen<Case>& gen,
-                    std::uint64_t salt, Check&& check, Describe&& describe) {
+                    std::uint64_t salt, type2::Probes& probes, Check&& check, Describe&& describe) {
   CheckCounts c;
   rc::Random random(o.seed * 0x9E3779B97F4A7C15ull + salt);
   const auto start = Clock::now();
@@ -38,9 +46,10 @@ CheckCounts run_one(const std::string& name, const RunOptions& o, const rc::Gen<
     rc::Random r = random.split();
     if (index % o.shards != o.shard) continue;
     // sizes cycle through 0..100 as in RapidCheck's own runs
-    const Case value = gen(r, static_cast<int>(index % 101)).value();
+    const auto shrinkable = gen(r, static_cast<int>(index % 101));
+    const Case value = shrinkable.value();
     bool applicable = true;
-    const auto failure = check(value, applicable);
+    const auto failure = check(value, applicable, probes);
     if (!applicable) { ++c.discarded; continue; }
     ++c.cases;
     if (failure) {
@@ -49,6 +58,34 @@ CheckCounts run_one(const std::string& name, const RunOptions& o, const rc::Gen<
         nlohmann::json f = describe(value);
         f["message"] = *failure;
         f["case_index"] = index;
+        f["replay_check"] = replay_command(name, f);
+        // shrink along RapidCheck's shrink tree: repeatedly take the first smaller case that
+        // still fails (its own probes, so that the coverage counts stay those of the run)
+        auto smallest = shrinkable;
+        std::string message = *failure;
+        int steps = 0;
+        for (bool smaller = true; smaller && steps < 500;) {
+          smaller = false;
+          auto shrinks = smallest.shrinks();
+          while (auto s = shrinks.next()) {
+            type2::Probes scratch;
+            bool app = true;
+            const auto f2 = check(s->value(), app, scratch);
+            if (app && f2) {
+              smallest = *s;
+              message = *f2;
+              smaller = true;
+              ++steps;
+              break;
+            }
+          }
+        }
+        if (steps > 0) {
+          f["shrunk"] = describe(smallest.value());
+          f["shrunk"]["message"] = message;
+          f["shrunk"]["replay_check"] = replay_command(name, f["shrunk"]);
+          f["shrink_steps"] = steps;
+        }
         c.failures.push_back(f);
       }
     }
@@ -75,6 +112,7 @@ nlohmann::json run_type2(const RunOptions& o) {
   const double share = o.seconds > 0 ? o.seconds / 5 : 0;
   RunOptions each = o;
   each.seconds = share;
+  // the problem as an `otg solve` line; `replay_command` adds the command that reruns the check
   auto replay = [](const t2::Draw& d) { return "echo '" + t2::to_json(d) + "' | otg solve"; };
   auto describe_draw = [&](const t2::Draw& d) {
     return nlohmann::json{{"input", nlohmann::json::parse(t2::to_json(d))}, {"replay", replay(d)}};
@@ -90,17 +128,17 @@ nlohmann::json run_type2(const RunOptions& o) {
 
   nlohmann::json checks = nlohmann::json::array();
   const auto c1 = run_one<t2::Draw>(
-      "step1_oracle", each, t2::problems(), 1,
-      [&](const t2::Draw& d, bool&) { return t2::check_step1(d, probes); }, describe_draw);
+      "step1_oracle", each, t2::problems(), 1, probes,
+      [&](const t2::Draw& d, bool&, t2::Probes& pr) { return t2::check_step1(d, pr); }, describe_draw);
   checks.push_back(check_json("step1_oracle",
                               "completeness and optimality: trees 1A/1B/1C reach a leaf whose "
                               "solver succeeds, and t_min and the inoperative interval equal the "
                               "independent oracle's (backward stable within the position precision)",
                               c1));
   const auto c2 = run_one<WithTime>(
-      "step2_outside", each, with_time, 2,
-      [&](const WithTime& x, bool&) {
-        return t2::check_step2_outside(std::get<0>(x), std::get<1>(x), std::get<2>(x), probes);
+      "step2_outside", each, with_time, 2, probes,
+      [&](const WithTime& x, bool&, t2::Probes& pr) {
+        return t2::check_step2_outside(std::get<0>(x), std::get<1>(x), std::get<2>(x), pr);
       },
       describe_timed);
   checks.push_back(check_json("step2_outside",
@@ -108,9 +146,9 @@ nlohmann::json run_type2(const RunOptions& o) {
                               "at t_min, t_begin, t_end and beyond, outside the interval",
                               c2));
   const auto c3 = run_one<WithTime>(
-      "step2_inside", each, with_time, 3,
-      [&](const WithTime& x, bool& applicable) {
-        return t2::check_step2_inside(std::get<0>(x), std::get<2>(x), probes, applicable);
+      "step2_inside", each, with_time, 3, probes,
+      [&](const WithTime& x, bool& applicable, t2::Probes& pr) {
+        return t2::check_step2_inside(std::get<0>(x), std::get<2>(x), pr, applicable);
       },
       describe_timed);
   checks.push_back(check_json("step2_inside",
@@ -121,11 +159,11 @@ nlohmann::json run_type2(const RunOptions& o) {
   const auto segments = rc::gen::tuple(t2::problems(), t2::uniform_int(0, 7), t2::unit(),
                                        rc::gen::element(1e-6, 1e-3, 1e-1));
   const auto c4 = run_one<Segment>(
-      "boundary", each, segments, 4,
-      [&](const Segment& x, bool& applicable) {
+      "boundary", each, segments, 4, probes,
+      [&](const Segment& x, bool& applicable, t2::Probes& pr) {
         return t2::check_boundary(
             t2::boundary_case(std::get<0>(x), std::get<1>(x), std::get<2>(x), std::get<3>(x)),
-            probes, applicable);
+            pr, applicable);
       },
       [&](const Segment& x) {
         auto j = describe_draw(std::get<0>(x));
@@ -141,8 +179,9 @@ nlohmann::json run_type2(const RunOptions& o) {
                               c4));
   t2::PrecisionStats stats;
   const auto c5 = run_one<t2::Draw>(
-      "precision", each, t2::problems(), 5,
-      [&](const t2::Draw& d, bool&) { return t2::check_precision(d, stats); }, describe_draw);
+      "precision", each, t2::problems(), 5, probes,
+      [&](const t2::Draw& d, bool&, t2::Probes&) { return t2::check_precision(d, stats); },
+      describe_draw);
   auto pj = check_json("precision",
                        "precision: the double path against the cpp_bin_float_50 path of the same "
                        "trees; with the same decisions the times agree within the tolerance",
@@ -160,6 +199,36 @@ nlohmann::json run_type2(const RunOptions& o) {
 }
 
 }  // namespace
+
+nlohmann::json replay_check(const std::string& check, const nlohmann::json& c) {
+  namespace t2 = type2;
+  const auto& in = c.at("input");
+  auto first = [&](const char* key, double dflt) {
+    return in.contains(key) ? in.at(key).at(0).get<double>() : dflt;
+  };
+  const t2::Draw d{first("current_position", 0), first("current_velocity", 0),
+                   first("target_position", 0), first("target_velocity", 0),
+                   first("max_velocity", 1), first("max_acceleration", 1)};
+  const int choice = c.value("choice", 0);
+  const double u = c.value("u", 0.0);
+  t2::Probes probes;
+  bool applicable = true;
+  t2::Failure f;
+  if (check == "step1_oracle") f = t2::check_step1(d, probes);
+  else if (check == "step2_outside") f = t2::check_step2_outside(d, choice, u, probes);
+  else if (check == "step2_inside") f = t2::check_step2_inside(d, u, probes, applicable);
+  else if (check == "boundary")
+    f = t2::check_boundary(t2::boundary_case(d, choice, u, c.value("relative_segment", 1e-3)),
+                           probes, applicable);
+  else if (check == "precision") {
+    t2::PrecisionStats stats;
+    f = t2::check_precision(d, stats);
+  } else {
+    return {{"check", check}, {"error", "unknown check"}};
+  }
+  return {{"check", check}, {"applicable", applicable}, {"failed", f.has_value()},
+          {"message", f ? *f : std::string()}};
+}
 
 bool known_family(const std::string& family) { return family == "type2"; }
 

@@ -22,6 +22,11 @@ struct RunOptions {
 // The families `otg verify` knows.
 bool known_family(const std::string& family);
 
+// Reruns one check on one case: `c` is {"input": <otg solve keys>, "choice", "u",
+// "relative_segment"} as a failure of the result document records it. Returns
+// {"check", "applicable", "failed", "message"} (or {"error"} for an unknown check).
+nlohmann::json replay_check(const std::string& check, const nlohmann::json& c);
+
 // Runs the checks; the result document is returned (never throws for failing checks: they are
 // reported in the document).
 nlohmann::json run_checks(const RunOptions& options);
