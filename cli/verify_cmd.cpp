@@ -39,7 +39,9 @@ format otg-verify-result/1, documented in verify/RESULT_FORMAT.md):
   precision      the double path against the cpp_bin_float_50 path: decisions taken
                  differently (counted) and the largest difference of the results
 and, on every case, the leaf-domain obligations (the path condition implies the leaf's declared
-domain) and the hit count of every edge of every tree.
+domain) and the hit count of every edge of every tree. Edges the budget left unhit are steered
+for (unsharded runs): a case reaching the edge's source node is perturbed on all scales until
+the edge is taken, and that case is checked too; edges still unhit are listed.
 
 Options:
   --family NAME    tree family (default type2; known: type2)
@@ -258,6 +260,13 @@ int run_verify(std::span<const std::string_view> args, Streams io) {
     io.err << c.at("name").get<std::string>() << ": " << c.at("cases") << " cases, "
            << c.at("failed") << " failed, " << c.at("discarded") << " discarded\n";
   }
+  for (const auto& s : result.at("steering")) {
+    io.err << "steering " << s.at("tree").get<std::string>() << " " << s.at("edge").get<std::string>()
+           << ": " << (s.at("hit").get<bool>() ? "hit" : "NOT hit") << " after " << s.at("attempts")
+           << " cases" << (s.at("failure").get<std::string>().empty() ? "" : ", FAILED: ")
+           << s.at("failure").get<std::string>() << "\n";
+  }
+  failed += result.at("steering_failures").get<std::uint64_t>();
   for (const auto& t : result.at("trees")) {
     std::uint64_t u = 0;
     for (const auto& e : t.at("edges")) u += e.at("hits").get<std::uint64_t>() == 0;

@@ -43,6 +43,7 @@ bool write_report(const nlohmann::json& merged, const std::filesystem::path& sou
     const std::string family = merged.at("family").get<std::string>();
     std::uint64_t failures = 0, unhit = 0, violations = 0;
     for (const auto& c : merged.at("checks")) failures += c.at("failed").get<std::uint64_t>();
+    failures += merged.value("steering_failures", std::uint64_t{0});
     for (const auto& t : merged.at("trees")) {
       violations += t.at("domain_violations").get<std::uint64_t>();
       for (const auto& e : t.at("edges")) unhit += e.at("hits").get<std::uint64_t>() == 0;
@@ -76,6 +77,20 @@ bool write_report(const nlohmann::json& merged, const std::filesystem::path& sou
              "largest time difference was "
           << c.at("max_time_difference").get<double>() << " s.</p>\n";
 
+    if (merged.contains("steering") && !merged.at("steering").empty()) {
+      h << "<h2>Steered coverage</h2>\n<p>Edges the budget left unhit, steered for (a case "
+           "reaching the edge's source node perturbed until the edge is taken; that case is "
+           "checked and counted):</p>\n<table><tr><th>tree</th><th>edge</th><th>hit</th>"
+           "<th>cases</th><th>check</th></tr>\n";
+      for (const auto& st : merged.at("steering"))
+        h << "<tr><td>" << esc(st.at("tree")) << "</td><td>" << esc(st.at("edge")) << "</td><td class=\""
+          << (st.at("hit").get<bool>() ? "ok\">yes" : "bad\">no") << "</td><td class=\"n\">"
+          << num(st.at("attempts")) << "</td><td>"
+          << (st.at("failure").get<std::string>().empty() ? std::string("passed")
+                                                          : esc(st.at("failure").get<std::string>()))
+          << "</td></tr>\n";
+      h << "</table>\n";
+    }
     h << "<h2>Failures</h2>\n";
     if (failures == 0) h << "<p>None.</p>\n";
     for (const auto& c : merged.at("checks"))

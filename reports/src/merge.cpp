@@ -33,6 +33,10 @@ bool merge_results(const std::vector<nlohmann::json>& results, nlohmann::json& m
       }
       merged["shard"].push_back(r.at("shard"));
       if (i == 0) continue;
+      if (r.contains("steering"))
+        for (const auto& st : r.at("steering")) merged["steering"].push_back(st);
+      merged["steering_failures"] = merged.value("steering_failures", std::uint64_t{0}) +
+                                    r.value("steering_failures", std::uint64_t{0});
       // checks by name
       for (const auto& c : r.at("checks")) {
         bool found = false;

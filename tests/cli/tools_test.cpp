@@ -103,4 +103,19 @@ TEST(CliPlotTree, CoverageColoursAndStaleCoverageIsRefused) {
   EXPECT_EQ(run_otg({"plot-tree", "no-such-tree.json", "--output", svg.string()}).status, 2);
 }
 
+TEST(CliVerify, SteeringHitsTheEdgesATinyBudgetMisses) {
+  const auto out = temp_path("steered.json");
+  const auto r = run_otg({"verify", "--samples", "3", "--quiet", "--output", out.string()});
+  ASSERT_EQ(r.status, 0) << r.err;  // every edge hit, by sampling or steering, and no failure
+  const auto doc = read_json(out);
+  ASSERT_FALSE(doc.at("steering").empty());  // 3 cases cannot reach every edge by themselves
+  for (const auto& s : doc.at("steering")) {
+    EXPECT_TRUE(s.at("hit").get<bool>()) << s.dump();
+    EXPECT_EQ(s.at("failure"), "") << s.dump();
+  }
+  for (const auto& t : doc.at("trees"))
+    for (const auto& e : t.at("edges")) EXPECT_GT(e.at("hits").get<int>(), 0) << t.at("tree") << " " << e.dump();
+  EXPECT_NE(r.err.find("steering"), std::string::npos);
+}
+
 }  // namespace

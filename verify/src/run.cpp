@@ -9,6 +9,7 @@
 
 #include <otg/verify/type2_boundary_checks.hpp>
 
+#include "steering.hpp"
 #include "tree_coverage_json.hpp"
 
 namespace otg::verify {
@@ -190,12 +191,24 @@ nlohmann::json run_type2(const RunOptions& o) {
   pj["max_time_difference"] = stats.max_time_difference;
   checks.push_back(pj);
 
+  // g: steer the sampling to every edge the budget left unhit
+  // (not in a shard of a run: the merge of all shards has the coverage of the whole run)
+  const auto steered = o.shards == 1 ? steering::steer_type2(probes, o.seed, 200000)
+                                     : std::vector<steering::Outcome>{};
+  nlohmann::json steering_json = nlohmann::json::array();
+  std::uint64_t steering_failures = 0;
+  for (const auto& s : steered) {
+    steering_json.push_back({{"tree", s.tree}, {"edge", s.edge}, {"hit", s.hit},
+                             {"attempts", s.attempts}, {"failure", s.failure}});
+    steering_failures += !s.failure.empty();
+  }
   nlohmann::json trees = nlohmann::json::array();
   trees.push_back(tree_coverage_json(probes.t1a));
   trees.push_back(tree_coverage_json(probes.t1b));
   trees.push_back(tree_coverage_json(probes.t1c));
   trees.push_back(tree_coverage_json(probes.t2));
-  return {{"checks", checks}, {"trees", trees}};
+  return {{"checks", checks}, {"trees", trees}, {"steering", steering_json},
+          {"steering_failures", steering_failures}};
 }
 
 }  // namespace
@@ -241,6 +254,8 @@ nlohmann::json run_checks(const RunOptions& o) {
                         {"shard", {o.shard, o.shards}}};
   doc["checks"] = body["checks"];
   doc["trees"] = body["trees"];
+  doc["steering"] = body["steering"];
+  doc["steering_failures"] = body["steering_failures"];
   return doc;
 }
 
