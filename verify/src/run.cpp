@@ -25,6 +25,20 @@ struct CheckCounts {
   nlohmann::json failures = nlohmann::json::array();
 };
 
+// Coverage for the progress line: edges hit so far, and all edges, over the family's trees.
+template <class P>
+std::size_t hit_in(const P& p) {
+  std::size_t n = 0;
+  for (auto h : p.edges) n += h != 0;
+  return n;
+}
+std::size_t edges_hit(const type2::Probes& p) {
+  return hit_in(p.t1a) + hit_in(p.t1b) + hit_in(p.t1c) + hit_in(p.t2);
+}
+std::size_t edge_total(const type2::Probes& p) {
+  return p.t1a.edges.size() + p.t1b.edges.size() + p.t1c.edges.size() + p.t2.edges.size();
+}
+
 // The one-line command that reruns check `name` on one case (see replay_check).
 std::string replay_command(const std::string& name, const nlohmann::json& described) {
   nlohmann::json c = {{"input", described.at("input")}};
@@ -94,7 +108,8 @@ CheckCounts run_one(const std::string& name, const RunOptions& o, const rc::Gen<
     if (o.progress && now - last_report > std::chrono::seconds(1)) {
       last_report = now;
       std::ostringstream s;
-      s << name << ": " << c.cases << " cases, " << c.failed << " failed";
+      s << name << ": " << c.cases << " cases, " << c.failed << " failed, edges hit "
+        << edges_hit(probes) << "/" << edge_total(probes);
       o.progress(s.str());
     }
     if (budget > 0 && std::chrono::duration<double>(now - start).count() > budget) break;
