@@ -90,17 +90,18 @@ Examples:
 
 namespace {
 
+// Opens `output` for writing unless it is empty (standard output); false (and a message) if not.
+bool open_output(const std::string& output, std::ofstream& file, OptionParser& p) {
+  if (output.empty()) return true;
+  file.open(output);
+  return file ? true : p.fail("cannot write '" + output + "'");
+}
+
 // `otg verify --mutants`: the summary on `err`, the document on `out`.
 int run_mutants(verify::mutants::Options m, const std::string& output, bool quiet, Streams io,
                 OptionParser& p) {
   std::ofstream file;
-  if (!output.empty()) {
-    file.open(output);
-    if (!file) {
-      p.fail("cannot write '" + output + "'");
-      return kExitUsage;
-    }
-  }
+  if (!open_output(output, file, p)) return kExitUsage;
   if (!quiet) m.progress = [&](const std::string& line) { io.err << "\r" << line << "          " << std::flush; };
   nlohmann::json r;
   try {
@@ -242,13 +243,7 @@ int run_verify(std::span<const std::string_view> args, Streams io) {
     return kExitUsage;
   }
   std::ofstream file;
-  if (!output.empty()) {
-    file.open(output);
-    if (!file) {
-      p.fail("cannot write '" + output + "'");
-      return kExitUsage;
-    }
-  }
+  if (!open_output(output, file, p)) return kExitUsage;
   if (!quiet) o.progress = [&](const std::string& line) { io.err << "\r" << line << "   " << std::flush; };
   const nlohmann::json result = verify::run_checks(o);
   if (!quiet) io.err << "\n";

@@ -1,25 +1,15 @@
 #include <fstream>
 #include <sstream>
 
+#include <otg/svg_plot.hpp>
+
 #include "report.hpp"
 
 namespace otg::reports {
 
 namespace {
 
-std::string esc(const std::string& s) {
-  std::string r;
-  for (char c : s) {
-    switch (c) {
-      case '&': r += "&amp;"; break;
-      case '<': r += "&lt;"; break;
-      case '>': r += "&gt;"; break;
-      case '"': r += "&quot;"; break;
-      default: r += c;
-    }
-  }
-  return r;
-}
+std::string esc(const std::string& s) { return svg::detail::escape(s); }
 
 std::string num(const nlohmann::json& j) { return j.is_number_unsigned() ? std::to_string(j.get<std::uint64_t>()) : j.dump(); }
 
