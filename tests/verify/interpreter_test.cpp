@@ -11,6 +11,7 @@
 #include <cstring>
 #include <vector>
 
+#include "type2_family.hpp"
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 
@@ -26,15 +27,7 @@ using otg::verify::InterpretedTrees;
 using otg::verify::TreeInterpreter;
 using Ctx = otg::type2::Context<double>;
 
-const otg::codegen::Family& family() {
-  static const otg::codegen::Family f = [] {
-    otg::codegen::Diagnostics d;
-    auto fam = otg::codegen::load_checked_family(OTG_TREES_DIR, OTG_SOURCE_DIR, d);
-    for (const auto& x : d) ADD_FAILURE() << x.to_string();
-    return fam;
-  }();
-  return f;
-}
+const otg::codegen::Family& family() { return otg::verify::test::type2_family(); }
 
 const InterpretedTrees& interpreted() {
   static const InterpretedTrees t = InterpretedTrees::from(family());

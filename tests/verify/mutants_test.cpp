@@ -2,6 +2,7 @@
 // equivalence table, and a small run (one node's mutants on 300 cases; CI time stays small).
 #include <set>
 
+#include "type2_family.hpp"
 #include <gtest/gtest.h>
 
 #include <mutants.hpp>
@@ -10,15 +11,7 @@ namespace {
 
 namespace m = otg::verify::mutants;
 
-const otg::codegen::Family& family() {
-  static const otg::codegen::Family f = [] {
-    otg::codegen::Diagnostics d;
-    auto fam = otg::codegen::load_checked_family(OTG_TREES_DIR, OTG_SOURCE_DIR, d);
-    for (const auto& x : d) ADD_FAILURE() << x.to_string();
-    return fam;
-  }();
-  return f;
-}
+const otg::codegen::Family& family() { return otg::verify::test::type2_family(); }
 
 TEST(Mutants, EnumerationIsCompleteStableAndUnique) {
   const auto a = m::enumerate(family()), b = m::enumerate(family());

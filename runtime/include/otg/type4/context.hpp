@@ -4,24 +4,20 @@
 // themselves are the next milestone (issue 3); this context is their runtime side.
 #pragma once
 
-#include <otg/dof_trajectory.hpp>
 #include <otg/numeric.hpp>
+#include <otg/phase_log.hpp>
 #include <otg/problem.hpp>
 
 namespace otg::type4 {
 
 template <class T>
-struct Context {
+struct Context : PhaseLog<T> {
   using Scalar = T;
 
   // Tree variables.
   T p{}, v{}, a{}, pt{}, vt{}, vmax{}, amax{}, jmax{};
   T t{};      // Step 2: time left until t_sync
   T eps_p{};  // position precision (numeric.hpp), fixed by the original problem
-
-  T elapsed{};               // time taken by phase actions so far
-  T sign{1};                 // -1 after an odd number of negations
-  DofTrajectory<T>* sink{};  // Step 2: receives the segments; nullptr in Step 1
 
   static Context from(const DofProblem<T>& q, const T& t_left = T(0)) {
     Context c;
@@ -36,21 +32,15 @@ struct Context {
 
   void negate() noexcept {
     p = -p; v = -v; a = -a; pt = -pt; vt = -vt;
-    sign = -sign;
+    this->sign = -this->sign;
   }
 
   // Apply jerk u for duration d (>= 0), integrating eq. 5 exactly.
   bool phase(const T& u, const T& d) noexcept {
-    if (!num::is_finite(d) || !num::is_finite(u) || d < T(0)) return false;
-    if (sink != nullptr && d > T(0)) {
-      Segment<T> s;
-      s.t0 = elapsed; s.p = sign * p; s.v = sign * v; s.a = sign * a; s.j = sign * u;
-      if (!sink->push(s)) return false;
-    }
+    if (!this->valid(u, d) || !this->record(d, p, v, a, u)) return false;
     p += d * (v + d * (a / 2 + d * u / 6));
     v += d * (a + d * u / 2);
     a += d * u;
-    elapsed += d;
     t -= d;
     return true;
   }
