@@ -2,14 +2,16 @@
 
 # Tree families under trees/ that otg-regenerate (and the staleness test) process.
 # Add a family with one line: list(APPEND OTG_TREE_FAMILIES type4)
-set(OTG_TREE_FAMILIES type2)
+set(OTG_TREE_FAMILIES type2 type4)
 set(OTG_TREE_FAMILIES ${OTG_TREE_FAMILIES} PARENT_SCOPE)
 
 add_library(otg_codegen_lib STATIC
   src/expr.cpp
   src/sha256.cpp
   src/model.cpp
+  src/read_json.cpp
   src/load.cpp
+  src/functions.cpp
   src/validate.cpp
   src/cpp_text.cpp
   src/emit_cpp.cpp

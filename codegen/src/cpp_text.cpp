@@ -26,6 +26,14 @@ const char* function_name(const std::string& name, int exponent) {
   return nullptr;
 }
 
+// A family function is a const member function of the context, taking `const T&` arguments: each
+// argument is converted to T (so that expression templates of the scalar type are evaluated).
+std::string family_function_call(const Expr& e, const Tree& tree) {
+  std::string s = "c." + e.name + "(";
+  for (std::size_t i = 0; i < e.args.size(); ++i) s += (i ? ", " : "") + as_scalar(cpp_expression(e.args[i], tree));
+  return s + ")";
+}
+
 }  // namespace
 
 std::string as_scalar(const std::string& s) {
@@ -59,7 +67,8 @@ std::string cpp_expression(const Expr& e, const Tree& tree) {
     case ExprKind::power:
     case ExprKind::call: {
       const char* f = function_name(e.name, e.kind == ExprKind::power ? e.exponent : 0);
-      std::string s = std::string(f ? f : "<unknown function>") + "(";
+      if (!f) return family_function_call(e, tree);
+      std::string s = std::string(f) + "(";
       for (std::size_t i = 0; i < e.args.size(); ++i) s += (i ? ", " : "") + cpp_expression(e.args[i], tree);
       return s + ")";
     }

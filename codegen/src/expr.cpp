@@ -314,6 +314,13 @@ Predicate parse_predicate(std::string_view text) {
   return pred;
 }
 
+bool is_identifier(std::string_view s) noexcept {
+  if (s.empty() || !is_ident_start(s[0])) return false;
+  for (char ch : s)
+    if (!is_ident_char(ch)) return false;
+  return true;
+}
+
 std::optional<int> function_arity(std::string_view name) {
   if (name == "sqrt" || name == "abs") return 1;
   if (name == "min" || name == "max") return 2;

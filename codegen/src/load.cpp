@@ -1,19 +1,14 @@
 // Structural loading of family.json and tree files (JSON shape only; see validate.cpp).
-#include <fstream>
 #include <initializer_list>
-#include <sstream>
-
-#include <nlohmann/json.hpp>
 
 #include "otg/codegen/model.hpp"
-#include "otg/codegen/sha256.hpp"
 #include "otg/codegen/validate.hpp"
+#include "read_json.hpp"
 
 namespace otg::codegen {
 namespace {
 
 namespace fs = std::filesystem;
-using Json = nlohmann::ordered_json;
 
 const char* json_type(const Json& j) {
   switch (j.type()) {
@@ -111,26 +106,6 @@ class Reader {
   Diagnostics& diags_;
 };
 
-bool read_json(const fs::path& path, const std::string& display, Diagnostics& diags, Json& out,
-               std::string& sha) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    diags.push_back({display, "", "cannot open file"});
-    return false;
-  }
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  std::string text = bytes.str();
-  sha = sha256_hex(text);
-  try {
-    out = Json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    diags.push_back({display, "", std::string("invalid JSON: ") + e.what()});
-    return false;
-  }
-  return true;
-}
-
 void load_actions(Reader& r, const Json& list, const std::string& subject, const std::string& edge_name,
                   EdgeSpec& edge) {
   std::string what = "'" + edge_name + "' actions";
@@ -220,6 +195,28 @@ void load_derived(Reader& r, const Json& list, Tree& tree) {
   }
 }
 
+// "functions": { NAME: { "args": [...], "doc": "..." }, ... }; names are checked by validate.
+void load_functions(Reader& r, const Json& obj, Family& family) {
+  const std::string subject = r.top("functions");
+  if (!obj.is_object()) {
+    r.error(subject, std::string("must be an object of name: {\"args\": [...], \"doc\": ...}, not ") + json_type(obj));
+    return;
+  }
+  for (const auto& [name, spec] : obj.items()) {
+    std::string what = "function '" + name + "'";
+    if (!r.check_object(spec, subject, what, {"args", "doc"})) continue;
+    FamilyFunction f;
+    f.name = name;
+    bool args_ok = false;  // without usable args the arity is unknown: the function is dropped
+    if (auto args = spec.find("args"); args == spec.end()) r.error(subject, what + ": missing field 'args'");
+    else args_ok = r.string_list(*args, subject, what + ": field 'args'", f.args);
+    if (auto doc = spec.find("doc"); doc == spec.end()) r.error(subject, what + ": missing field 'doc'");
+    else if (!doc->is_string()) r.error(subject, what + ": field 'doc' must be a string, not " + json_type(*doc));
+    else f.doc = doc->get<std::string>();
+    if (args_ok) family.functions.push_back(std::move(f));
+  }
+}
+
 bool parse_kind(const std::string& s, otg::TreeKind& kind) {
   for (otg::TreeKind k : {otg::TreeKind::t_min, otg::TreeKind::t_begin, otg::TreeKind::t_end, otg::TreeKind::profile}) {
     if (s == tree_kind_name(k)) {
@@ -269,7 +266,8 @@ Family load_family(const fs::path& dir, const fs::path& source_root, Diagnostics
   if (!read_json(family.path, family.file, diags, j, family.sha256)) return family;
   Reader r(family.file, diags);
   if (!r.check_object(j, "", "a family file",
-                      {"format", "family", "doc", "control", "variables", "step2_variables", "profiles", "trees"}))
+                      {"format", "family", "doc", "control", "variables", "step2_variables", "profiles", "functions",
+                       "trees"}))
     return family;
   family.loaded = true;
   r.string(j, "format", r.top("format"), false, family.format);
@@ -280,6 +278,7 @@ Family load_family(const fs::path& dir, const fs::path& source_root, Diagnostics
   if (auto s = j.find("step2_variables"); s != j.end())
     r.string_list(*s, r.top("step2_variables"), "the list", family.step2_variables);
   r.named_texts(j, "profiles", family.profiles);
+  if (auto fn = j.find("functions"); fn != j.end()) load_functions(r, *fn, family);
   auto trees = j.find("trees");
   if (trees == j.end()) r.error(r.top("trees"), "missing");
   else if (r.string_list(*trees, r.top("trees"), "the list", family.tree_files) && family.tree_files.empty())

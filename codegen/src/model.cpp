@@ -30,6 +30,12 @@ bool Family::has_profile(const std::string& p) const {
          std::any_of(profiles.begin(), profiles.end(), [&](const NamedText& n) { return n.name == p; });
 }
 
+const FamilyFunction* Family::find_function(const std::string& name) const {
+  for (const FamilyFunction& f : functions)
+    if (f.name == name) return &f;
+  return nullptr;
+}
+
 std::vector<EdgeRef> edge_list(const Tree& tree) {
   std::vector<EdgeRef> edges;
   for (std::size_t i = 0; i < tree.nodes.size(); ++i) {

@@ -5,13 +5,10 @@
 #include <map>
 #include <set>
 
+#include "otg/codegen/functions.hpp"
+
 namespace otg::codegen {
 namespace {
-
-bool is_identifier(const std::string& s) {
-  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
-  return std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
-}
 
 bool is_tree_name(const std::string& s) {
   return !s.empty() &&
@@ -80,8 +77,11 @@ class TreeChecker {
     for_each_reference(e, [&](const Expr& r) {
       std::string at = " (column " + std::to_string(r.column) + ")";
       if (r.kind == ExprKind::call) {
-        if (!function_arity(r.name))
-          error(subject, what + ": unknown function " + in_quotes(r.name) + at + "; the functions are sqrt, abs, min, max");
+        std::string problem = call_problem(r, family_);
+        if (problem.empty()) return;
+        if (!is_function(family_, r.name)) problem += at + "; the functions are " + known_functions_text(family_);
+        else problem += at;
+        error(subject, what + ": " + problem);
         return;
       }
       if (family_.has_variable(r.name)) {
@@ -91,7 +91,8 @@ class TreeChecker {
       }
       int d = tree_.find_derived(r.name);
       if (d < 0) {
-        error(subject, what + ": unknown variable or derived quantity " + in_quotes(r.name) + at);
+        std::string hint = is_function(family_, r.name) ? "; " + in_quotes(r.name) + " is a function, call it with (...)" : "";
+        error(subject, what + ": unknown variable or derived quantity " + in_quotes(r.name) + at + hint);
       } else if (d >= derived_limit) {
         error(subject, what + ": derived quantity " + in_quotes(r.name) +
                            (d == derived_limit ? " refers to itself" : " is used before its definition") + at +
@@ -134,7 +135,7 @@ class TreeChecker {
       std::string subject = "field derived." + d.name;
       if (!is_identifier(d.name)) error(subject, "the name is not an identifier");
       else if (family_.has_variable(d.name)) error(subject, "the name clashes with a variable of the family");
-      else if (function_arity(d.name)) error(subject, "the name clashes with a function");
+      else if (is_function(family_, d.name)) error(subject, "the name clashes with a function");
       if (!seen.insert(d.name).second) error(subject, "defined twice");
       parse_expr(d.expr_text, subject, "expr", d.expr, static_cast<int>(i));
     }
@@ -287,6 +288,7 @@ std::string mirror_profile_name(const std::string& name) {
 void validate_family(Family& family, Diagnostics& diags) {
   if (!family.loaded) return;
   check_family_header(family, diags);
+  check_family_functions(family, diags);
   std::map<std::string, std::string> names;
   for (Tree& tree : family.trees) {
     TreeChecker(family, tree, diags).run();

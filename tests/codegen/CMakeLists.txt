@@ -14,6 +14,7 @@ add_executable(otg_codegen_tests
   test_expr.cpp
   test_sha256.cpp
   test_validate.cpp
+  test_functions.cpp
   test_family.cpp
   test_cli.cpp)
 target_link_libraries(otg_codegen_tests PRIVATE otg_codegen_lib nlohmann_json::nlohmann_json GTest::gtest_main)
@@ -31,6 +32,29 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(otg_codegen_generated_compile_tests PRIVATE -Werror)
 endif()
 gtest_discover_tests(otg_codegen_generated_compile_tests TEST_PREFIX "codegen." DISCOVERY_TIMEOUT 30)
+
+# Family functions end to end: headers generated at build time from the fixture family
+# fixtures/fntest (trees that call family functions) compile against a context implementing them.
+set(_otg_fn_fixture ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/fntest)
+set(_otg_fn_include ${CMAKE_CURRENT_BINARY_DIR}/fixture_generated)
+set(_otg_fn_headers)
+foreach(_name profiles.hpp tree_1a.hpp tree_2.hpp trees.hpp)
+  list(APPEND _otg_fn_headers ${_otg_fn_include}/otg/generated/fntest/${_name})
+endforeach()
+add_custom_command(
+  OUTPUT ${_otg_fn_headers}
+  COMMAND otg-codegen --source-root ${PROJECT_SOURCE_DIR} --out ${_otg_fn_include}/otg/generated ${_otg_fn_fixture}
+  DEPENDS otg-codegen ${_otg_fn_fixture}/family.json ${_otg_fn_fixture}/1A.json ${_otg_fn_fixture}/2.json
+  COMMENT "Generating the fntest fixture headers (family functions)"
+  VERBATIM)
+add_executable(otg_codegen_generated_functions_tests test_generated_functions.cpp ${_otg_fn_headers})
+target_include_directories(otg_codegen_generated_functions_tests PRIVATE ${_otg_fn_include})
+target_link_libraries(otg_codegen_generated_functions_tests PRIVATE otg::runtime Boost::headers GTest::gtest_main)
+target_compile_options(otg_codegen_generated_functions_tests PRIVATE ${_otg_warnings})
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(otg_codegen_generated_functions_tests PRIVATE -Werror)
+endif()
+gtest_discover_tests(otg_codegen_generated_functions_tests TEST_PREFIX "codegen." DISCOVERY_TIMEOUT 30)
 
 # runtime/include/otg/generated/<family>/ must equal a fresh generation.
 string(REPLACE ";" "," _otg_families "${OTG_TREE_FAMILIES}")

@@ -1,92 +1,12 @@
 // One test per validation error. Each builds a tiny family in a temporary directory, breaks one
 // thing and asserts that a message names the file and the node (or field) and the problem.
-#include <gtest/gtest.h>
-
-#include <filesystem>
-#include <fstream>
-#include <string>
-#include <unistd.h>
-
-#include <nlohmann/json.hpp>
-
-#include "otg/codegen/model.hpp"
+// (Family functions: test_functions.cpp.)
+#include "validation_fixture.hpp"
 
 namespace {
 
-namespace fs = std::filesystem;
-using Json = nlohmann::ordered_json;
 using namespace otg::codegen;
-
-Json tiny_family() {
-  return Json::parse(R"json({
-    "format": "otg-family/1", "family": "tiny", "doc": "test family", "control": "a",
-    "variables": { "p": "", "v": "", "pt": "", "vt": "", "vmax": "", "amax": "", "t": "" },
-    "step2_variables": ["t"],
-    "profiles": { "PosNeg": "up, down", "NegPos": "down, up", "PosZeroNeg": "", "NegZeroPos": "" },
-    "trees": ["X.json"]
-  })json");
-}
-
-// X.001 decides, X.002 and X.003 are leaves.
-Json tiny_tree(const std::string& computes = "t_min") {
-  Json t = Json::parse(R"json({
-    "format": "otg-tree/1", "tree": "X", "family": "tiny", "computes": "t_min", "doc": "test tree",
-    "derived": [ { "name": "d", "expr": "v^2 / (2 * amax)", "doc": "stopping distance" } ],
-    "root": "X.001",
-    "nodes": [
-      { "id": "X.001", "doc": "above the limit?", "if": "v > vmax",
-        "then": { "actions": [ { "phase": { "u": "-amax", "duration": "(v - vmax) / amax" } } ], "to": "X.002" },
-        "else": { "actions": ["negate"], "to": "X.003" } },
-      { "id": "X.002", "doc": "leaf", "leaf": ["PosNeg"], "domain": ["v <= vmax", "pt - p >= d"] },
-      { "id": "X.003", "doc": "leaf", "leaf": ["NegPos"], "domain": [] }
-    ]
-  })json");
-  t["computes"] = computes;
-  return t;
-}
-
-class Validation : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("otg_codegen_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  static void write(const fs::path& p, const Json& j) { std::ofstream(p, std::ios::binary) << j.dump(2) << "\n"; }
-
-  // Writes the family and its tree(s), loads and validates; paths are relative to the temp dir.
-  Diagnostics check(const Json& tree, Json family = tiny_family()) {
-    write(dir_ / "family.json", family);
-    write(dir_ / "X.json", tree);
-    Diagnostics diags;
-    load_checked_family(dir_, dir_, diags);
-    return diags;
-  }
-
-  fs::path dir_;
-};
-
-std::string all(const Diagnostics& diags) {
-  std::string s;
-  for (const Diagnostic& d : diags) s += "  " + d.to_string() + "\n";
-  return s.empty() ? "  (no messages)\n" : s;
-}
-
-// Asserts that some message is "FILE: SUBJECT: ...FRAGMENT...".
-void expect_message(const Diagnostics& diags, const std::string& file, const std::string& subject,
-                    const std::string& fragment) {
-  for (const Diagnostic& d : diags) {
-    std::string line = d.to_string();
-    if (d.file == file && d.subject == subject && line.find(fragment) != std::string::npos &&
-        line.rfind(file + ": " + subject + ": ", 0) == 0)
-      return;
-  }
-  ADD_FAILURE() << "expected a message '" << file << ": " << subject << ": ..." << fragment << "...', got:\n" << all(diags);
-}
+using namespace otg_codegen_test;
 
 TEST_F(Validation, TinyFamilyIsValid) {
   Diagnostics d = check(tiny_tree());
@@ -318,6 +238,24 @@ TEST_F(Validation, InvalidJson) {
   ASSERT_EQ(d.size(), 1u) << all(d);
   EXPECT_EQ(d[0].file, "X.json");
   EXPECT_NE(d[0].problem.find("invalid JSON"), std::string::npos);
+}
+
+TEST_F(Validation, RepeatedKey) {
+  Json t = tiny_tree();
+  write(dir_ / "family.json", tiny_family());
+  std::string text = t.dump(2);
+  std::size_t at = text.find("\"if\": \"v > vmax\"");
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at, "\"if\": \"v < vmax\", ");
+  std::ofstream(dir_ / "X.json", std::ios::binary) << text;
+  Diagnostics d;
+  load_checked_family(dir_, dir_, d);
+  expect_message(d, "X.json", "field nodes", "'if' appears twice in 'nodes' (a JSON object must not repeat a key)");
+  std::ofstream(dir_ / "X.json", std::ios::binary) << "{ \"doc\": \"a\", " << t.dump().substr(1);
+  Diagnostics top;
+  load_checked_family(dir_, dir_, top);
+  ASSERT_EQ(top.size(), 1u) << all(top);
+  EXPECT_EQ(top[0].to_string(), "X.json: field 'doc' appears twice");
 }
 
 TEST_F(Validation, ReportsAllErrors) {

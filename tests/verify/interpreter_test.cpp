@@ -9,6 +9,8 @@
 #include <bit>
 #include <cstdint>
 #include <cstring>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "type2_family.hpp"
@@ -216,6 +218,52 @@ TEST(Interpreter, ChecksOnEitherTreeSetAgree) {
   EXPECT_EQ(gp.t1a.domain_checks, ip.t1a.domain_checks);
   EXPECT_EQ(gp.t2.domain_checks, ip.t2.domain_checks);
   EXPECT_EQ(ip.domain_violation_count(), 0u);
+}
+
+// The Type II context implements no family functions (family.json "functions"): a tree calling
+// one is rejected when it is loaded, naming the place of the call, wherever the call is.
+TEST(Interpreter, RejectsCallsOfFamilyFunctions) {
+  auto message = [](const otg::codegen::Family& f, const otg::codegen::Tree& t) -> std::string {
+    try {
+      TreeInterpreter interpreter(f, t);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "(no exception)";
+  };
+  otg::codegen::Family f = family();
+  f.functions.push_back({"reach_dist", {"vc"}, "position change while v goes to vc"});
+  otg::codegen::Tree& t = f.trees[0];
+  EXPECT_NO_THROW(TreeInterpreter(f, t));  // declared but not called: fine
+  const otg::codegen::Tree original = t;
+
+  otg::codegen::Node& root = t.nodes[static_cast<std::size_t>(t.root_index)];
+  ASSERT_FALSE(root.is_leaf());
+  root.predicate.lhs = otg::codegen::parse_expression("reach_dist(v) + 1");
+  EXPECT_EQ(message(f, t), t.file + ": node " + root.id +
+                               ": if calls the family function 'reach_dist'; the interpreter evaluates only Type II "
+                               "trees on otg::type2::Context<double>, which implements no family functions");
+
+  t = original;
+  ASSERT_FALSE(t.derived.empty());
+  t.derived.back().expr = otg::codegen::parse_expression("max(0, change_dist(v, vt))");
+  EXPECT_NE(message(f, t).find(t.file + ": field derived." + t.derived.back().name +
+                               ": expr calls the family function 'change_dist' (not declared)"),
+            std::string::npos)
+      << message(f, t);
+
+  t = original;
+  bool domain_tested = false;
+  for (otg::codegen::Node& n : t.nodes)
+    if (n.is_leaf() && !n.domain.empty()) {
+      domain_tested = true;
+      n.domain[0].rhs = otg::codegen::parse_expression("reach_dist(vt)");
+      EXPECT_NE(message(f, t).find(": node " + n.id + ": domain[0] calls the family function 'reach_dist'"),
+                std::string::npos)
+          << message(f, t);
+      break;
+    }
+  EXPECT_TRUE(domain_tested);
 }
 
 }  // namespace

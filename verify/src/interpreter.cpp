@@ -131,15 +131,15 @@ class Compiler {
         return;
       }
       case ExprKind::call: {
-        for (std::size_t k = 0; k < e.args.size(); ++k) emit(e.args[k], base + static_cast<int>(k));
         Op op;
         std::size_t arity = 1;
         if (e.name == "sqrt") op = Op::sqrt;
         else if (e.name == "abs") op = Op::abs;
         else if (e.name == "min") op = Op::min, arity = 2;
         else if (e.name == "max") op = Op::max, arity = 2;
-        else throw std::invalid_argument(tree_.file + ": unknown function '" + e.name + "'");
+        else throw std::invalid_argument(tree_.file + ": unknown function '" + e.name + "'");  // see reject_family_functions
         if (e.args.size() != arity) throw std::invalid_argument(tree_.file + ": wrong arity of '" + e.name + "'");
+        for (std::size_t k = 0; k < e.args.size(); ++k) emit(e.args[k], base + static_cast<int>(k));
         push({op, 0, nullptr});
         return;
       }
@@ -151,6 +151,40 @@ class Compiler {
   interp::Storage& s_;
   int inline_depth_ = 0;
 };
+
+// The Type II context has no family functions (family.json "functions"): a tree calling one is
+// rejected up front, naming where the call is.
+void reject_family_functions(const codegen::Family& family, const codegen::Tree& tree) {
+  auto check = [&](const codegen::Expr& e, const std::string& subject, const std::string& what) {
+    codegen::for_each_reference(e, [&](const codegen::Expr& r) {
+      if (r.kind != codegen::ExprKind::call || codegen::function_arity(r.name)) return;
+      throw std::invalid_argument(tree.file + ": " + subject + ": " + what + " calls the family function '" + r.name +
+                                  "'" + (family.find_function(r.name) ? "" : " (not declared)") +
+                                  "; the interpreter evaluates only Type II trees on otg::type2::Context<double>, "
+                                  "which implements no family functions");
+    });
+  };
+  for (const codegen::Derived& d : tree.derived) check(d.expr, "field derived." + d.name, "expr");
+  for (const codegen::Node& n : tree.nodes) {
+    if (n.is_leaf()) {
+      for (std::size_t k = 0; k < n.domain.size(); ++k) {
+        check(n.domain[k].lhs, n.subject, "domain[" + std::to_string(k) + "]");
+        check(n.domain[k].rhs, n.subject, "domain[" + std::to_string(k) + "]");
+      }
+      continue;
+    }
+    check(n.predicate.lhs, n.subject, "if");
+    check(n.predicate.rhs, n.subject, "if");
+    for (const codegen::EdgeSpec* edge : {&n.then_edge, &n.else_edge}) {
+      const std::string name = edge == &n.then_edge ? "then" : "else";
+      for (const codegen::Action& a : edge->actions) {
+        if (a.kind != codegen::Action::Kind::phase) continue;
+        check(a.u, n.subject, "edge '" + name + "' phase u");
+        check(a.duration, n.subject, "edge '" + name + "' phase duration");
+      }
+    }
+  }
+}
 
 }  // namespace
 
@@ -167,6 +201,7 @@ TreeInterpreter::TreeInterpreter(const codegen::Family& family, const codegen::T
     throw std::invalid_argument("the interpreter evaluates Type II trees, not family '" + family.name + "'");
   if (tree.root_index < 0 || !tree.computes_valid)
     throw std::invalid_argument(tree.file + ": the tree was not validated");
+  reject_family_functions(family, tree);
   auto s = std::make_shared<interp::Storage>();
   s->name = tree.name;
   s->source = tree.file;

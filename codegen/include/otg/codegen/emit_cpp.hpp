@@ -17,7 +17,9 @@ std::string struct_name(const Tree& tree);       // "Tree1A"
 std::string header_file_name(const Tree& tree);  // "tree_1a.hpp"
 
 // C++ expression over a context `c` and scalar type `T`, fully parenthesized and safe for
-// expression-template scalar types.
+// expression-template scalar types. Variables are `c.<name>`, derived quantities
+// `derived_<name>(c)`, built-in functions otg::fn::<name><T>(...), and a call of any other function
+// (a family function, validated before) is the context's member call `c.<name>(T(arg), ...)`.
 std::string cpp_expression(const Expr& e, const Tree& tree);
 
 // s converted to T: s itself when it already is "T(...)", else "T(s)".

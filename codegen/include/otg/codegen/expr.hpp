@@ -62,6 +62,9 @@ class ParseError : public std::runtime_error {
 Expr parse_expression(std::string_view text);
 Predicate parse_predicate(std::string_view text);
 
+// True for an identifier of the expression language: [A-Za-z_][A-Za-z0-9_]*.
+bool is_identifier(std::string_view s) noexcept;
+
 // Number of arguments of a built-in function (sqrt, abs, min, max), or nullopt if unknown.
 std::optional<int> function_arity(std::string_view name);
 

@@ -22,6 +22,16 @@ struct NamedText {
   std::string doc;
 };
 
+// A primitive function of a family (family.json "functions"): a const member function of the
+// family's runtime context otg::<family>::Context<T>, taking `const T&` arguments and returning T.
+struct FamilyFunction {
+  std::string name;
+  std::vector<std::string> args;  // argument names, for documentation; the arity is their number
+  std::string doc;
+
+  int arity() const noexcept { return static_cast<int>(args.size()); }
+};
+
 struct Action {
   enum class Kind { negate, phase };
   Kind kind = Kind::negate;
@@ -98,12 +108,14 @@ struct Family {
   std::vector<NamedText> variables;  // file order
   std::vector<std::string> step2_variables;
   std::vector<NamedText> profiles;   // file order, without the built-in None
+  std::vector<FamilyFunction> functions;  // file order; optional in family.json
   std::vector<std::string> tree_files;
   std::vector<Tree> trees;           // in tree_files order (files that could be read)
 
   bool has_variable(const std::string& v) const;
   bool is_step2_variable(const std::string& v) const;
   bool has_profile(const std::string& p) const;  // None included
+  const FamilyFunction* find_function(const std::string& name) const;  // nullptr when not declared
 };
 
 // Edge of a decision node, in the order of the generated edge table: for every decision node in

@@ -1,12 +1,17 @@
 // The state a Type IV tree works on (trees/FORMAT.md, family "type4", control "j"): the DOF's
 // problem transformed by the edge actions taken so far. `phase` applies a constant jerk for a
-// duration and, in Step 2, emits the segment; `negate` mirrors the problem. The Type IV trees
-// themselves are the next milestone (issue 3); this context is their runtime side.
+// duration and, in Step 2, emits the segment; `negate` mirrors the problem. The family functions of
+// trees/type4/family.json (reach_dist, change_dist, ramp_dist, ramp_peak, dip_junction, turn_junction) are its const members.
 #pragma once
+
+#include <type_traits>
 
 #include <otg/numeric.hpp>
 #include <otg/phase_log.hpp>
 #include <otg/problem.hpp>
+#include <otg/type4/half.hpp>
+#include <otg/type4/pair.hpp>
+#include <otg/type4/ramp.hpp>
 
 namespace otg::type4 {
 
@@ -33,6 +38,31 @@ struct Context : PhaseLog<T> {
   void negate() noexcept {
     p = -p; v = -v; a = -a; pt = -pt; vt = -vt;
     this->sign = -this->sign;
+  }
+
+  // Family functions (trees/type4/family.json), on the current state.
+  T reach_dist(const T& vc) const { return half(v, a, vc, amax, jmax).dist; }
+  T change_dist(const T& v1, const T& v2) const { return half(v1, T(0), v2, amax, jmax).dist; }
+  T ramp_dist(const T& u) const { return ramp(v, a, u, vt, amax, jmax).dist; }
+  // The first-arc end acceleration between u0 and 0 where the ramp profile reaches farthest (its
+  // position may have two interior extrema: see kRampPieces).
+  T ramp_peak(const T& u0) const {
+    auto x = [this](const auto& u) {
+      using S = std::decay_t<decltype(u)>;
+      return ramp(S(v), S(a), u, S(vt), S(amax), S(jmax)).dist;
+    };
+    const T lo = u0 < T(0) ? u0 : T(0), hi = u0 < T(0) ? T(0) : u0;
+    return argmax_pieces<kRampPieces>(x, lo, hi, eps_p);
+  }
+  // The junction velocity in [vlo, vmax] where the up-then-down profile falls shortest.
+  T dip_junction(const T& vlo) const {
+    const auto f = Frame<T>::make(1, v, a, vt, T(pt - p), vmax, amax, jmax, eps_p);
+    return type4::dip_junction(f, vlo, vmax);
+  }
+  // The junction velocity in [-vmax, vtop] where the down-then-up profile reaches farthest.
+  T turn_junction(const T& vtop) const {
+    const auto f = Frame<T>::make(-1, v, a, vt, T(pt - p), vmax, amax, jmax, eps_p);
+    return -type4::dip_junction(f, T(-vtop), vmax);
   }
 
   // Apply jerk u for duration d (>= 0), integrating eq. 5 exactly.

@@ -148,7 +148,7 @@ class TreeInterpreter {
   // `tree` must belong to `family` and both must have passed otg::codegen validation
   // (load_checked_family, or validate_family without diagnostics). Throws std::invalid_argument
   // for what the Type II context cannot evaluate (a variable it does not have, an unknown
-  // profile or function).
+  // profile or function, a call of a family function: family.json "functions").
   TreeInterpreter(const codegen::Family& family, const codegen::Tree& tree);
 
   // The generated structs' interface.

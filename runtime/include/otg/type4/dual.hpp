@@ -1,0 +1,52 @@
+// Forward-mode dual numbers: a value and its derivative with respect to one parameter. The Type IV
+// solvers evaluate a profile family's position as a function of its parameter in Dual<T>, which
+// gives Newton's method the exact derivative of the very expression being solved (no hand-derived
+// formula to keep in step with the profile code). Comparisons look at the value only.
+#pragma once
+
+#include <cmath>
+#include <type_traits>
+
+namespace otg::type4 {
+
+template <class T>
+struct Dual {
+  T x{};  // value
+  T d{};  // derivative
+  Dual() = default;
+  Dual(const T& value) : x(value) {}  // NOLINT: a constant converts implicitly
+  Dual(const T& value, const T& deriv) : x(value), d(deriv) {}
+  // numbers of any arithmetic type (also into nested duals, where the value is itself a Dual)
+  template <class U, class = std::enable_if_t<std::is_arithmetic_v<U>>>
+  explicit Dual(U value) : x(T(value)) {}
+  static Dual variable(const T& value) { return {value, T(1)}; }
+};
+
+template <class T> Dual<T> operator-(const Dual<T>& a) { return {-a.x, -a.d}; }
+template <class T> Dual<T> operator+(const Dual<T>& a, const Dual<T>& b) { return {a.x + b.x, a.d + b.d}; }
+template <class T> Dual<T> operator-(const Dual<T>& a, const Dual<T>& b) { return {a.x - b.x, a.d - b.d}; }
+template <class T> Dual<T> operator*(const Dual<T>& a, const Dual<T>& b) { return {a.x * b.x, a.d * b.x + a.x * b.d}; }
+template <class T> Dual<T> operator/(const Dual<T>& a, const Dual<T>& b) {
+  return {a.x / b.x, (a.d * b.x - a.x * b.d) / (b.x * b.x)};
+}
+template <class T> Dual<T>& operator+=(Dual<T>& a, const Dual<T>& b) { return a = a + b; }
+template <class T> Dual<T>& operator-=(Dual<T>& a, const Dual<T>& b) { return a = a - b; }
+template <class T> Dual<T>& operator*=(Dual<T>& a, const Dual<T>& b) { return a = a * b; }
+template <class T> bool operator<(const Dual<T>& a, const Dual<T>& b) { return a.x < b.x; }
+template <class T> bool operator>(const Dual<T>& a, const Dual<T>& b) { return a.x > b.x; }
+template <class T> bool operator<=(const Dual<T>& a, const Dual<T>& b) { return a.x <= b.x; }
+template <class T> bool operator>=(const Dual<T>& a, const Dual<T>& b) { return a.x >= b.x; }
+
+// sqrt(0) has an infinite derivative; the solvers' brackets keep Newton safe there.
+template <class T> Dual<T> sqrt(const Dual<T>& a) {
+  using std::sqrt;
+  const T r = sqrt(a.x);
+  return {r, a.d / (r + r)};
+}
+template <class T> Dual<T> abs(const Dual<T>& a) { return a.x < T(0) ? -a : a; }
+
+// The value of a scalar or of a dual number.
+template <class T> const T& value_of(const T& x) { return x; }
+template <class T> const T& value_of(const Dual<T>& x) { return x.x; }
+
+}  // namespace otg::type4

@@ -1,0 +1,76 @@
+// One "half" of a Type IV profile (paper Fig. 9): the time-optimal change of the state (v, a),
+// |a| <= amax, to (vc, 0) with jerk +-jmax. It is one acceleration triangle (Tri) or trapezoid
+// (Trap) of sign s: jerk s*jmax until the peak s*x, hold s*amax (Trap only), jerk -s*jmax to 0.
+//
+// With o = v + a|a| / (2 jmax), the velocity at which the acceleration reaches 0 directly, the sign
+// is s = +1 for vc >= o and -1 otherwise. In the frame mirrored by s (v' = s v, a' = s a):
+//   Tri:  x^2 = jmax (vc' - v') + a'^2 / 2          (x <= amax)                  (cf. eq. 34-36)
+//         t_up = (x - a') / jmax,  t_down = x / jmax
+//   Trap: t_up = (amax - a') / jmax,  t_down = amax / jmax,
+//         t_hold = (vc' - v' - (2 amax^2 - a'^2) / (2 jmax)) / amax >= 0
+// x >= a' holds because vc' >= o'. The position change follows by integrating the phases exactly
+// (eq. 5-9). Everything is templated on the scalar S, which may be Dual<T> (derivatives in vc).
+#pragma once
+
+#include <cmath>
+
+#include <otg/type4/dual.hpp>
+
+namespace otg::type4 {
+
+template <class S>
+struct Half {
+  int sign = 1;      // +1: Pos (first arc +jmax), -1: Neg
+  bool trap = false;  // Trap: the peak is amax and held
+  S peak{};          // |peak acceleration|
+  S t_up{}, t_hold{}, t_down{};
+  S dist{};          // position change
+  S duration() const { return t_up + t_hold + t_down; }
+};
+
+// Advance (p, v, a) by jerk j for time d (eq. 5-7).
+template <class S>
+void advance(S& p, S& v, S& a, const S& j, const S& d) {
+  p += d * (v + d * (a / S(2) + d * j / S(6)));
+  v += d * (a + d * j / S(2));
+  a += d * j;
+}
+
+template <class S>
+S reach_velocity(const S& v, const S& a, const S& jmax) {  // o
+  using std::abs;
+  return v + a * abs(a) / (S(2) * jmax);
+}
+
+template <class S>
+Half<S> half(const S& v, const S& a, const S& vc, const S& amax, const S& jmax) {
+  using std::sqrt;
+  Half<S> h;
+  h.sign = vc >= reach_velocity(v, a, jmax) ? 1 : -1;
+  const S s(h.sign);
+  const S vm = s * v, am = s * a, vcm = s * vc;
+  S x2 = jmax * (vcm - vm) + am * am / S(2);
+  if (x2 < S(0)) x2 = S(0);  // rounding at vc = o
+  const S x = sqrt(x2);
+  if (x <= amax) {
+    h.peak = x;
+    h.t_up = (x - am) / jmax;
+    h.t_down = x / jmax;
+  } else {
+    h.trap = true;
+    h.peak = amax;
+    h.t_up = (amax - am) / jmax;
+    h.t_hold = (vcm - vm - (S(2) * amax * amax - am * am) / (S(2) * jmax)) / amax;
+    h.t_down = amax / jmax;
+  }
+  if (h.t_up < S(0)) h.t_up = S(0);  // rounding at vc = o with a' > 0
+  if (h.t_hold < S(0)) h.t_hold = S(0);
+  S p(0), vv = vm, aa = am;
+  advance(p, vv, aa, jmax, h.t_up);
+  advance(p, vv, aa, S(0), h.t_hold);
+  advance(p, vv, aa, S(-1) * jmax, h.t_down);
+  h.dist = s * p;
+  return h;
+}
+
+}  // namespace otg::type4

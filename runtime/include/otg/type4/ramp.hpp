@@ -1,0 +1,64 @@
+// The "ramp" profiles of Type IV: the acceleration a (sign -s) is first moved only part of the way
+// towards 0, to u (s u <= 0, s u >= s a), then the second half of sign -s takes it to -s w (or
+// holds -s amax) and back to 0 at vt. Jerk: s, -s, [0,] s. This is the paper's Tri half with a
+// peak on the "wrong" side of 0 (verify/TYPE4_ORACLE.md, "Extension"): the acceleration does not
+// pass 0 between the halves, so the junction-velocity parametrization of pair.hpp does not apply.
+// In the frame mirrored by s (a' = s a < 0, u' = s u in [a', 0]):
+//   Tri:  w^2 = u'^2 - a'^2 / 2 + jmax (v' - vt')                       (velocity equation)
+//         phases  +j (u' - a')/j,  -j (u' + w)/j,  +j w/j
+//   Trap: (w > amax)  h = [(2 u'^2 - a'^2 - 2 amax^2) / (2 jmax) - (vt' - v')] / amax
+//         phases  +j (u' - a')/j,  -j (u' + amax)/j,  0 h,  +j amax/j
+#pragma once
+
+#include <cmath>
+
+#include <otg/type4/half.hpp>
+
+namespace otg::type4 {
+
+// The position of a ramp as a function of u may have a maximum and, close to u = 0 where the ramp
+// meets the two-half profiles, a shallow minimum. Root and extremum searches cut [a, 0] into this
+// many parts, each with at most one extremum (crossings.hpp).
+inline constexpr int kRampPieces = 8;
+
+template <class S>
+struct Ramp {
+  int sign = 1;       // s: the sign of the first jerk arc (= -sign of a)
+  bool trap = false;  // the second half holds amax
+  bool ok = false;    // u is admissible and the phases are >= 0
+  S t_up{}, t_mid{}, t_hold{}, t_end{};
+  S dist{};
+  S duration() const { return t_up + t_mid + t_hold + t_end; }
+};
+
+template <class S>
+Ramp<S> ramp(const S& v, const S& a, const S& u, const S& vt, const S& amax, const S& jmax) {
+  using std::sqrt;
+  Ramp<S> r;
+  r.sign = a < S(0) ? 1 : -1;
+  const S s(r.sign);
+  const S vm = s * v, am = s * a, um = s * u, vtm = s * vt;
+  S w2 = um * um - am * am / S(2) + jmax * (vm - vtm);
+  if (w2 < S(0)) return r;
+  S w = sqrt(w2);
+  r.t_up = (um - am) / jmax;
+  if (w <= amax) {
+    r.t_mid = (um + w) / jmax;
+    r.t_end = w / jmax;
+  } else {
+    r.trap = true;
+    r.t_mid = (um + amax) / jmax;
+    r.t_hold = ((S(2) * um * um - am * am - S(2) * amax * amax) / (S(2) * jmax) - (vtm - vm)) / amax;
+    r.t_end = amax / jmax;
+  }
+  r.ok = !(r.t_up < S(0)) && !(r.t_mid < S(0)) && !(r.t_hold < S(0)) && um <= S(0);
+  S p(0), vv = vm, aa = am;
+  advance(p, vv, aa, jmax, r.t_up);
+  advance(p, vv, aa, S(-1) * jmax, r.t_mid);
+  advance(p, vv, aa, S(0), r.t_hold);
+  advance(p, vv, aa, jmax, r.t_end);
+  r.dist = s * p;
+  return r;
+}
+
+}  // namespace otg::type4

@@ -1,0 +1,49 @@
+// The structure of a Type IV profile, read from its name (trees/type4/family.json):
+//   <s1><Tri|Trap|Ramp>[Zero]<s2><Tri|Trap>,  s1, s2 in {Pos, Neg}
+// e.g. PosTrapZeroNegTri. Parsed at compile time from the generated profile_name(), so the solvers
+// need no table that could drift from the family file.
+#pragma once
+
+namespace otg::type4 {
+
+struct Shape {
+  bool valid = false;
+  int s1 = 1, s2 = -1;  // signs of the two halves
+  bool ramp = false;    // first half is a ramp (ramp.hpp)
+  bool trap1 = false, trap2 = false;
+  bool zero = false;    // a constant-velocity phase between the halves
+};
+
+namespace shape_detail {
+constexpr bool starts(const char*& s, const char* w) {
+  const char* p = s;
+  for (; *w != '\0'; ++w, ++p)
+    if (*p != *w) return false;
+  s = p;
+  return true;
+}
+constexpr bool sign(const char*& s, int& out) {
+  if (starts(s, "Pos")) { out = 1; return true; }
+  if (starts(s, "Neg")) { out = -1; return true; }
+  return false;
+}
+}  // namespace shape_detail
+
+constexpr Shape shape_of(const char* name) {
+  using namespace shape_detail;
+  Shape r;
+  const char* s = name;
+  if (!sign(s, r.s1)) return r;
+  if (starts(s, "Trap")) r.trap1 = true;
+  else if (starts(s, "Tri")) r.trap1 = false;
+  else if (starts(s, "Ramp")) r.ramp = true;
+  else return r;
+  r.zero = starts(s, "Zero");
+  if (!sign(s, r.s2)) return r;
+  if (starts(s, "Trap")) r.trap2 = true;
+  else if (!starts(s, "Tri")) return r;
+  r.valid = *s == '\0';
+  return r;
+}
+
+}  // namespace otg::type4

@@ -1,0 +1,126 @@
+// Type IV, Step 1: the time of the profile named by a leaf of tree 1A, 1B or 1C, from the leaf's
+// (transformed) state. Three mechanisms cover every profile of trees/type4/family.json:
+//
+//  * two halves meeting at a junction velocity vj (PosTriNegTrap, ...; half.hpp). In the frame
+//    mirrored by s1 the first half rises from (v, a) to (vj, 0), the second falls to (vt, 0):
+//        P(vj) = reach(v, a -> vj) + change(vj -> vt) = pt - p                    (cf. eq. 46-50)
+//    The velocity and acceleration equations hold by construction; the position equation is one
+//    equation in vj, solved by safeguarded Newton (root.hpp) in the bracket where the named shape
+//    applies:  vj >= max(o, vt),  Tri/Trap of half 1 at vj = v + (amax^2 - a^2/2)/jmax,
+//    of half 2 at vj = vt + amax^2/jmax, |vj| <= vmax. P is not monotone over the whole bracket:
+//    in the mirrored frame of 1B/1C the target lies below P(0) (no stop-and-go reaches it), so
+//    vj = 0 separates the slower root that does not turn back (t_begin: vj <= 0) from the one that
+//    does (t_end: vj >= 0). t_min takes the whole bracket, where P crosses pt - p once.
+//  * Zero: both halves at vj = s1 vmax, cruise for (pt - p - P(vmax)) / vmax (closed form).
+//  * Ramp (ramp.hpp): the parameter is the first arc's end acceleration u in [a, 0].
+// Every solution is checked: its position equation within the position precision eps_p.
+#pragma once
+
+#include <otg/generated/type4/profiles.hpp>
+#include <limits>
+#include <type_traits>
+
+#include <otg/numeric.hpp>
+#include <otg/tree_support.hpp>
+#include <otg/type4/context.hpp>
+#include <otg/type4/half.hpp>
+#include <otg/type4/pair.hpp>
+#include <otg/type4/ramp.hpp>
+#include <otg/type4/root.hpp>
+#include <otg/type4/shape.hpp>
+
+namespace otg::type4 {
+
+using gen::type4::Profile;
+
+// The smallest time after `after` among the solutions of a one-parameter family: roots xs (at most
+// two, crossings.hpp), each timed by `time_of`.
+template <class T, class TimeOf>
+bool earliest(const T* xs, int n, const T& after, const TimeOf& time_of, T& time) {
+  bool found = false;
+  for (int k = 0; k < n; ++k) {
+    const T t = time_of(xs[k]);
+    if (!(t > after) || !num::is_finite(t)) continue;
+    if (!found || t < time) time = t;
+    found = true;
+  }
+  return found;
+}
+
+// Two halves at a junction velocity, in the frame where the first half goes up.
+template <class T>
+bool solve_junction(const Frame<T>& f, const Shape& sh, const T& after, T& time) {
+  using std::max;
+  using std::min;
+  T lo = max(reach_velocity(f.v, f.a, f.jmax), f.vt);
+  T hi = f.vmax;
+  const T v_trap1 = f.v + (f.amax * f.amax - f.a * f.a / 2) / f.jmax;
+  const T v_trap2 = f.vt + f.amax * f.amax / f.jmax;
+  if (sh.trap1) lo = max(lo, v_trap1); else hi = min(hi, v_trap1);
+  if (sh.trap2) lo = max(lo, v_trap2); else hi = min(hi, v_trap2);
+  if (lo > hi) {
+    if (lo - hi > num::tol(f.vmax)) return false;
+    hi = lo;  // a shape boundary: the bracket is one point
+  }
+  T xs[2];
+  auto p = [&f](const auto& vj) { return pair_dist(f, vj); };
+  const int n = crossings(p, lo, hi, f.d, f.eps_p, xs);
+  return earliest(xs, n, after, [&f](const T& vj) { return pair_time(f, vj); }, time);
+}
+
+// Ramp: the end acceleration u of the first arc, in the frame of ramp.hpp (u' in [a', 0]).
+template <class T>
+bool solve_ramp(const Context<T>& c, const Shape& sh, const T& after, T& time) {
+  using std::abs;
+  using std::max;
+  using std::sqrt;
+  const int s = c.a < T(0) ? 1 : -1;
+  if (s != sh.s1 || c.a == T(0)) return false;
+  const T m(s);
+  const T am = m * c.a, vm = m * c.v, vtm = m * c.vt;
+  const T cw = c.jmax * (vm - vtm) - am * am / 2;                    // w^2 = u'^2 + cw
+  const T u_star = -sqrt(max(T(0), T(c.amax * c.amax - cw)));         // w = amax there
+  T lo = am, hi = T(0);
+  if (am * am + cw > c.amax * c.amax) {  // the profile next to the direct one is a Trap
+    if (sh.trap2) hi = u_star; else lo = u_star;
+  } else if (sh.trap2) {
+    return false;
+  }
+  auto x = [&c, m](const auto& um) {
+    using S = std::decay_t<decltype(um)>;
+    return ramp(S(c.v), S(c.a), S(m) * um, S(c.vt), S(c.amax), S(c.jmax)).dist;
+  };
+  T xs[2 * kRampPieces];
+  const int n = crossings_pieces<kRampPieces>(x, lo, hi, T(c.pt - c.p), c.eps_p, xs);
+  return earliest(xs, n, after, [&](const T& um) {
+    const Ramp<T> r = ramp(c.v, c.a, T(m * um), c.vt, c.amax, c.jmax);
+    return r.ok ? r.duration() : std::numeric_limits<T>::quiet_NaN();
+  }, time);
+}
+
+// Zero: cruise at s1 vmax between the two halves.
+template <class T>
+bool solve_cruise(const Frame<T>& f, const T& after, T& time) {
+  const Half<T> h1 = half(f.v, f.a, f.vmax, f.amax, f.jmax);
+  const Half<T> h2 = half(f.vmax, T(0), f.vt, f.amax, f.jmax);
+  T tc = (f.d - h1.dist - h2.dist) / f.vmax;
+  if (!num::clamp_nonnegative(tc, T(f.eps_p / f.vmax))) return false;
+  time = h1.duration() + tc + h2.duration();
+  return time > after;
+}
+
+// The earliest time later than `after` at which profile `prof` reaches the target from the
+// context's state (after = -infinity: its fastest solution); false when there is none. Trees 1B
+// and 1C pass the previous tree's time (minus the context's elapsed time): t_begin is the first
+// solution after t_min, t_end the first after t_begin (paper Sec. VI-A.2).
+template <class T>
+bool solve_time(Profile prof, const Context<T>& c, const T& after, T& time) {
+  const Shape sh = shape_of(gen::type4::profile_name(prof));
+  if (!sh.valid) return false;
+  if (sh.ramp) return solve_ramp(c, sh, after, time);
+  const Frame<T> f = Frame<T>::make(sh.s1, c.v, c.a, c.vt, T(c.pt - c.p), c.vmax, c.amax, c.jmax, c.eps_p);
+  if (sh.zero) return solve_cruise(f, after, time);
+  return solve_junction(f, sh, after, time);
+}
+
+}  // namespace otg::type4

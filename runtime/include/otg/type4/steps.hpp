@@ -1,0 +1,118 @@
+// Type IV Step 1 for one DOF: evaluate the generated trees 1A, 1B, 1C, then solve the leaf's profile
+// (step1_solvers.hpp). Like type2/steps.hpp, every function takes a *tree set* (members t1a, t1b,
+// t1c with evaluate(Context<T>&, Probe&) and computes) so that the verifier can substitute trees.
+#pragma once
+
+#include <limits>
+
+#include <otg/generated/type4/trees.hpp>
+#include <otg/status.hpp>
+#include <otg/tree_support.hpp>
+#include <otg/type4/context.hpp>
+#include <otg/type4/step1_solvers.hpp>
+
+namespace otg::type4 {
+
+using gen::type4::mirror;
+
+template <class T>
+struct TreeTime {
+  Status status = Status::ok;
+  Profile profile = Profile::None;
+  T time{};
+  int leaf = -1;    // node index of the leaf reached
+  int solves = 0;   // profile solvers called
+};
+
+struct GeneratedTrees {
+  gen::type4::Tree1A t1a;
+  gen::type4::Tree1B t1b;
+  gen::type4::Tree1C t1c;
+};
+
+// One Step 1 tree. Every candidate of the leaf is solved and the earliest time later than `after`
+// is taken (1A: after = -infinity; 1B: t_min; 1C: t_begin); a finished leaf has one candidate.
+template <class TreeT, class T, class Probe>
+TreeTime<T> run_time_tree(const TreeT& tree, const DofProblem<T>& q, Probe& probe,
+                          const T& after = -std::numeric_limits<T>::infinity()) {
+  TreeTime<T> r;
+  Context<T> c = Context<T>::from(q);
+  const auto leaf = tree.evaluate(c, probe);
+  if (!leaf.ok()) { r.status = Status::action_failed; return r; }
+  r.leaf = leaf.node;
+  // a solution at `after` itself is the previous boundary found again (a double root)
+  const T later = after + num::loose_tol(T(1 + (after < T(0) ? T(0) : after)));
+  bool found = false;
+  for (int k = 0; k < leaf.count; ++k) {
+    const Profile prof = leaf.profiles[k];
+    if (prof == Profile::None) { r.profile = Profile::None; return r; }
+    T t;
+    ++r.solves;
+    if (solve_time(prof, c, T(later - c.elapsed), t) && (!found || c.elapsed + t < r.time)) {
+      r.profile = c.sign < T(0) ? mirror(prof) : prof;
+      r.time = c.elapsed + t;
+      found = true;
+    }
+  }
+  if (!found) r.status = Status::no_solution;
+  return r;
+}
+
+template <class T>
+struct DofStep1 {
+  Status status = Status::ok;
+  T t_min{};
+  bool has_interval = false;
+  T t_begin{}, t_end{};
+  Profile profile_min = Profile::None;
+  Profile profile_begin = Profile::None, profile_end = Profile::None;
+  int solves = 0;  // profile solvers called by the three trees
+};
+
+template <class Trees, class T, class P1A, class P1B, class P1C>
+DofStep1<T> step1(const Trees& trees, const DofProblem<T>& q, P1A& pa, P1B& pb, P1C& pc) {
+  DofStep1<T> r;
+  const auto a = run_time_tree(trees.t1a, q, pa);
+  r.solves += a.solves;
+  if (a.status != Status::ok) { r.status = a.status; return r; }
+  if (a.profile == Profile::None) { r.status = Status::inconsistent; return r; }
+  r.t_min = a.time;
+  r.profile_min = a.profile;
+  const auto b = run_time_tree(trees.t1b, q, pb, r.t_min);
+  r.solves += b.solves;
+  if (b.status != Status::ok) { r.status = b.status; return r; }
+  const auto c = run_time_tree(trees.t1c, q, pc, b.profile == Profile::None ? r.t_min : b.time);
+  r.solves += c.solves;
+  if (c.status != Status::ok) { r.status = c.status; return r; }
+  if ((b.profile == Profile::None) != (c.profile == Profile::None)) {
+    r.status = Status::inconsistent;
+    return r;
+  }
+  if (b.profile != Profile::None) {
+    // t_min <= t_begin <= t_end (paper Sec. VI-A.2), up to rounding where two of them meet
+    const T slack = num::loose_tol(c.time);
+    if (b.time < r.t_min - slack || c.time < b.time - slack) {
+      r.status = Status::inconsistent;
+      return r;
+    }
+    r.t_begin = b.time < r.t_min ? r.t_min : b.time;
+    r.t_end = c.time < r.t_begin ? r.t_begin : c.time;
+    r.has_interval = r.t_end > r.t_begin;
+    r.profile_begin = b.profile;
+    r.profile_end = c.profile;
+  }
+  return r;
+}
+
+template <class T, class P1A = const NoProbe, class P1B = const NoProbe, class P1C = const NoProbe>
+DofStep1<T> step1(const DofProblem<T>& q, P1A& pa, P1B& pb, P1C& pc) {
+  return step1(GeneratedTrees{}, q, pa, pb, pc);
+}
+
+template <class T>
+DofStep1<T> step1(const DofProblem<T>& q) {
+  const NoProbe n;
+  return step1(q, n, n, n);
+}
+
+}  // namespace otg::type4
