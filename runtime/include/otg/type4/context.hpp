@@ -1,7 +1,7 @@
 // The state a Type IV tree works on (trees/FORMAT.md, family "type4", control "j"): the DOF's
 // problem transformed by the edge actions taken so far. `phase` applies a constant jerk for a
 // duration and, in Step 2, emits the segment; `negate` mirrors the problem. The family functions of
-// trees/type4/family.json (reach_dist, change_dist, ramp_dist, ramp_peak, dip_junction, turn_junction) are its const members.
+// trees/type4/family.json (reach_dist, change_dist, ramp_dist, ramp_peak, dip_junction, turn_junction, pair_time, cruise_dist) are its const members.
 #pragma once
 
 #include <type_traits>
@@ -29,9 +29,13 @@ struct Context : PhaseLog<T> {
     c.p = q.p; c.v = q.v; c.a = q.a; c.pt = q.pt; c.vt = q.vt;
     c.vmax = q.vmax; c.amax = q.amax; c.jmax = q.jmax;
     c.t = t_left;
-    // the longest phase: a velocity change across the whole range, with the acceleration ramps
-    c.eps_p = num::position_precision(q.p, q.pt, q.v, q.vt, q.vmax,
-                                      T(2 * q.vmax / q.amax + 2 * q.amax / q.jmax));
+    // the longest phase: a velocity change across the whole range, with the acceleration ramps;
+    // a state outside the limits first travels with the brake (its time and its peak velocity)
+    using std::abs;
+    const T v_peak = abs(q.v) + q.a * q.a / (2 * q.jmax);
+    const T brake = abs(q.a) / q.jmax + v_peak / q.amax;
+    c.eps_p = num::position_precision(q.p, q.pt, v_peak, q.vt, q.vmax,
+                                      T(2 * q.vmax / q.amax + 2 * q.amax / q.jmax + brake));
     return c;
   }
 
@@ -44,6 +48,12 @@ struct Context : PhaseLog<T> {
   T reach_dist(const T& vc) const { return half(v, a, vc, amax, jmax).dist; }
   T change_dist(const T& v1, const T& v2) const { return half(v1, T(0), v2, amax, jmax).dist; }
   T ramp_dist(const T& u) const { return ramp(v, a, u, vt, amax, jmax).dist; }
+  // Step 2: duration of the two halves meeting at vj, and the position change of the cruise
+  // family (step2_solvers.hpp): the halves with a cruise at vj for the rest of the time t.
+  T pair_time(const T& vj) const {
+    return half(v, a, vj, amax, jmax).duration() + half(vj, T(0), vt, amax, jmax).duration();
+  }
+  T cruise_dist(const T& vj) const { return reach_dist(vj) + change_dist(vj, vt) + vj * (t - pair_time(vj)); }
   // The first-arc end acceleration between u0 and 0 where the ramp profile reaches farthest (its
   // position may have two interior extrema: see kRampPieces).
   T ramp_peak(const T& u0) const {

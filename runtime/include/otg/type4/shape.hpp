@@ -1,6 +1,6 @@
 // The structure of a Type IV profile, read from its name (trees/type4/family.json):
-//   <s1><Tri|Trap|Ramp>[Zero]<s2><Tri|Trap>,  s1, s2 in {Pos, Neg}
-// e.g. PosTrapZeroNegTri. Parsed at compile time from the generated profile_name(), so the solvers
+//   <s1><Tri|Trap|Ramp>[Zero|Dip]<s2><Tri|Trap>[Zero],  s1, s2 in {Pos, Neg}
+// e.g. PosTrapZeroNegTri; a trailing Zero is a cruise at vt after the second half (Step 2 ramps). Parsed at compile time from the generated profile_name(), so the solvers
 // need no table that could drift from the family file.
 #pragma once
 
@@ -12,6 +12,8 @@ struct Shape {
   bool ramp = false;    // first half is a ramp (ramp.hpp)
   bool trap1 = false, trap2 = false;
   bool zero = false;    // a constant-velocity phase between the halves
+  bool dip = false;     // the acceleration only dips between same-sign halves (Step 2, dip.hpp)
+  bool end_zero = false;  // a constant-velocity phase at vt after the second half
 };
 
 namespace shape_detail {
@@ -39,9 +41,11 @@ constexpr Shape shape_of(const char* name) {
   else if (starts(s, "Ramp")) r.ramp = true;
   else return r;
   r.zero = starts(s, "Zero");
+  if (!r.zero) r.dip = starts(s, "Dip");
   if (!sign(s, r.s2)) return r;
   if (starts(s, "Trap")) r.trap2 = true;
   else if (!starts(s, "Tri")) return r;
+  r.end_zero = starts(s, "Zero");
   r.valid = *s == '\0';
   return r;
 }

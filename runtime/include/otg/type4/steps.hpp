@@ -10,6 +10,7 @@
 #include <otg/tree_support.hpp>
 #include <otg/type4/context.hpp>
 #include <otg/type4/step1_solvers.hpp>
+#include <otg/type4/step2_solvers.hpp>
 
 namespace otg::type4 {
 
@@ -28,6 +29,7 @@ struct GeneratedTrees {
   gen::type4::Tree1A t1a;
   gen::type4::Tree1B t1b;
   gen::type4::Tree1C t1c;
+  gen::type4::Tree2 t2;
 };
 
 // One Step 1 tree. Every candidate of the leaf is solved and the earliest time later than `after`
@@ -113,6 +115,39 @@ template <class T>
 DofStep1<T> step1(const DofProblem<T>& q) {
   const NoProbe n;
   return step1(q, n, n, n);
+}
+
+// Step 2 of one DOF: the profile reaching (pt, vt, 0) exactly at t_sync, written to `traj`. The
+// leaf's candidates are tried in order; the first that has a solution is taken.
+template <class Trees, class T, class Probe>
+Status step2(const Trees& trees, const DofProblem<T>& q, const T& t_sync, DofTrajectory<T>& traj,
+             Profile& profile, Probe& probe) {
+  traj.clear();
+  Context<T> c = Context<T>::from(q, t_sync);
+  c.sink = &traj;
+  const auto leaf = trees.t2.evaluate(c, probe);
+  if (!leaf.ok()) return Status::action_failed;
+  for (int k = 0; k < leaf.count; ++k) {
+    if (solve_profile(leaf.profiles[k], c)) {
+      profile = c.sign < T(0) ? mirror(leaf.profiles[k]) : leaf.profiles[k];
+      traj.duration = t_sync;
+      traj.end = {q.pt, q.vt, T(0)};
+      return Status::ok;
+    }
+  }
+  return Status::no_solution;
+}
+
+template <class T, class Probe = const NoProbe>
+Status step2(const DofProblem<T>& q, const T& t_sync, DofTrajectory<T>& traj, Profile& profile,
+             Probe& probe) {
+  return step2(GeneratedTrees{}, q, t_sync, traj, profile, probe);
+}
+
+template <class T>
+Status step2(const DofProblem<T>& q, const T& t_sync, DofTrajectory<T>& traj, Profile& profile) {
+  const NoProbe n;
+  return step2(q, t_sync, traj, profile, n);
 }
 
 }  // namespace otg::type4

@@ -1,0 +1,286 @@
+// Type IV, Step 2: a profile that reaches (pt, vt, 0) exactly when the time c.t left until t_sync
+// has passed (paper Sec. VI-B, Fig. 13). Every Step 1 family gets one extra constant-velocity phase:
+//
+//  * cruise family <s1><X>Zero<s2><Y>: half 1 to a junction velocity vj, cruise at vj for
+//        tc(vj) = t - T1(vj) - T2(vj) >= 0,  half 2 to vt;
+//    position X(vj) = D1 + vj tc + D2 = pt - p                                      (cf. eq. 51-64)
+//    (in the frame of half 1 going up; s2 = -s1: vj >= max(o, vt); s2 = s1: o <= vj <= vt).
+//  * ramp family <s1>Ramp<s2><Y>Zero: the ramp of ramp.hpp reaches vt early, then cruises at vt:
+//        X(u) = R(u) + vt (t - T_ramp(u)).
+// The admissible parameters (tc >= 0) form at most two pieces (T has at most one extremum in a
+// shape's bracket); in each, X is found by the same safeguarded Newton as Step 1 (crossings.hpp).
+// Step 2 needs any solution, not the fastest: the first one found is applied to the context, which
+// emits the segments, and the final state is checked against the precision contract.
+#pragma once
+
+#include <limits>
+#include <type_traits>
+
+#include <otg/generated/type4/profiles.hpp>
+#include <otg/numeric.hpp>
+#include <otg/type4/context.hpp>
+#include <otg/type4/crossings.hpp>
+#include <otg/type4/dip.hpp>
+#include <otg/type4/half.hpp>
+#include <otg/type4/pair.hpp>
+#include <otg/type4/ramp.hpp>
+#include <otg/type4/shape.hpp>
+
+namespace otg::type4 {
+
+using gen::type4::Profile;
+
+namespace step2_detail {
+
+// Pieces of [lo, hi] where time(x) <= t (time with at most one extremum); returns their number.
+template <class T, class Time>
+int admissible(const Time& time, const T& lo, const T& hi, const T& t, const T& ttol, T (&out)[2][2]) {
+  if (!(lo <= hi)) return 0;
+  T r[2];
+  const int n = crossings(time, lo, hi, t, ttol, r);
+  // the breakpoints lo, roots, hi split [lo, hi]; keep the parts whose midpoint is admissible
+  T pts[4];
+  int m = 0;
+  pts[m++] = lo;
+  for (int k = 0; k < n; ++k) pts[m++] = r[k];
+  pts[m++] = hi;
+  int pieces = 0;
+  for (int k = 0; k + 1 < m; ++k) {
+    const T mid = pts[k] + (pts[k + 1] - pts[k]) / 2;
+    if (value_of(time(Dual<T>(mid))) > t + ttol) continue;
+    if (pieces > 0 && out[pieces - 1][1] == pts[k]) { out[pieces - 1][1] = pts[k + 1]; continue; }
+    if (pieces == 2) break;
+    out[pieces][0] = pts[k];
+    out[pieces][1] = pts[k + 1];
+    ++pieces;
+  }
+  return pieces;
+}
+
+template <class T>
+T scale_p(const Context<T>& c) {
+  using std::abs;
+  return abs(c.p) + abs(c.pt) + (abs(c.v) + abs(c.vt) + c.vmax) * (c.t + c.amax / c.jmax);
+}
+
+// Apply phases (own-frame jerks) and check the precision contract at the end.
+template <class T>
+bool finish(Context<T>& c, const T& p_scale, const T& v_scale) {
+  using std::abs;
+  const T p_prec = 2 * c.eps_p > num::precision(p_scale) ? T(2 * c.eps_p) : num::precision(p_scale);
+  return abs(c.p - c.pt) <= p_prec && abs(c.v - c.vt) <= num::precision(v_scale) &&
+         abs(c.a) <= num::precision(T(c.amax * (1 + c.t))) && abs(c.t) <= num::loose_tol(T(1 + c.elapsed));
+}
+
+template <class T>
+bool apply_half(Context<T>& c, const T& s, const Half<T>& h) {
+  const T j = s * T(h.sign) * c.jmax;
+  return c.phase(j, h.t_up) && c.phase(T(0), h.t_hold) && c.phase(T(-j), h.t_down);
+}
+
+// Cruise family in the frame mirrored by s1 (half 1 goes up); s2f = s1 * s2.
+template <class T>
+bool solve_cruise_family(Context<T>& c, const Shape& sh) {
+  using std::abs;
+  using std::max;
+  using std::min;
+  const Frame<T> f = Frame<T>::make(sh.s1, c.v, c.a, c.vt, T(c.pt - c.p), c.vmax, c.amax, c.jmax, c.eps_p);
+  const int s2f = sh.s1 * sh.s2;
+  const T o = reach_velocity(f.v, f.a, f.jmax);
+  T lo = o, hi = f.vmax;
+  if (s2f < 0) lo = max(lo, f.vt); else hi = min(hi, f.vt);
+  const T v_trap1 = f.v + (f.amax * f.amax - f.a * f.a / 2) / f.jmax;
+  if (sh.trap1) lo = max(lo, v_trap1); else hi = min(hi, v_trap1);
+  const T v_trap2 = s2f < 0 ? T(f.vt + f.amax * f.amax / f.jmax) : T(f.vt - f.amax * f.amax / f.jmax);
+  if ((s2f < 0) == sh.trap2) lo = max(lo, v_trap2); else hi = min(hi, v_trap2);
+  if (lo > hi) {
+    if (lo - hi > num::tol(f.vmax)) return false;
+    hi = lo;
+  }
+  const T t = c.t;
+  auto time = [&f](const auto& vj) {
+    using S = std::decay_t<decltype(vj)>;
+    return half(S(f.v), S(f.a), vj, S(f.amax), S(f.jmax)).duration() +
+           half(vj, S(T(0)), S(f.vt), S(f.amax), S(f.jmax)).duration();
+  };
+  auto x = [&f, &time, t](const auto& vj) {
+    using S = std::decay_t<decltype(vj)>;
+    return pair_dist(f, vj) + vj * (S(t) - time(vj));
+  };
+  T pieces[2][2];
+  const int np = admissible(time, lo, hi, t, num::loose_tol(T(1 + t)), pieces);
+  const T p_scale = scale_p(c), v_scale = c.vmax + abs(c.v) + abs(c.vt) + c.amax * c.t;
+  for (int k = 0; k < np; ++k) {
+    T r[2];
+    const int n = crossings(x, pieces[k][0], pieces[k][1], f.d, f.eps_p, r);
+    for (int i = 0; i < n; ++i) {
+      const Half<T> h1 = half(f.v, f.a, r[i], f.amax, f.jmax);
+      const Half<T> h2 = half(r[i], T(0), f.vt, f.amax, f.jmax);
+      T tc = t - h1.duration() - h2.duration();
+      if (!num::clamp_nonnegative(tc, num::loose_tol(T(1 + t)))) continue;
+      const Context<T> start = c;
+      const int segs = c.sink ? c.sink->count : 0;
+      const T s(sh.s1);
+      // the cruise runs at the junction velocity itself, not at the half's rounded end state:
+      // over a long cruise a rounding of the velocity would carry the position off the target
+      if (apply_half(c, s, h1) && (c.v = s * r[i], c.a = T(0), c.phase(T(0), tc)) &&
+          apply_half(c, s, h2) && finish(c, p_scale, v_scale))
+        return true;
+      c = start;
+      if (c.sink) c.sink->count = segs;
+    }
+  }
+  return false;
+}
+
+// Ramp, then cruise at vt.
+template <class T>
+bool solve_ramp_cruise(Context<T>& c, const Shape& sh) {
+  using std::abs;
+  using std::max;
+  using std::sqrt;
+  const int s = c.a < T(0) ? 1 : -1;
+  if (s != sh.s1 || c.a == T(0)) return false;
+  const T m(s);
+  const T am = m * c.a, vm = m * c.v, vtm = m * c.vt;
+  const T cw = c.jmax * (vm - vtm) - am * am / 2;
+  const T u_star = -sqrt(max(T(0), T(c.amax * c.amax - cw)));
+  T lo = am, hi = T(0);
+  if (am * am + cw > c.amax * c.amax) {
+    if (sh.trap2) hi = u_star; else lo = u_star;
+  } else if (sh.trap2) {
+    return false;
+  }
+  const T t = c.t;
+  auto time = [&c, m](const auto& um) {
+    using S = std::decay_t<decltype(um)>;
+    return ramp(S(c.v), S(c.a), S(m) * um, S(c.vt), S(c.amax), S(c.jmax)).duration();
+  };
+  auto x = [&c, m, t, &time](const auto& um) {
+    using S = std::decay_t<decltype(um)>;
+    return ramp(S(c.v), S(c.a), S(m) * um, S(c.vt), S(c.amax), S(c.jmax)).dist +
+           S(c.vt) * (S(t) - time(um));
+  };
+  T pieces[2][2];
+  const int np = admissible(time, lo, hi, t, num::loose_tol(T(1 + t)), pieces);
+  const T p_scale = scale_p(c), v_scale = c.vmax + abs(c.v) + abs(c.vt) + c.amax * c.t;
+  for (int k = 0; k < np; ++k) {
+    T r[2 * kRampPieces];
+    const int n = crossings_pieces<kRampPieces>(x, pieces[k][0], pieces[k][1], T(c.pt - c.p), c.eps_p, r);
+    for (int i = 0; i < n; ++i) {
+      const Ramp<T> rp = ramp(c.v, c.a, T(m * r[i]), c.vt, c.amax, c.jmax);
+      if (!rp.ok) continue;
+      T tc = t - rp.duration();
+      if (!num::clamp_nonnegative(tc, num::loose_tol(T(1 + t)))) continue;
+      const Context<T> start = c;
+      const int segs = c.sink ? c.sink->count : 0;
+      const T j = m * c.jmax;
+      if (c.phase(j, rp.t_up) && c.phase(T(-j), rp.t_mid) && c.phase(T(0), rp.t_hold) &&
+          c.phase(j, rp.t_end) && (c.v = c.vt, c.a = T(0), c.phase(T(0), tc)) &&
+          finish(c, p_scale, v_scale))
+        return true;
+      c = start;
+      if (c.sink) c.sink->count = segs;
+    }
+  }
+  return false;
+}
+
+// Dip family: both halves of sign s1 (s2 = s1) without a = 0 between them (dip.hpp). The dip
+// acceleration a_d is found on a grid of the range where the shape's square root is real
+// (dip_ranges), refined by safeguarded Newton; the grid finds every piece of that range where the
+// position crosses the target, also when the peaks' limits make only part of it valid.
+// The grid (fractions of the range) is dense at both ends, where the two Tri-Tri branches meet and
+// where the peaks reach their limits.
+inline constexpr double kDipGrid[] = {0, 1e-6, 1e-4, 1e-3, 0.01, 0.03, 0.07, 0.15, 0.25, 0.375, 0.5,
+                                      0.625, 0.75, 0.85, 0.93, 0.97, 0.99, 0.999, 0.9999, 0.999999, 1};
+inline constexpr int kDipGridSize = sizeof(kDipGrid) / sizeof(kDipGrid[0]);
+
+template <class T>
+bool solve_dip(Context<T>& c, const Shape& sh) {
+  using std::abs;
+  if (sh.s2 != sh.s1) return false;
+  const T m(sh.s1);
+  const T v = m * c.v, a = m * c.a, vt = m * c.vt, d = m * (c.pt - c.p), t = c.t;
+  const T A = c.amax, J = c.jmax;
+  const T tol = num::tol(T(A + J * t));
+  const T p_scale = scale_p(c), v_scale = c.vmax + abs(c.v) + abs(c.vt) + c.amax * c.t;
+  auto apply = [&](const Dip<T>& x) {
+    const Context<T> start = c;
+    const int segs = c.sink ? c.sink->count : 0;
+    const T j = m * J;
+    if (c.phase(j, x.t1) && c.phase(T(0), x.h1) && c.phase(T(-j), x.t2) && c.phase(j, x.t3) &&
+        c.phase(T(0), x.h2) && c.phase(T(-j), x.t4) && finish(c, p_scale, v_scale))
+      return true;
+    c = start;
+    if (c.sink) c.sink->count = segs;
+    return false;
+  };
+  if (sh.trap1 && sh.trap2) {
+    const Dip<T> x = dip_trap_trap(v, a, vt, d, t, A, J, tol);
+    return x.ok && apply(x);
+  }
+  DipShape shapes[2];
+  int ns = 0;
+  if (!sh.trap1 && !sh.trap2) { shapes[ns++] = DipShape::tri_tri_hi; shapes[ns++] = DipShape::tri_tri_lo; }
+  else if (sh.trap1) shapes[ns++] = DipShape::trap_tri;
+  else shapes[ns++] = DipShape::tri_trap;
+  for (int k = 0; k < ns; ++k) {
+    const DipShape shape = shapes[k];
+    auto f = [&](const auto& ad) {
+      using S = std::decay_t<decltype(ad)>;
+      const Dip<S> x = dip(S(v), S(a), S(vt), S(t), S(A), S(J), ad, shape, S(tol), S(c.vmax));
+      return x.ok ? S(x.dist - S(d)) : S(std::numeric_limits<T>::quiet_NaN());
+    };
+    T ranges[2][2];
+    const int nr = dip_ranges(v, a, vt, t, A, J, shape, ranges);
+    auto try_root = [&](const T& x0, const T& x1) {
+      T r;
+      auto fd = [&f](const Dual<T>& z) { return f(z); };
+      if (!find_root(fd, x0, x1, c.eps_p, r)) return false;
+      const Dip<T> x = dip(v, a, vt, t, A, J, r, shape, tol, c.vmax);
+      return x.ok && abs(x.dist - d) <= 2 * c.eps_p && apply(x);
+    };
+    for (int q = 0; q < nr; ++q) {
+      const T lo = ranges[q][0], hi = ranges[q][1];
+      T prev_x = lo, prev_f = f(lo);
+      for (int i = 1; i < kDipGridSize; ++i) {
+        const T xi = i + 1 == kDipGridSize ? hi : T(lo + (hi - lo) * T(kDipGrid[i]));
+        const T fi = f(xi);
+        const bool v0 = num::is_finite(prev_f), v1 = num::is_finite(fi);
+        if (v0 && v1) {
+          if (((prev_f < T(0)) != (fi < T(0)) || fi == T(0)) && try_root(prev_x, xi)) return true;
+        } else if (v0 != v1) {
+          // a validity boundary in between: find it, then look for a crossing on the valid side
+          T good = v0 ? prev_x : xi, bad = v0 ? xi : prev_x;
+          for (int it = 0; it < 48; ++it) {
+            const T mid = good + (bad - good) / 2;
+            if (num::is_finite(f(mid))) good = mid; else bad = mid;
+          }
+          const T fg = f(good), fe = v0 ? prev_f : fi;
+          if (((fg < T(0)) != (fe < T(0)) || fg == T(0)) &&
+              try_root(v0 ? prev_x : good, v0 ? good : xi))
+            return true;
+        }
+        prev_x = xi;
+        prev_f = fi;
+      }
+    }
+  }
+  return false;
+}
+
+}  // namespace step2_detail
+
+// Apply profile `prof` for the time c.t; false (context unchanged) when it has no solution.
+template <class T>
+bool solve_profile(Profile prof, Context<T>& c) {
+  const Shape sh = shape_of(gen::type4::profile_name(prof));
+  if (!sh.valid) return false;
+  if (sh.ramp) return sh.end_zero && step2_detail::solve_ramp_cruise(c, sh);
+  if (sh.dip) return step2_detail::solve_dip(c, sh);
+  if (!sh.zero) return false;  // every other Step 2 profile has a constant-velocity phase
+  return step2_detail::solve_cruise_family(c, sh);
+}
+
+}  // namespace otg::type4
