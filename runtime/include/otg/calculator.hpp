@@ -1,5 +1,6 @@
 // One complete calculation (paper Fig. 5): Step 1 per selected DOF, t_sync, Step 2 per DOF.
-// The family of each DOF follows from its limits: no jerk limit = Type II.
+// The family of each DOF follows from its limits: no jerk limit (max_jerk = +inf) = Type II,
+// a finite jerk limit = Type IV; DOFs of both families synchronize with each other.
 #pragma once
 
 #include <cmath>
@@ -12,6 +13,7 @@
 #include <otg/sync.hpp>
 #include <otg/trajectory.hpp>
 #include <otg/type2/steps.hpp>
+#include <otg/type4/steps.hpp>
 #include <otg/validate.hpp>
 
 namespace otg {
@@ -25,6 +27,17 @@ constexpr ErrorCode error_of(Status s) noexcept {
     case Status::inconsistent: return ErrorCode::inconsistent;
   }
   return ErrorCode::no_solution;
+}
+
+// Copy one DOF's Step 1 result (either family) into its timing; returns its status.
+template <class Step1, class T>
+Status take_step1(const Step1& s1, DofTiming<T>& tk, const char*& profile_min) noexcept {
+  tk.t_min = s1.t_min;
+  tk.has_interval = s1.has_interval;
+  tk.t_begin = s1.t_begin;
+  tk.t_end = s1.t_end;
+  profile_min = profile_name(s1.profile_min);  // found by ADL in the family's gen namespace
+  return s1.status;
 }
 
 template <std::size_t N, class T>
@@ -43,7 +56,8 @@ template <class T>
 T time_precision(const DofProblem<T>& q) noexcept {
   using std::abs;
   using std::sqrt;
-  const T eps_p = type2::Context<T>::from(q).eps_p;
+  const T eps_p = num::is_finite(q.jmax) ? type4::Context<T>::from(q).eps_p
+                                         : type2::Context<T>::from(q).eps_p;
   const T speed = abs(q.v) > abs(q.vt) ? T(abs(q.v)) : T(abs(q.vt));
   const T at_root = 2 * sqrt(T(eps_p / q.amax));
   return speed * at_root > eps_p ? T(eps_p / speed) : at_root;
@@ -73,18 +87,18 @@ Result calculate(const Input<N, T>& in, Trajectory<N, T>& out, Diagnostic& diag)
       out.hold[k] = {in.current_position[k], in.current_velocity[k], in.current_acceleration[k]};
       continue;
     }
-    const auto s1 = type2::step1(detail::problem_of(in, k));
-    if (s1.status != Status::ok) {
-      diag = {detail::error_of(s1.status), static_cast<int>(k), "step1"};
+    const DofProblem<T> q = detail::problem_of(in, k);
+    const Status status = num::is_finite(q.jmax)
+                              ? detail::take_step1(type4::step1(q), tk, out.profile_min[k])
+                              : detail::take_step1(type2::step1(q), tk, out.profile_min[k]);
+    if (status != Status::ok) {
+      tk = DofTiming<T>{};
+      out.profile_min[k] = "";
+      diag = {detail::error_of(status), static_cast<int>(k), "step1"};
       return Result::error_no_solution;
     }
     tk.enabled = true;
-    tk.t_min = s1.t_min;
-    tk.has_interval = s1.has_interval;
-    tk.t_begin = s1.t_begin;
-    tk.t_end = s1.t_end;
-    tk.t_precision = time_precision(detail::problem_of(in, k));
-    out.profile_min[k] = gen::type2::profile_name(s1.profile_min);
+    tk.t_precision = time_precision(q);
   }
   const T t_sync = synchronize<T>(n, [&](std::size_t k) -> const DofTiming<T>& {
     return out.timing[k];
@@ -98,13 +112,32 @@ Result calculate(const Input<N, T>& in, Trajectory<N, T>& out, Diagnostic& diag)
   // Step 2
   for (std::size_t k = 0; k < n; ++k) {
     if (!in.enabled[k]) continue;
-    gen::type2::Profile prof{};
-    const Status s = type2::step2(detail::problem_of(in, k), t_sync, out.dof[k], prof);
+    const DofProblem<T> q = detail::problem_of(in, k);
+    Status s;
+    if (num::is_finite(q.jmax)) {
+      gen::type4::Profile prof{};
+      s = type4::step2(q, t_sync, out.dof[k], prof);
+      // t_sync a few ulps past a t_min or t_begin that opens a hole (two DOFs on their switching
+      // surfaces, online): solve at that instant and stretch the last phase to t_sync; the end
+      // moves by at most speed * t_precision, i.e. the position precision (time_precision above)
+      const DofTiming<T>& tk = out.timing[k];
+      const T slack = tk.t_precision + num::tol(t_sync);
+      for (const T& anchor : {tk.t_begin, tk.t_min}) {
+        if (s == Status::ok || !(anchor > T(0)) || !(t_sync - anchor <= slack) || t_sync < anchor) continue;
+        s = type4::step2(q, anchor, out.dof[k], prof);
+        if (s == Status::ok) out.dof[k].duration = t_sync;
+      }
+      out.profile[k] = gen::type4::profile_name(prof);
+    } else {
+      gen::type2::Profile prof{};
+      s = type2::step2(q, t_sync, out.dof[k], prof);
+      out.profile[k] = gen::type2::profile_name(prof);
+    }
     if (s != Status::ok) {
+      out.profile[k] = "";
       diag = {detail::error_of(s), static_cast<int>(k), "step2"};
       return Result::error_no_solution;
     }
-    out.profile[k] = gen::type2::profile_name(prof);
   }
   return Result::finished;
 }

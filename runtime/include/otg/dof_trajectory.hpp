@@ -28,10 +28,11 @@ struct DofTrajectory {
   }
 
   // State at time t (clamped to t >= 0); after `duration` the end velocity is held.
-  // The last segment is evaluated backward from the end state, the target itself: online, the
-  // state fed back during the last phase is then the target minus the rest of the phase, every
-  // cycle anew, instead of the sum of all the increments so far, whose correlated rounding
-  // would carry the state off the switching surface it travels on.
+  // The segments after the last cruise (a = 0, j = 0; all segments when there is none) are
+  // evaluated backward from the end state, the target itself: online, the state fed back while
+  // the DOF approaches its target is then the target minus the rest of the motion, every cycle
+  // anew, instead of the sum of all the increments so far, whose correlated rounding would carry
+  // the state off the switching surface it travels on (e.g. the direct velocity change).
   MotionState<T> at(const T& t) const noexcept {
     if (!(t < duration)) {
       const T tau = t - duration;
@@ -41,12 +42,25 @@ struct DofTrajectory {
     int k = 0;
     while (k + 1 < count && !(t < segments[static_cast<std::size_t>(k + 1)].t0)) ++k;
     const T tt = t < T(0) ? T(0) : t;
-    const Segment<T>& s = segments[static_cast<std::size_t>(k)];
-    if (k + 1 < count) return s.at(tt);
-    const T tau = tt - duration;                      // <= 0
-    const T a_end = s.a + s.j * (duration - s.t0);     // acceleration at the end of the segment
-    return {end.p + tau * (end.v + tau * (a_end / 2 + tau * s.j / 6)),
-            end.v + tau * (a_end + tau * s.j / 2), a_end + tau * s.j};
+    int cruise = -1;
+    for (int i = count - 1; i >= 0; --i) {
+      const Segment<T>& s = segments[static_cast<std::size_t>(i)];
+      if (s.a == T(0) && s.j == T(0)) { cruise = i; break; }
+    }
+    if (k <= cruise) return segments[static_cast<std::size_t>(k)].at(tt);
+    // backward from the end: the state at the end of segment k, then back to tt
+    const Segment<T>& last = segments[static_cast<std::size_t>(count - 1)];
+    T p = end.p, v = end.v, a = last.a + last.j * (duration - last.t0);
+    for (int i = count - 1; i >= k; --i) {
+      const Segment<T>& s = segments[static_cast<std::size_t>(i)];
+      const T seg_end = i + 1 < count ? segments[static_cast<std::size_t>(i + 1)].t0 : duration;
+      const T d = (i == k ? tt : s.t0) - seg_end;  // <= 0
+      p += d * (v + d * (a / 2 + d * s.j / 6));
+      v += d * (a + d * s.j / 2);
+      a += d * s.j;
+      if (i == k) break;
+    }
+    return {p, v, a};
   }
 };
 

@@ -56,7 +56,8 @@ Diagnostic validate(const Input<N, T>& in) noexcept {
     if (!(j > T(0))) return {ErrorCode::non_positive_limit, d, "max_jerk"};
     if (abs(in.target_velocity[k]) > in.max_velocity[k])
       return {ErrorCode::target_velocity_exceeds_limit, d, "target_velocity"};
-    if (num::is_finite(j)) return {ErrorCode::unsupported_type, d, "max_jerk"};
+    if (num::is_finite(j) && (j > T(kMaxMagnitude) || j < T(kMinLimit)))
+      return {ErrorCode::out_of_range, d, "max_jerk"};
   }
   return {};
 }

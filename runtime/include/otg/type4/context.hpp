@@ -23,6 +23,7 @@ struct Context : PhaseLog<T> {
   T p{}, v{}, a{}, pt{}, vt{}, vmax{}, amax{}, jmax{};
   T t{};      // Step 2: time left until t_sync
   T eps_p{};  // position precision (numeric.hpp), fixed by the original problem
+  T eps_v{};  // velocity precision
 
   static Context from(const DofProblem<T>& q, const T& t_left = T(0)) {
     Context c;
@@ -34,6 +35,7 @@ struct Context : PhaseLog<T> {
     using std::abs;
     const T v_peak = abs(q.v) + q.a * q.a / (2 * q.jmax);
     const T brake = abs(q.a) / q.jmax + v_peak / q.amax;
+    c.eps_v = num::precision(T(q.vmax + abs(q.v) + abs(q.vt) + q.a * q.a / q.jmax));
     c.eps_p = num::position_precision(q.p, q.pt, v_peak, q.vt, q.vmax,
                                       T(2 * q.vmax / q.amax + 2 * q.amax / q.jmax + brake));
     return c;

@@ -42,8 +42,14 @@ int crossings(const X& x, const T& lo, const T& hi, const T& d, const T& ftol, T
   auto f = [&x, &d](const Dual<T>& z) { return x(z) - Dual<T>(d); };
   const T flo = f(Dual<T>(lo)).x, fhi = f(Dual<T>(hi)).x;
   if (!num::is_finite(flo) || !num::is_finite(fhi)) return 0;
-  if ((flo < T(0)) != (fhi < T(0)) || flo == T(0) || fhi == T(0))
+  // An end on the target within the tolerance is taken itself for the root next to it: the root
+  // proper may lie a rounding further in, where a vanishing half (duration ~ sqrt of the
+  // parameter's distance to the end) would make its time differ by far more than rounding.
+  const bool lo_on = abs(flo) <= ftol, hi_on = abs(fhi) <= ftol;
+  if ((flo < T(0)) != (fhi < T(0)) || flo == T(0) || fhi == T(0)) {
+    if (lo_on || hi_on) { out[0] = lo_on && (!hi_on || abs(flo) <= abs(fhi)) ? lo : hi; return 1; }
     return find_root(f, lo, hi, ftol, out[0]) ? 1 : 0;
+  }
   T e;
   if (!stationary_point(x, lo, hi, ftol, e)) {
     // monotone: an end within the tolerance is a root
@@ -52,10 +58,19 @@ int crossings(const X& x, const T& lo, const T& hi, const T& d, const T& ftol, T
   }
   const T fe = f(Dual<T>(e)).x;
   if (abs(fe) <= ftol && (fe < T(0)) == (flo < T(0))) { out[0] = e; return 1; }  // tangent
-  if ((fe < T(0)) == (flo < T(0))) return 0;
+  if ((fe < T(0)) == (flo < T(0))) {
+    // no crossing inside: an end on the target within the tolerance is a root (a state on the
+    // boundary of the family, e.g. on the direct velocity change)
+    int n = 0;
+    if (abs(flo) <= ftol) out[n++] = lo;
+    if (abs(fhi) <= ftol) out[n++] = hi;
+    return n;
+  }
   int n = 0;
-  if (find_root(f, lo, e, ftol, out[n])) ++n;
-  if (find_root(f, e, hi, ftol, out[n])) ++n;
+  if (lo_on) out[n++] = lo;
+  else if (find_root(f, lo, e, ftol, out[n])) ++n;
+  if (hi_on) out[n++] = hi;
+  else if (find_root(f, e, hi, ftol, out[n])) ++n;
   return n;
 }
 

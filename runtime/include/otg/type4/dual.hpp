@@ -45,6 +45,10 @@ template <class T> Dual<T> sqrt(const Dual<T>& a) {
 }
 template <class T> Dual<T> abs(const Dual<T>& a) { return a.x < T(0) ? -a : a; }
 
+// The underlying floating-point type of a (nested) dual number.
+template <class T> struct scalar_of { using type = T; };
+template <class T> struct scalar_of<Dual<T>> { using type = typename scalar_of<T>::type; };
+
 // The value of a scalar or of a dual number.
 template <class T> const T& value_of(const T& x) { return x; }
 template <class T> const T& value_of(const Dual<T>& x) { return x.x; }

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 
 #include <otg/type4/dual.hpp>
 
@@ -50,8 +51,16 @@ Half<S> half(const S& v, const S& a, const S& vc, const S& amax, const S& jmax) 
   const S s(h.sign);
   const S vm = s * v, am = s * a, vcm = s * vc;
   S x2 = jmax * (vcm - vm) + am * am / S(2);
-  if (x2 < S(0)) x2 = S(0);  // rounding at vc = o
-  const S x = sqrt(x2);
+  // x >= max(a', 0) (vc' >= o'). Where vc = o within rounding the half is the ramp of a to 0
+  // itself: x = max(a', 0). Taken literally, a velocity rounding dv would add a triangle of peak
+  // sqrt(jmax dv) and turn ~1e-14 of velocity into ~1e-6 of position (online, states travel on
+  // exactly this surface: the acceleration ramps to 0 as the velocity reaches vt).
+  using std::abs;
+  using E = typename scalar_of<S>::type;
+  const S vtol = S(E(256) * std::numeric_limits<E>::epsilon()) *
+                 (S(1) + abs(vm) + abs(vcm) + am * am / jmax);
+  const S x_ramp = am > S(0) ? am : S(0);
+  S x = x2 <= x_ramp * x_ramp + jmax * vtol ? x_ramp : sqrt(x2);
   if (x <= amax) {
     h.peak = x;
     h.t_up = (x - am) / jmax;
@@ -63,7 +72,7 @@ Half<S> half(const S& v, const S& a, const S& vc, const S& amax, const S& jmax) 
     h.t_hold = (vcm - vm - (S(2) * amax * amax - am * am) / (S(2) * jmax)) / amax;
     h.t_down = amax / jmax;
   }
-  if (h.t_up < S(0)) h.t_up = S(0);  // rounding at vc = o with a' > 0
+  if (h.t_up < S(0)) h.t_up = S(0);  // a' = amax within rounding (after a brake)
   if (h.t_hold < S(0)) h.t_hold = S(0);
   S p(0), vv = vm, aa = am;
   advance(p, vv, aa, jmax, h.t_up);

@@ -46,8 +46,11 @@ int admissible(const Time& time, const T& lo, const T& hi, const T& t, const T& 
   pts[m++] = hi;
   int pieces = 0;
   for (int k = 0; k + 1 < m; ++k) {
-    const T mid = pts[k] + (pts[k + 1] - pts[k]) / 2;
-    if (value_of(time(Dual<T>(mid))) > t + ttol) continue;
+    // time - t has one sign all over a piece; it is evaluated at an end of [lo, hi] where the
+    // piece has one, not at a root: a time with an infinite slope (a half that vanishes there)
+    // is off by far more than ttol a rounding away from its root
+    const T probe = k == 0 ? pts[0] : (k + 2 == m ? pts[m - 1] : T(pts[k] + (pts[k + 1] - pts[k]) / 2));
+    if (value_of(time(Dual<T>(probe))) > t + ttol) continue;
     if (pieces > 0 && out[pieces - 1][1] == pts[k]) { out[pieces - 1][1] = pts[k + 1]; continue; }
     if (pieces == 2) break;
     out[pieces][0] = pts[k];

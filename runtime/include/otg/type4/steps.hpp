@@ -32,26 +32,36 @@ struct GeneratedTrees {
   gen::type4::Tree2 t2;
 };
 
-// One Step 1 tree. Every candidate of the leaf is solved and the earliest time later than `after`
-// is taken (1A: after = -infinity; 1B: t_min; 1C: t_begin); a finished leaf has one candidate.
+// One Step 1 tree. Every candidate of the leaf is solved and the earliest solution from `after`
+// on is taken (1A: after = -infinity; 1B: t_min; 1C: t_begin), except the previous tree's own
+// solution (`previous`, the profile found at `after`): where a family reaches the target twice,
+// t_begin is its second solution, while a solution of another family at t_min itself is a
+// t_begin equal to t_min (the interval starts right at t_min). A finished leaf has one candidate.
 template <class TreeT, class T, class Probe>
 TreeTime<T> run_time_tree(const TreeT& tree, const DofProblem<T>& q, Probe& probe,
-                          const T& after = -std::numeric_limits<T>::infinity()) {
+                          const T& after = -std::numeric_limits<T>::infinity(),
+                          Profile previous = Profile::None) {
   TreeTime<T> r;
   Context<T> c = Context<T>::from(q);
   const auto leaf = tree.evaluate(c, probe);
   if (!leaf.ok()) { r.status = Status::action_failed; return r; }
   r.leaf = leaf.node;
-  // a solution at `after` itself is the previous boundary found again (a double root)
-  const T later = after + num::loose_tol(T(1 + (after < T(0) ? T(0) : after)));
+  // solutions within `slack` of `after` are at `after` (double roots, rounding)
+  const T slack = num::loose_tol(T(1 + (after < T(0) ? T(0) : after)));
   bool found = false;
   for (int k = 0; k < leaf.count; ++k) {
     const Profile prof = leaf.profiles[k];
     if (prof == Profile::None) { r.profile = Profile::None; return r; }
+    const Profile own = c.sign < T(0) ? mirror(prof) : prof;
     T t;
     ++r.solves;
-    if (solve_time(prof, c, T(later - c.elapsed), t) && (!found || c.elapsed + t < r.time)) {
-      r.profile = c.sign < T(0) ? mirror(prof) : prof;
+    bool ok = solve_time(prof, c, T(after - slack - c.elapsed), t);
+    if (ok && own == previous && c.elapsed + t <= after + slack) {
+      ++r.solves;
+      ok = solve_time(prof, c, T(after + slack - c.elapsed), t);
+    }
+    if (ok && (!found || c.elapsed + t < r.time)) {
+      r.profile = own;
       r.time = c.elapsed + t;
       found = true;
     }
@@ -80,10 +90,11 @@ DofStep1<T> step1(const Trees& trees, const DofProblem<T>& q, P1A& pa, P1B& pb, 
   if (a.profile == Profile::None) { r.status = Status::inconsistent; return r; }
   r.t_min = a.time;
   r.profile_min = a.profile;
-  const auto b = run_time_tree(trees.t1b, q, pb, r.t_min);
+  const auto b = run_time_tree(trees.t1b, q, pb, r.t_min, r.profile_min);
   r.solves += b.solves;
   if (b.status != Status::ok) { r.status = b.status; return r; }
-  const auto c = run_time_tree(trees.t1c, q, pc, b.profile == Profile::None ? r.t_min : b.time);
+  const auto c = b.profile == Profile::None ? run_time_tree(trees.t1c, q, pc, r.t_min, r.profile_min)
+                                            : run_time_tree(trees.t1c, q, pc, b.time, b.profile);
   r.solves += c.solves;
   if (c.status != Status::ok) { r.status = c.status; return r; }
   if ((b.profile == Profile::None) != (c.profile == Profile::None)) {
