@@ -61,4 +61,27 @@ Ramp<S> ramp(const S& v, const S& a, const S& u, const S& vt, const S& amax, con
   return r;
 }
 
+// The bracket of the ramp parameter in the frame of ramp() (u' in [a', 0], s = -sign(a)) where the
+// second half has the named shape (trap2: a trapezoid, near the direct change): false when that
+// shape does not occur or the ramp's sign is not `s1`.
+template <class T>
+bool ramp_bracket(const T& v, const T& a, const T& vt, const T& amax, const T& jmax, int s1,
+                  bool trap2, T& lo, T& hi) {
+  using std::max;
+  using std::sqrt;
+  const int s = a < T(0) ? 1 : -1;
+  if (s != s1 || a == T(0)) return false;
+  const T m(s);
+  const T am = m * a, vm = m * v, vtm = m * vt;
+  const T cw = jmax * (vm - vtm) - am * am / 2;                // w^2 = u'^2 + cw
+  const T u_star = -sqrt(max(T(0), T(amax * amax - cw)));    // w = amax there
+  lo = am;
+  hi = T(0);
+  if (am * am + cw > amax * amax) {  // the ramp next to the direct change is a Trap
+    if (trap2) hi = u_star; else lo = u_star;
+    return true;
+  }
+  return !trap2;
+}
+
 }  // namespace otg::type4

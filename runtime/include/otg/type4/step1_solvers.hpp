@@ -71,21 +71,9 @@ bool solve_junction(const Frame<T>& f, const Shape& sh, const T& after, T& time)
 // Ramp: the end acceleration u of the first arc, in the frame of ramp.hpp (u' in [a', 0]).
 template <class T>
 bool solve_ramp(const Context<T>& c, const Shape& sh, const T& after, T& time) {
-  using std::abs;
-  using std::max;
-  using std::sqrt;
-  const int s = c.a < T(0) ? 1 : -1;
-  if (s != sh.s1 || c.a == T(0)) return false;
-  const T m(s);
-  const T am = m * c.a, vm = m * c.v, vtm = m * c.vt;
-  const T cw = c.jmax * (vm - vtm) - am * am / 2;                    // w^2 = u'^2 + cw
-  const T u_star = -sqrt(max(T(0), T(c.amax * c.amax - cw)));         // w = amax there
-  T lo = am, hi = T(0);
-  if (am * am + cw > c.amax * c.amax) {  // the profile next to the direct one is a Trap
-    if (sh.trap2) hi = u_star; else lo = u_star;
-  } else if (sh.trap2) {
-    return false;
-  }
+  T lo, hi;
+  if (!ramp_bracket(c.v, c.a, c.vt, c.amax, c.jmax, sh.s1, sh.trap2, lo, hi)) return false;
+  const T m(sh.s1);
   auto x = [&c, m](const auto& um) {
     using S = std::decay_t<decltype(um)>;
     return ramp(S(c.v), S(c.a), S(m) * um, S(c.vt), S(c.amax), S(c.jmax)).dist;

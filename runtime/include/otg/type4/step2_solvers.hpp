@@ -140,20 +140,9 @@ bool solve_cruise_family(Context<T>& c, const Shape& sh) {
 template <class T>
 bool solve_ramp_cruise(Context<T>& c, const Shape& sh) {
   using std::abs;
-  using std::max;
-  using std::sqrt;
-  const int s = c.a < T(0) ? 1 : -1;
-  if (s != sh.s1 || c.a == T(0)) return false;
-  const T m(s);
-  const T am = m * c.a, vm = m * c.v, vtm = m * c.vt;
-  const T cw = c.jmax * (vm - vtm) - am * am / 2;
-  const T u_star = -sqrt(max(T(0), T(c.amax * c.amax - cw)));
-  T lo = am, hi = T(0);
-  if (am * am + cw > c.amax * c.amax) {
-    if (sh.trap2) hi = u_star; else lo = u_star;
-  } else if (sh.trap2) {
-    return false;
-  }
+  T lo, hi;
+  if (!ramp_bracket(c.v, c.a, c.vt, c.amax, c.jmax, sh.s1, sh.trap2, lo, hi)) return false;
+  const T m(sh.s1);
   const T t = c.t;
   auto time = [&c, m](const auto& um) {
     using S = std::decay_t<decltype(um)>;
