@@ -70,20 +70,20 @@ Summary (JSON object, "format": "otg-simulate-summary/1"):
   final_state      the last row's time, position, velocity, acceleration and
                    target
   errors           [] or per error: code, message, cycle and time (codes as
-                   in otg solve --help, e.g. unsupported_type), or code
-                   duration_limit
+                   in otg solve --help, e.g. no_solution or unsupported_type),
+                   or code duration_limit
 
 Exit status:
   0  the run completed: the last target was reached
-  1  the generator returned an error (e.g. unsupported_type: a finite max_jerk,
-     Type IV, is not implemented yet) or duration_limit was reached; the CSV
-     and summary are written up to there
+  1  the generator returned an error (e.g. no_solution, an internal failure)
+     or duration_limit was reached; the CSV and summary are written up to
+     there
   2  usage error, unreadable scenario, or a bad scenario: the message names the
      field or the event, e.g. "events[1]: at = 1 is not after events[0].at = 2
      (event times must increase)"; nothing is written
 
-Example (paper Fig. 19 without the jerk limit):
-  otg simulate examples/scenarios/fig19_type2.json --csv fig19.csv \
+Example (paper Fig. 19; fig19_type2.json: the same without the jerk limit):
+  otg simulate examples/scenarios/fig19.json --csv fig19.csv \
       --summary fig19.json --plot fig19.svg
 )help";
 }  // namespace

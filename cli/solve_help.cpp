@@ -28,8 +28,8 @@ Input keys (one entry per DOF; the DOF count is the length of current_position):
   max_acceleration      array of numbers > 0, required
   max_jerk              optional: absent or the string "inf" (no jerk
                         limit: Type II), or an array whose entries are
-                        numbers or "inf"; a finite entry (Type IV) is not
-                        implemented yet
+                        numbers or "inf"; a finite entry is the DOF's jerk
+                        limit (Type IV)
   enabled               array of booleans, optional (default: all true);
                         a DOF that is false is not planned: its entries
                         must still have the right types, but their values
@@ -46,9 +46,10 @@ Output line on success:
   min_durations  per DOF: t_min, the shortest duration of that DOF alone
   inoperative    per DOF: [[t_begin,t_end]] when the DOF cannot reach its target
                  at any time strictly between t_begin and t_end, else []
-  profiles       per DOF: the name of the velocity profile of the synchronized
-                 trajectory (PosNeg, NegPos, PosZeroNeg, NegZeroPos, PosZeroPos,
-                 NegZeroNeg)
+  profiles       per DOF: the name of the profile of the synchronized
+                 trajectory (Type II: PosNeg, NegPos, PosZeroNeg, NegZeroPos,
+                 PosZeroPos, NegZeroNeg; Type IV: acceleration triangles and
+                 trapezoids, e.g. PosTrapZeroNegTrap)
   For a DOF that is not enabled: min_durations null, inoperative [],
   profile null.
   Numbers are written with enough digits to read back exactly.
@@ -72,8 +73,8 @@ Output line on error:
   non_positive_limit             a max_* entry is <= 0
   target_velocity_exceeds_limit  |target_velocity| > max_velocity
   out_of_range                   a value or limit outside the supported range
-  unsupported_type               a finite max_jerk entry (Type IV is not
-                                 implemented yet)
+  unsupported_type               a limit combination this version cannot
+                                 plan (none at present)
   no_solution, action_failed, inconsistent
                                  internal failures of the calculation on a valid
                                  input: a defect, please report the line

@@ -10,12 +10,15 @@ add_executable(otg_cli_tests
   solve_errors_test.cpp
   usage_test.cpp
   tools_test.cpp
-  simulate_test.cpp)
+  simulate_test.cpp
+  type4_reference_cli_test.cpp
+  type4_paper_cli_test.cpp)
 target_link_libraries(otg_cli_tests PRIVATE otg_cli GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(otg_cli_tests PRIVATE
   OTG_BINARY="$<TARGET_FILE:otg>"
   OTG_EXPECTED_VERSION="${PROJECT_VERSION}"
-  OTG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  OTG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  OTG_TYPE4_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/../shared/reference")
 add_dependencies(otg_cli_tests otg)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(otg_cli_tests PRIVATE -Wall -Wextra)

@@ -19,9 +19,6 @@ namespace {
 
 using nlohmann::json;
 
-// Flip to true when Type IV (finite max_jerk) lands: examples/scenarios/fig19.json then runs.
-constexpr bool kTypeIVImplemented = false;
-
 const std::string kFig19Type2 = std::string(OTG_SOURCE_DIR) + "/examples/scenarios/fig19_type2.json";
 const std::string kFig19 = std::string(OTG_SOURCE_DIR) + "/examples/scenarios/fig19.json";
 constexpr double kCycle = 0.001;
@@ -236,31 +233,86 @@ TEST(CliSimulate, SummaryTimesAgreeWithTheCsv) {
   }
 }
 
+// Paper Fig. 19 with its jerk limits (Type IV-A, Sec. VIII-B), examples/scenarios/fig19.json.
+// Paper: the intermediate target (800, 600) with V = (100, 100) is reached "at t = 3879 ms", when
+// the second switching occurs, and the final target "at t = 6 s" (the figure: 5998-5999 ms).
+// Tolerances: times against the paper at its 1 ms resolution; limits on the CSV rows (the exact
+// doubles of the run) relative 1e-12 for |v|, |a| (rounding of a phase ending on a limit) and
+// |a(t + T) - a(t)| <= jmax T (1 + 1e-9) for the jerk (a finite difference of accelerations of
+// ~300, whose rounding is ~1e-13).
 TEST(CliSimulate, Fig19TypeIV) {
   const Simulation s = simulate(kFig19, 2);
-  if constexpr (!kTypeIVImplemented) {
-    // Today: a clear unsupported_type error in the first cycle, exit status 1; the CSV has that
-    // one row and the summary says why.
-    EXPECT_EQ(s.run.status, 1) << s.run.err;
-    EXPECT_TRUE(contains(s.run.err, "unsupported_type")) << s.run.err;
-    EXPECT_TRUE(contains(s.run.err, "max_jerk[0] = 400")) << s.run.err;
-    EXPECT_EQ(s.summary.at("end"), "error");
-    ASSERT_EQ(s.summary.at("errors").size(), 1u);
-    EXPECT_EQ(s.summary.at("errors")[0].at("code"), "unsupported_type");
-    EXPECT_EQ(s.summary.at("errors")[0].at("cycle"), 0);
-    ASSERT_EQ(s.rows.size(), 1u);
-    EXPECT_EQ(s.rows[0].result, "error_unsupported");
-    EXPECT_EQ(s.rows[0].duration, "");
-  } else {
-    // When Type IV lands: the same checks as for the Type II variant.
-    ASSERT_EQ(s.run.status, 0) << s.run.err;
-    EXPECT_EQ(s.summary.at("end"), "completed");
-    EXPECT_EQ(s.summary.at("events")[0].at("cycle"), 1674);
-    ASSERT_EQ(s.summary.at("targets_reached").size(), 2u);
-    expect_near_all(s.summary.at("targets_reached")[0].at("position"), {800, 600}, 1e-9, "mid");
-    expect_near_all(s.summary.at("final_state").at("position"), {800, 850}, 1e-9, "final");
-    expect_near_all(s.summary.at("final_state").at("velocity"), {0, 0}, 1e-9, "final");
+  ASSERT_EQ(s.run.status, 0) << s.run.err;
+  EXPECT_EQ(s.run.err, "");
+  EXPECT_EQ(s.summary.at("end"), "completed");
+  EXPECT_TRUE(s.summary.at("errors").empty());
+  ASSERT_EQ(s.summary.at("cycles").get<std::size_t>(), s.rows.size());
+  const json& events = s.summary.at("events");
+  EXPECT_EQ(events[0].at("cycle"), 1674);
+  EXPECT_NEAR(events[0].at("time").get<double>(), 1.674, 1e-12);
+  const json& reached = s.summary.at("targets_reached");
+  ASSERT_EQ(reached.size(), 2u) << reached.dump();
+
+  // the intermediate target: reached in (3.878, 3.879] s, the second switching at cycle 3879
+  const json& mid = reached[0];
+  EXPECT_EQ(mid.at("after_event"), 0);
+  const double t_mid = mid.at("time").get<double>();
+  EXPECT_GT(t_mid, 3.878);
+  EXPECT_LE(t_mid, 3.879);
+  EXPECT_EQ(events[1].at("cycle"), 3879);
+  expect_near_all(mid.at("position"), {800, 600}, 1e-9, "mid position");
+  expect_near_all(mid.at("velocity"), {100, 100}, 1e-9, "mid velocity");
+  expect_near_all(mid.at("acceleration"), {0, 0}, 1e-9, "mid acceleration");
+  // both DOFs pass their target position within that one cycle, and one cycle later both have
+  // moved on with V = (100, 100) from the same instant: time-synchronized
+  const auto c_mid = mid.at("cycle").get<std::size_t>();
+  ASSERT_LT(c_mid + 1, s.rows.size());
+  const double dt = s.rows[c_mid + 1].t - t_mid;
+  ASSERT_GT(dt, 0);
+  const double mid_target[2] = {800, 600};
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_LT(s.rows[c_mid].p[k], mid_target[k]) << "DOF " << k;
+    EXPECT_GT(s.rows[c_mid + 1].p[k], mid_target[k]) << "DOF " << k;
+    EXPECT_NEAR(s.rows[c_mid + 1].p[k], mid_target[k] + 100 * dt, 1e-9) << "DOF " << k;
+    EXPECT_NEAR(s.rows[c_mid + 1].v[k], 100, 1e-9) << "DOF " << k;
   }
+
+  // the final target: reached in [5.998, 5.999] s, by both DOFs in the same cycle
+  const json& last = reached[1];
+  EXPECT_EQ(last.at("after_event"), 1);
+  const double t_last = last.at("time").get<double>();
+  EXPECT_GE(t_last, 5.998);
+  EXPECT_LE(t_last, 5.999);
+  expect_near_all(s.summary.at("final_state").at("position"), {800, 850}, 1e-9, "final");
+  expect_near_all(s.summary.at("final_state").at("velocity"), {0, 0}, 1e-9, "final");
+  expect_near_all(s.summary.at("final_state").at("acceleration"), {0, 0}, 1e-9, "final");
+  const double final_target[2] = {800, 850};
+  std::size_t at_target[2] = {s.rows.size(), s.rows.size()};  // first row from which on at rest there
+  for (std::size_t k = 0; k < 2; ++k)
+    for (std::size_t i = s.rows.size(); i-- > 0;) {
+      const CsvRow& r = s.rows[i];
+      if (std::abs(r.p[k] - final_target[k]) > 1e-9 || std::abs(r.v[k]) > 1e-9 || std::abs(r.a[k]) > 1e-9) break;
+      at_target[k] = i;
+    }
+  EXPECT_EQ(at_target[0], at_target[1]);
+  EXPECT_EQ(at_target[0], last.at("cycle").get<std::size_t>() + 1);
+  EXPECT_EQ(at_target[0], s.rows.size() - 1);
+
+  // within the limits of Fig. 19 in every cycle: Vmax = (300, 200), Amax = (200, 300),
+  // Jmax = (400, 500)
+  const double vmax[2] = {300, 200}, amax[2] = {200, 300}, jmax[2] = {400, 500};
+  for (std::size_t i = 0; i < s.rows.size(); ++i) {
+    ASSERT_TRUE(s.rows[i].result == "working" || s.rows[i].result == "finished") << i;
+    for (std::size_t k = 0; k < 2; ++k) {
+      ASSERT_LE(std::abs(s.rows[i].v[k]), vmax[k] * (1 + 1e-12)) << "row " << i << " DOF " << k;
+      ASSERT_LE(std::abs(s.rows[i].a[k]), amax[k] * (1 + 1e-12)) << "row " << i << " DOF " << k;
+      if (i > 0) {
+        ASSERT_LE(std::abs(s.rows[i].a[k] - s.rows[i - 1].a[k]), jmax[k] * kCycle * (1 + 1e-9))
+            << "row " << i << " DOF " << k;
+      }
+    }
+  }
+  EXPECT_EQ(count(s.svg, "class='panel"), 7u);  // 3 quantities x 2 DOFs + the path
 }
 
 TEST(CliSimulate, PlotHasAPanelPerQuantityAndDofAndThePath) {

@@ -1,4 +1,5 @@
 // otg solve on bad lines: one line per error code, a mix of good and bad lines.
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -78,8 +79,10 @@ const BadLine kBadLines[] = {
     {"OutOfRangeLimit", R"({"current_position":[0],"target_position":[1],)"
                         R"("max_velocity":[1],"max_acceleration":[1e-9]})",
      "out_of_range", {"max_acceleration[0]"}},
-    {"UnsupportedType", kBase + R"(,"max_jerk":[100]})", "unsupported_type",
-     {"max_jerk[0] = 100", "Type IV"}},
+    {"OutOfRangeJerkLow", kBase + R"(,"max_jerk":[1e-7]})", "out_of_range",
+     {"max_jerk[0] = 1e-07", "[1e-06, 1e+06]"}},
+    {"OutOfRangeJerkHigh", kBase + R"(,"max_jerk":[2e6]})", "out_of_range",
+     {"max_jerk[0] = 2e+06", "[1e-06, 1e+06]"}},
 };
 
 class CliSolveBadLine : public ::testing::TestWithParam<BadLine> {};
@@ -104,10 +107,12 @@ INSTANTIATE_TEST_SUITE_P(EveryCode, CliSolveBadLine, ::testing::ValuesIn(kBadLin
                          [](const auto& info) { return info.param.name; });
 
 // Every code a line can produce from its input is covered above (the internal ones below).
+// unsupported_type is no longer produced: a finite max_jerk is planned (Type IV).
 TEST(CliSolveErrors, TableCoversEveryInputCode) {
   for (LineErrorCode c : all_line_error_codes()) {
     const std::string name = line_error_code_name(c);
     if (name == "no_solution" || name == "action_failed" || name == "inconsistent") continue;
+    if (name == "unsupported_type") continue;
     bool found = false;
     for (const auto& b : kBadLines) found = found || b.code == name;
     EXPECT_TRUE(found) << name;
@@ -133,6 +138,9 @@ TEST(CliSolveErrors, InternalFailuresMapToTheirCodes) {
   }
 }
 
+// Line 6 is jerk-limited (Type IV): rest to rest over 1 with vmax = amax = 1, jmax = 3 reaches
+// amax (a / j = 1/3 s) but not vmax: two trapezoids of peak velocity vp, 1 = vp (vp + 1/3), and
+// the duration 2 (vp + 1/3) = (1 + sqrt(37)) / 3.
 TEST(CliSolveErrors, MixedFileKeepsOrderAndCount) {
   const std::string input = kGood + "\n" +                          // line 1
                             "{oops\n" +                              // line 2
@@ -140,20 +148,22 @@ TEST(CliSolveErrors, MixedFileKeepsOrderAndCount) {
                             kGood + "\n" +                           // line 4
                             kBase + R"(,"max_velocity_":[1]})" "\n" +  // line 5
                             kBase + R"(,"max_jerk":[3]})" "\n" +     // line 6
-                            kGood + "\n";                            // line 7
+                            kBase + R"(,"max_jerk":[1e-9]})" "\n" +  // line 7
+                            kGood + "\n";                            // line 8
   const auto file = write_temp_file("mixed.jsonl", input);
   const auto r = run_otg({"solve", "--input", file.string()});
   EXPECT_EQ(r.status, 1);
   const auto lines = r.json_lines();
-  ASSERT_EQ(lines.size(), 6u) << r.out;
-  const char* expected[] = {"ok", "malformed_json", "ok", "unknown_field", "unsupported_type",
+  ASSERT_EQ(lines.size(), 7u) << r.out;
+  const char* expected[] = {"ok", "malformed_json", "ok", "unknown_field", "ok", "out_of_range",
                             "ok"};
-  const char* line_numbers[] = {"", "line 2: ", "", "line 5: ", "line 6: ", ""};
-  for (std::size_t i = 0; i < 6; ++i) {
+  const char* line_numbers[] = {"", "line 2: ", "", "line 5: ", "", "line 7: ", ""};
+  const double durations[] = {2.0, 0, 2.0, 0, (1 + std::sqrt(37.0)) / 3, 0, 2.0};
+  for (std::size_t i = 0; i < 7; ++i) {
     const json& o = lines[i];
     if (std::string(expected[i]) == "ok") {
       EXPECT_EQ(o.at("result"), "ok") << i;
-      EXPECT_NEAR(o.at("duration").get<double>(), 2.0, 1e-12) << i;
+      EXPECT_NEAR(o.at("duration").get<double>(), durations[i], 1e-12) << i;
     } else {
       EXPECT_EQ(o.at("result"), "error") << i;
       EXPECT_EQ(o.at("code"), expected[i]) << i;

@@ -6,6 +6,17 @@ foreach(name type2_paper_test type2_online_test type2_api_test no_allocation_tes
   gtest_discover_tests(otg_${name})
 endforeach()
 
+# Type IV: the reference durations of ../shared/reference (beside the clone; the test fails, with a
+# message, when the files are missing), the paper's examples, the online property.
+foreach(name type4_reference_test type4_paper_test type4_online_property_test)
+  add_executable(otg_${name} ${name}.cpp)
+  target_link_libraries(otg_${name} PRIVATE otg::runtime GTest::gtest_main)
+  target_compile_options(otg_${name} PRIVATE -Wall -Wextra)
+  target_compile_definitions(otg_${name} PRIVATE
+    OTG_TYPE4_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/../shared/reference")
+  gtest_discover_tests(otg_${name} DISCOVERY_TIMEOUT 30)
+endforeach()
+
 # The container adapters and the optional Eigen support.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 add_executable(otg_adapters_test adapters_test.cpp)

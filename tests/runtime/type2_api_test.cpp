@@ -63,8 +63,23 @@ TEST(Validation, ExplicitCodesNameDofAndField) {
   EXPECT_EQ(diagnose(in, otg::Result::error_invalid_input).code, otg::ErrorCode::non_positive_limit);
 
   in = one_dof();
-  in.max_jerk[0] = 5;  // Type IV: not implemented yet, said so explicitly
-  EXPECT_EQ(diagnose(in, otg::Result::error_unsupported).code, otg::ErrorCode::unsupported_type);
+  in.max_jerk[0] = 5;  // a finite jerk limit: Type IV, planned
+  EXPECT_EQ(diagnose(in, otg::Result::finished).code, otg::ErrorCode::none);
+
+  // the jerk limit's supported range is [1e-6, 1e6], as for the other limits
+  for (const double j : {1e-7, 2e6, 1e300}) {
+    in = one_dof();
+    in.max_jerk[0] = j;
+    d = diagnose(in, otg::Result::error_invalid_input);
+    EXPECT_EQ(d.code, otg::ErrorCode::out_of_range) << j;
+    EXPECT_EQ(d.dof, 0) << j;
+    EXPECT_STREQ(d.field, "max_jerk") << j;
+  }
+  for (const double j : {1e-6, 1e6}) {  // the ends are accepted
+    in = one_dof();
+    in.max_jerk[0] = j;
+    EXPECT_EQ(diagnose(in, otg::Result::finished).code, otg::ErrorCode::none) << j;
+  }
 
   in = one_dof();
   in.max_velocity.push_back(3);

@@ -17,14 +17,14 @@
 #include <boost/multiprecision/cpp_bin_float.hpp>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <map>
 #include <random>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include <otg/verify/type4_oracle.hpp>
+
+#include "../common/reference_csv.hpp"
 
 #ifndef OTG_TYPE4_REFERENCE_DIR
 #error "OTG_TYPE4_REFERENCE_DIR must point at shared/reference"
@@ -36,37 +36,8 @@ namespace t4 = otg::verify::type4;
 using LD = long double;
 using MP = boost::multiprecision::cpp_bin_float_50;
 
-struct Csv {
-  std::vector<std::string> names;
-  std::map<std::string, std::size_t> col;
-  std::vector<std::vector<double>> rows;
-  double at(std::size_t r, const std::string& name) const { return rows[r][col.at(name)]; }
-};
-
-// Reads the whole file; an empty `rows` with a message in `error` when it cannot.
-Csv read_csv(const std::string& path, std::string& error) {
-  Csv c;
-  std::ifstream f(path);
-  if (!f) { error = "cannot open reference file " + path + " (shared/ must lie beside the clone)"; return c; }
-  std::string line;
-  if (!std::getline(f, line)) { error = "empty reference file " + path; return c; }
-  {
-    std::stringstream ss(line);
-    std::string x;
-    while (std::getline(ss, x, ',')) { c.col[x] = c.names.size(); c.names.push_back(x); }
-  }
-  while (std::getline(f, line)) {
-    if (line.empty()) continue;
-    std::vector<double> v;
-    std::stringstream ss(line);
-    std::string x;
-    while (std::getline(ss, x, ',')) v.push_back(std::strtod(x.c_str(), nullptr));  // "nan" -> NaN
-    if (v.size() != c.names.size()) { error = "malformed row in " + path + ": " + line; c.rows.clear(); return c; }
-    c.rows.push_back(std::move(v));
-  }
-  if (c.rows.empty()) error = "no rows in " + path;
-  return c;
-}
+using otg::test::Csv;
+using otg::test::read_csv;
 
 template <class T>
 t4::Type4Problem<T> problem(const Csv& c, std::size_t r, int k) {
@@ -74,7 +45,7 @@ t4::Type4Problem<T> problem(const Csv& c, std::size_t r, int k) {
   return {g("p0"), g("v0"), g("a0"), g("pf"), g("vf"), g("vmax"), g("amax"), g("jmax")};
 }
 
-double tol_of(double t) { return 1e-6 + 1e-6 * std::fabs(t); }
+double tol_of(double t) { return otg::test::reference_tolerance(t); }
 
 struct Stats {
   double max_diff = 0;       // largest |oracle - reference| over t_min and interval ends

@@ -49,18 +49,19 @@ struct DofTrajectory {
     }
     if (k <= cruise) return segments[static_cast<std::size_t>(k)].at(tt);
     // backward from the end: the state at the end of segment k, then back to tt
-    const Segment<T>& last = segments[static_cast<std::size_t>(count - 1)];
-    T p = end.p, v = end.v, a = last.a + last.j * (duration - last.t0);
+    T p = end.p, v = end.v;
     for (int i = count - 1; i >= k; --i) {
       const Segment<T>& s = segments[static_cast<std::size_t>(i)];
       const T seg_end = i + 1 < count ? segments[static_cast<std::size_t>(i + 1)].t0 : duration;
+      // the segment's own acceleration at its end (Type II accelerations jump between segments)
+      T a = s.a + s.j * (seg_end - s.t0);
       const T d = (i == k ? tt : s.t0) - seg_end;  // <= 0
       p += d * (v + d * (a / 2 + d * s.j / 6));
       v += d * (a + d * s.j / 2);
       a += d * s.j;
-      if (i == k) break;
+      if (i == k) return {p, v, a};
     }
-    return {p, v, a};
+    return {p, v, T(0)};
   }
 };
 

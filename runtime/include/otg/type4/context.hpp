@@ -15,6 +15,39 @@
 
 namespace otg::type4 {
 
+// The results of the family functions that search (ramp_peak, dip_junction, turn_junction; each a
+// root search for an extremum) for the last state and argument each was called with. The trees of
+// one Step 1 call evaluate them on the same state several times: a derived quantity is evaluated
+// at every use (p_max uses vstar twice, w1 and w2 once more), and trees 1B and 1C reach the same
+// state by the same edge actions. The key is the whole state, so a hit returns exactly what the
+// call would return.
+template <class T>
+struct FamilyMemo {
+  struct Entry {
+    bool valid = false;
+    T key[10];
+    T value;
+    template <class Ctx>
+    bool find(const Ctx& c, const T& arg, T& out) const {
+      if (!valid || !(key[0] == c.p && key[1] == c.v && key[2] == c.a && key[3] == c.pt &&
+                      key[4] == c.vt && key[5] == c.vmax && key[6] == c.amax && key[7] == c.jmax &&
+                      key[8] == c.eps_p && key[9] == arg))
+        return false;
+      out = value;
+      return true;
+    }
+    template <class Ctx>
+    const T& store(const Ctx& c, const T& arg, const T& result) {
+      key[0] = c.p; key[1] = c.v; key[2] = c.a; key[3] = c.pt; key[4] = c.vt;
+      key[5] = c.vmax; key[6] = c.amax; key[7] = c.jmax; key[8] = c.eps_p; key[9] = arg;
+      value = result;
+      valid = true;
+      return value;
+    }
+  };
+  Entry ramp_peak, dip_junction, turn_junction;
+};
+
 template <class T>
 struct Context : PhaseLog<T> {
   using Scalar = T;
@@ -24,6 +57,7 @@ struct Context : PhaseLog<T> {
   T t{};      // Step 2: time left until t_sync
   T eps_p{};  // position precision (numeric.hpp), fixed by the original problem
   T eps_v{};  // velocity precision
+  FamilyMemo<T>* memo{};  // Step 1: shared by the three trees of one DOF (nullptr: no memo)
 
   static Context from(const DofProblem<T>& q, const T& t_left = T(0)) {
     Context c;
@@ -59,22 +93,31 @@ struct Context : PhaseLog<T> {
   // The first-arc end acceleration between u0 and 0 where the ramp profile reaches farthest (its
   // position may have two interior extrema: see kRampPieces).
   T ramp_peak(const T& u0) const {
+    T r;
+    if (memo != nullptr && memo->ramp_peak.find(*this, u0, r)) return r;
     auto x = [this](const auto& u) {
       using S = std::decay_t<decltype(u)>;
       return ramp(S(v), S(a), u, S(vt), S(amax), S(jmax)).dist;
     };
     const T lo = u0 < T(0) ? u0 : T(0), hi = u0 < T(0) ? T(0) : u0;
-    return argmax_pieces<kRampPieces>(x, lo, hi, eps_p);
+    r = argmax_pieces<kRampPieces>(x, lo, hi, eps_p);
+    return memo != nullptr ? memo->ramp_peak.store(*this, u0, r) : r;
   }
   // The junction velocity in [vlo, vmax] where the up-then-down profile falls shortest.
   T dip_junction(const T& vlo) const {
+    T r;
+    if (memo != nullptr && memo->dip_junction.find(*this, vlo, r)) return r;
     const auto f = Frame<T>::make(1, v, a, vt, T(pt - p), vmax, amax, jmax, eps_p);
-    return type4::dip_junction(f, vlo, vmax);
+    r = type4::dip_junction(f, vlo, vmax);
+    return memo != nullptr ? memo->dip_junction.store(*this, vlo, r) : r;
   }
   // The junction velocity in [-vmax, vtop] where the down-then-up profile reaches farthest.
   T turn_junction(const T& vtop) const {
+    T r;
+    if (memo != nullptr && memo->turn_junction.find(*this, vtop, r)) return r;
     const auto f = Frame<T>::make(-1, v, a, vt, T(pt - p), vmax, amax, jmax, eps_p);
-    return -type4::dip_junction(f, T(-vtop), vmax);
+    r = -type4::dip_junction(f, T(-vtop), vmax);
+    return memo != nullptr ? memo->turn_junction.store(*this, vtop, r) : r;
   }
 
   // Apply jerk u for duration d (>= 0), integrating eq. 5 exactly.

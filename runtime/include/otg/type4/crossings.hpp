@@ -26,7 +26,8 @@ bool stationary_point(const X& x, const T& lo, const T& hi, const T& xtol, T& ou
   // An extremum closer to an end than that differs from the end's value only at rounding level.
   const T nudge = (hi - lo) * T(1e-6);
   const T a = lo + nudge, b = hi - nudge;
-  const T sa = slope(Dual<T>(a)).x, sb = slope(Dual<T>(b)).x;
+  // the signs of X' at the ends need the first derivative only (the same value as slope's .x)
+  const T sa = x(Dual<T>::variable(a)).d, sb = x(Dual<T>::variable(b)).d;
   if (!num::is_finite(sa) || !num::is_finite(sb) || (sa < T(0)) == (sb < T(0))) return false;
   if (!find_root(slope, a, b, T(0), out)) return false;
   const T xe = value_of(x(Dual<T>(out))), xa = value_of(x(Dual<T>(lo))), xb = value_of(x(Dual<T>(hi)));
@@ -40,7 +41,9 @@ int crossings(const X& x, const T& lo, const T& hi, const T& d, const T& ftol, T
   using std::abs;
   if (!(lo <= hi)) return 0;
   auto f = [&x, &d](const Dual<T>& z) { return x(z) - Dual<T>(d); };
-  const T flo = f(Dual<T>(lo)).x, fhi = f(Dual<T>(hi)).x;
+  // the ends with their derivatives: find_root_from starts from them
+  const Dual<T> ylo = f(Dual<T>::variable(lo)), yhi = f(Dual<T>::variable(hi));
+  const T flo = ylo.x, fhi = yhi.x;
   if (!num::is_finite(flo) || !num::is_finite(fhi)) return 0;
   // An end on the target within the tolerance is taken itself for the root next to it: the root
   // proper may lie a rounding further in, where a vanishing half (duration ~ sqrt of the
@@ -48,15 +51,16 @@ int crossings(const X& x, const T& lo, const T& hi, const T& d, const T& ftol, T
   const bool lo_on = abs(flo) <= ftol, hi_on = abs(fhi) <= ftol;
   if ((flo < T(0)) != (fhi < T(0)) || flo == T(0) || fhi == T(0)) {
     if (lo_on || hi_on) { out[0] = lo_on && (!hi_on || abs(flo) <= abs(fhi)) ? lo : hi; return 1; }
-    return find_root(f, lo, hi, ftol, out[0]) ? 1 : 0;
+    return find_root_from(f, lo, hi, ylo, yhi, ftol, out[0]) ? 1 : 0;
   }
   T e;
   if (!stationary_point(x, lo, hi, ftol, e)) {
     // monotone: an end within the tolerance is a root
-    if (abs(flo) <= ftol || abs(fhi) <= ftol) return find_root(f, lo, hi, ftol, out[0]) ? 1 : 0;
+    if (abs(flo) <= ftol || abs(fhi) <= ftol) return find_root_from(f, lo, hi, ylo, yhi, ftol, out[0]) ? 1 : 0;
     return 0;
   }
-  const T fe = f(Dual<T>(e)).x;
+  const Dual<T> ye = f(Dual<T>::variable(e));
+  const T fe = ye.x;
   if (abs(fe) <= ftol && (fe < T(0)) == (flo < T(0))) { out[0] = e; return 1; }  // tangent
   if ((fe < T(0)) == (flo < T(0))) {
     // no crossing inside: an end on the target within the tolerance is a root (a state on the
@@ -68,9 +72,9 @@ int crossings(const X& x, const T& lo, const T& hi, const T& d, const T& ftol, T
   }
   int n = 0;
   if (lo_on) out[n++] = lo;
-  else if (find_root(f, lo, e, ftol, out[n])) ++n;
+  else if (find_root_from(f, lo, e, ylo, ye, ftol, out[n])) ++n;
   if (hi_on) out[n++] = hi;
-  else if (find_root(f, e, hi, ftol, out[n])) ++n;
+  else if (find_root_from(f, e, hi, ye, yhi, ftol, out[n])) ++n;
   return n;
 }
 

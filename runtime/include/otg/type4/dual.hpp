@@ -7,6 +7,14 @@
 #include <cmath>
 #include <type_traits>
 
+// The solvers spend most of their time in these operators, nested (Dual<Dual<T>> for extrema);
+// GCC does not inline the nested ones by itself at -O2/-O3.
+#if defined(__GNUC__)
+#define OTG_DUAL_INLINE [[gnu::always_inline]] inline
+#else
+#define OTG_DUAL_INLINE inline
+#endif
+
 namespace otg::type4 {
 
 template <class T>
@@ -22,35 +30,53 @@ struct Dual {
   static Dual variable(const T& value) { return {value, T(1)}; }
 };
 
-template <class T> Dual<T> operator-(const Dual<T>& a) { return {-a.x, -a.d}; }
-template <class T> Dual<T> operator+(const Dual<T>& a, const Dual<T>& b) { return {a.x + b.x, a.d + b.d}; }
-template <class T> Dual<T> operator-(const Dual<T>& a, const Dual<T>& b) { return {a.x - b.x, a.d - b.d}; }
-template <class T> Dual<T> operator*(const Dual<T>& a, const Dual<T>& b) { return {a.x * b.x, a.d * b.x + a.x * b.d}; }
-template <class T> Dual<T> operator/(const Dual<T>& a, const Dual<T>& b) {
-  return {a.x / b.x, (a.d * b.x - a.x * b.d) / (b.x * b.x)};
+template <class T> OTG_DUAL_INLINE Dual<T> operator-(const Dual<T>& a) { return {-a.x, -a.d}; }
+template <class T> OTG_DUAL_INLINE Dual<T> operator+(const Dual<T>& a, const Dual<T>& b) { return {a.x + b.x, a.d + b.d}; }
+template <class T> OTG_DUAL_INLINE Dual<T> operator-(const Dual<T>& a, const Dual<T>& b) { return {a.x - b.x, a.d - b.d}; }
+template <class T> OTG_DUAL_INLINE Dual<T> operator*(const Dual<T>& a, const Dual<T>& b) { return {a.x * b.x, a.d * b.x + a.x * b.d}; }
+template <class T> OTG_DUAL_INLINE Dual<T> operator/(const Dual<T>& a, const Dual<T>& b) {
+  // (a/b)' = (a' - (a/b) b') / b: one product fewer than (a' b - a b') / b^2, and no square
+  const T q = a.x / b.x;
+  return {q, (a.d - q * b.d) / b.x};
 }
-template <class T> Dual<T>& operator+=(Dual<T>& a, const Dual<T>& b) { return a = a + b; }
-template <class T> Dual<T>& operator-=(Dual<T>& a, const Dual<T>& b) { return a = a - b; }
-template <class T> Dual<T>& operator*=(Dual<T>& a, const Dual<T>& b) { return a = a * b; }
+template <class T> OTG_DUAL_INLINE Dual<T>& operator+=(Dual<T>& a, const Dual<T>& b) { return a = a + b; }
+template <class T> OTG_DUAL_INLINE Dual<T>& operator-=(Dual<T>& a, const Dual<T>& b) { return a = a - b; }
+template <class T> OTG_DUAL_INLINE Dual<T>& operator*=(Dual<T>& a, const Dual<T>& b) { return a = a * b; }
 template <class T> bool operator<(const Dual<T>& a, const Dual<T>& b) { return a.x < b.x; }
 template <class T> bool operator>(const Dual<T>& a, const Dual<T>& b) { return a.x > b.x; }
 template <class T> bool operator<=(const Dual<T>& a, const Dual<T>& b) { return a.x <= b.x; }
 template <class T> bool operator>=(const Dual<T>& a, const Dual<T>& b) { return a.x >= b.x; }
 
 // sqrt(0) has an infinite derivative; the solvers' brackets keep Newton safe there.
-template <class T> Dual<T> sqrt(const Dual<T>& a) {
+template <class T> OTG_DUAL_INLINE Dual<T> sqrt(const Dual<T>& a) {
   using std::sqrt;
   const T r = sqrt(a.x);
   return {r, a.d / (r + r)};
 }
-template <class T> Dual<T> abs(const Dual<T>& a) { return a.x < T(0) ? -a : a; }
+template <class T> OTG_DUAL_INLINE Dual<T> abs(const Dual<T>& a) { return a.x < T(0) ? -a : a; }
 
 // The underlying floating-point type of a (nested) dual number.
 template <class T> struct scalar_of { using type = T; };
 template <class T> struct scalar_of<Dual<T>> { using type = typename scalar_of<T>::type; };
+
+// Products with a floating-point constant (no derivative part): each component scaled.
+template <class T>
+OTG_DUAL_INLINE Dual<T> operator*(const Dual<T>& a, const typename scalar_of<T>::type& s) {
+  return {a.x * s, a.d * s};
+}
+template <class T>
+OTG_DUAL_INLINE Dual<T> operator*(const typename scalar_of<T>::type& s, const Dual<T>& a) {
+  return {a.x * s, a.d * s};
+}
+
+// The floating-point value of a scalar or of a (nested) dual number.
+template <class T> const T& scalar_value(const T& x) { return x; }
+template <class T> const typename scalar_of<T>::type& scalar_value(const Dual<T>& x) { return scalar_value(x.x); }
 
 // The value of a scalar or of a dual number.
 template <class T> const T& value_of(const T& x) { return x; }
 template <class T> const T& value_of(const Dual<T>& x) { return x.x; }
 
 }  // namespace otg::type4
+
+#undef OTG_DUAL_INLINE

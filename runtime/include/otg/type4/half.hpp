@@ -10,6 +10,8 @@
 //         t_hold = (vc' - v' - (2 amax^2 - a'^2) / (2 jmax)) / amax >= 0
 // x >= a' holds because vc' >= o'. The position change follows by integrating the phases exactly
 // (eq. 5-9). Everything is templated on the scalar S, which may be Dual<T> (derivatives in vc).
+// The code multiplies by 1 / jmax and 1 / amax: the limits are constants of a solve, and a
+// division costs several multiplications, twice per dual number.
 #pragma once
 
 #include <cmath>
@@ -32,9 +34,12 @@ struct Half {
 // Advance (p, v, a) by jerk j for time d (eq. 5-7).
 template <class S>
 void advance(S& p, S& v, S& a, const S& j, const S& d) {
-  p += d * (v + d * (a / S(2) + d * j / S(6)));
-  v += d * (a + d * j / S(2));
-  a += d * j;
+  // x * 0.5 is x / 2 exactly (also the derivative parts of a Dual); d j is formed once
+  const S dj = d * j;
+  using E = typename scalar_of<S>::type;
+  p += d * (v + d * (a * E(0.5) + dj * (E(1) / E(6))));
+  v += d * (a + dj * E(0.5));
+  a += dj;
 }
 
 template <class S>
@@ -47,30 +52,36 @@ template <class S>
 Half<S> half(const S& v, const S& a, const S& vc, const S& amax, const S& jmax) {
   using std::sqrt;
   Half<S> h;
-  h.sign = vc >= reach_velocity(v, a, jmax) ? 1 : -1;
+  using E = typename scalar_of<S>::type;
+  // decisions need values only: they are taken on the floating-point values (what the
+  // comparisons of dual numbers look at), without the derivative parts
+  const E& jv = scalar_value(jmax);
+  h.sign = scalar_value(vc) >= reach_velocity(scalar_value(v), scalar_value(a), jv) ? 1 : -1;
   const S s(h.sign);
   const S vm = s * v, am = s * a, vcm = s * vc;
-  S x2 = jmax * (vcm - vm) + am * am / S(2);
+  const E ij = E(1) / jv, am_v = scalar_value(amax);
+  S x2 = jmax * (vcm - vm) + am * am * E(0.5);
   // x >= max(a', 0) (vc' >= o'). Where vc = o within rounding the half is the ramp of a to 0
   // itself: x = max(a', 0). Taken literally, a velocity rounding dv would add a triangle of peak
   // sqrt(jmax dv) and turn ~1e-14 of velocity into ~1e-6 of position (online, states travel on
   // exactly this surface: the acceleration ramps to 0 as the velocity reaches vt).
   using std::abs;
-  using E = typename scalar_of<S>::type;
-  const S vtol = S(E(256) * std::numeric_limits<E>::epsilon()) *
-                 (S(1) + abs(vm) + abs(vcm) + am * am / jmax);
+  const E &vmv = scalar_value(vm), &amv = scalar_value(am), &vcmv = scalar_value(vcm);
+  const E vtol = E(256) * std::numeric_limits<E>::epsilon() *
+                 (E(1) + abs(vmv) + abs(vcmv) + amv * amv / jv);
   const S x_ramp = am > S(0) ? am : S(0);
-  S x = x2 <= x_ramp * x_ramp + jmax * vtol ? x_ramp : sqrt(x2);
+  const E& xr = scalar_value(x_ramp);
+  S x = scalar_value(x2) <= xr * xr + jv * vtol ? x_ramp : sqrt(x2);
   if (x <= amax) {
     h.peak = x;
-    h.t_up = (x - am) / jmax;
-    h.t_down = x / jmax;
+    h.t_up = (x - am) * ij;
+    h.t_down = x * ij;
   } else {
     h.trap = true;
     h.peak = amax;
-    h.t_up = (amax - am) / jmax;
-    h.t_hold = (vcm - vm - (S(2) * amax * amax - am * am) / (S(2) * jmax)) / amax;
-    h.t_down = amax / jmax;
+    h.t_up = (amax - am) * ij;
+    h.t_hold = (vcm - vm - (S(2) * amax * amax - am * am) * (E(0.5) * ij)) * (E(1) / am_v);
+    h.t_down = S(am_v * ij);
   }
   if (h.t_up < S(0)) h.t_up = S(0);  // a' = amax within rounding (after a brake)
   if (h.t_hold < S(0)) h.t_hold = S(0);

@@ -38,18 +38,21 @@ Ramp<S> ramp(const S& v, const S& a, const S& u, const S& vt, const S& amax, con
   r.sign = a < S(0) ? 1 : -1;
   const S s(r.sign);
   const S vm = s * v, am = s * a, um = s * u, vtm = s * vt;
-  S w2 = um * um - am * am / S(2) + jmax * (vm - vtm);
+  using E = typename scalar_of<S>::type;
+  const E ij = E(1) / scalar_value(jmax);  // the limits are constants: multiply by 1 / jmax
+  S w2 = um * um - am * am * E(0.5) + jmax * (vm - vtm);
   if (w2 < S(0)) return r;
   S w = sqrt(w2);
-  r.t_up = (um - am) / jmax;
+  r.t_up = (um - am) * ij;
   if (w <= amax) {
-    r.t_mid = (um + w) / jmax;
-    r.t_end = w / jmax;
+    r.t_mid = (um + w) * ij;
+    r.t_end = w * ij;
   } else {
     r.trap = true;
-    r.t_mid = (um + amax) / jmax;
-    r.t_hold = ((S(2) * um * um - am * am - S(2) * amax * amax) / (S(2) * jmax) - (vtm - vm)) / amax;
-    r.t_end = amax / jmax;
+    r.t_mid = (um + amax) * ij;
+    r.t_hold = ((S(2) * um * um - am * am - S(2) * amax * amax) * (E(0.5) * ij) - (vtm - vm)) *
+               (E(1) / scalar_value(amax));
+    r.t_end = amax * ij;
   }
   r.ok = !(r.t_up < S(0)) && !(r.t_mid < S(0)) && !(r.t_hold < S(0)) && um <= S(0);
   S p(0), vv = vm, aa = am;

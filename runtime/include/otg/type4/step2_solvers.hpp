@@ -106,9 +106,11 @@ bool solve_cruise_family(Context<T>& c, const Shape& sh) {
     return half(S(f.v), S(f.a), vj, S(f.amax), S(f.jmax)).duration() +
            half(vj, S(T(0)), S(f.vt), S(f.amax), S(f.jmax)).duration();
   };
-  auto x = [&f, &time, t](const auto& vj) {
+  auto x = [&f, t](const auto& vj) {  // pair_dist(f, vj) + vj * (t - time(vj)), halves shared
     using S = std::decay_t<decltype(vj)>;
-    return pair_dist(f, vj) + vj * (S(t) - time(vj));
+    const Half<S> h1 = half(S(f.v), S(f.a), vj, S(f.amax), S(f.jmax));
+    const Half<S> h2 = half(vj, S(T(0)), S(f.vt), S(f.amax), S(f.jmax));
+    return (h1.dist + h2.dist) + vj * (S(t) - (h1.duration() + h2.duration()));
   };
   T pieces[2][2];
   const int np = admissible(time, lo, hi, t, num::loose_tol(T(1 + t)), pieces);

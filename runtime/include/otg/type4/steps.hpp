@@ -40,9 +40,10 @@ struct GeneratedTrees {
 template <class TreeT, class T, class Probe>
 TreeTime<T> run_time_tree(const TreeT& tree, const DofProblem<T>& q, Probe& probe,
                           const T& after = -std::numeric_limits<T>::infinity(),
-                          Profile previous = Profile::None) {
+                          Profile previous = Profile::None, FamilyMemo<T>* memo = nullptr) {
   TreeTime<T> r;
   Context<T> c = Context<T>::from(q);
+  c.memo = memo;
   const auto leaf = tree.evaluate(c, probe);
   if (!leaf.ok()) { r.status = Status::action_failed; return r; }
   r.leaf = leaf.node;
@@ -84,17 +85,18 @@ struct DofStep1 {
 template <class Trees, class T, class P1A, class P1B, class P1C>
 DofStep1<T> step1(const Trees& trees, const DofProblem<T>& q, P1A& pa, P1B& pb, P1C& pc) {
   DofStep1<T> r;
-  const auto a = run_time_tree(trees.t1a, q, pa);
+  FamilyMemo<T> memo;
+  const auto a = run_time_tree(trees.t1a, q, pa, -std::numeric_limits<T>::infinity(), Profile::None, &memo);
   r.solves += a.solves;
   if (a.status != Status::ok) { r.status = a.status; return r; }
   if (a.profile == Profile::None) { r.status = Status::inconsistent; return r; }
   r.t_min = a.time;
   r.profile_min = a.profile;
-  const auto b = run_time_tree(trees.t1b, q, pb, r.t_min, r.profile_min);
+  const auto b = run_time_tree(trees.t1b, q, pb, r.t_min, r.profile_min, &memo);
   r.solves += b.solves;
   if (b.status != Status::ok) { r.status = b.status; return r; }
-  const auto c = b.profile == Profile::None ? run_time_tree(trees.t1c, q, pc, r.t_min, r.profile_min)
-                                            : run_time_tree(trees.t1c, q, pc, b.time, b.profile);
+  const auto c = b.profile == Profile::None ? run_time_tree(trees.t1c, q, pc, r.t_min, r.profile_min, &memo)
+                                            : run_time_tree(trees.t1c, q, pc, b.time, b.profile, &memo);
   r.solves += c.solves;
   if (c.status != Status::ok) { r.status = c.status; return r; }
   if ((b.profile == Profile::None) != (c.profile == Profile::None)) {
