@@ -89,7 +89,11 @@ struct Context : PhaseLog<T> {
   T pair_time(const T& vj) const {
     return half(v, a, vj, amax, jmax).duration() + half(vj, T(0), vt, amax, jmax).duration();
   }
-  T cruise_dist(const T& vj) const { return reach_dist(vj) + change_dist(vj, vt) + vj * (t - pair_time(vj)); }
+  // = reach_dist(vj) + change_dist(vj, vt) + vj * (t - pair_time(vj)), each half evaluated once
+  T cruise_dist(const T& vj) const {
+    const Half<T> h1 = half(v, a, vj, amax, jmax), h2 = half(vj, T(0), vt, amax, jmax);
+    return h1.dist + h2.dist + vj * (t - (h1.duration() + h2.duration()));
+  }
   // The first-arc end acceleration between u0 and 0 where the ramp profile reaches farthest (its
   // position may have two interior extrema: see kRampPieces).
   T ramp_peak(const T& u0) const {
