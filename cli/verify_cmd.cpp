@@ -28,7 +28,7 @@ std::string_view verify_help() noexcept {
                   [--equivalents FILE] [--jobs N] [--output FILE] [--quiet]
 
 Runs every check of a tree family on random inputs and writes the result document (JSON,
-format otg-verify-result/1, documented in verify/RESULT_FORMAT.md):
+format otg-verify-result/1, documented in verify/RESULT_FORMAT.md). Family type2:
   step1_oracle   completeness and optimality: trees 1A/1B/1C reach a leaf whose solver
                  succeeds; t_min and the inoperative interval equal the independent oracle's
   step2_outside  tree 2 reaches the target exactly, within the limits, at t_min, t_begin,
@@ -38,13 +38,21 @@ format otg-verify-result/1, documented in verify/RESULT_FORMAT.md):
                  segments) both sides give the same trajectory (eq. 31)
   precision      the double path against the cpp_bin_float_50 path: decisions taken
                  differently (counted) and the largest difference of the results
-and, on every case, the leaf-domain obligations (the path condition implies the leaf's declared
-domain) and the hit count of every edge of every tree. Edges the budget left unhit are steered
-for (unsharded runs): a case reaching the edge's source node is perturbed on all scales until
-the edge is taken, and that case is checked too; edges still unhit are listed.
+Family type4 (Step 1 trees 1A/1B/1C; inputs: verify/TYPE4_INPUTS.md):
+  step1_oracle   completeness (every valid input gets a result) and optimality: t_min and the
+                 inoperative interval equal the enumerating oracle's (verify/TYPE4_ORACLE.md)
+                 within 1e-9 (1 + t), or backward stable within the position precision;
+                 failures are tagged [incomplete], [imprecise] (within 1e-6 (1 + t)) or [wrong]
+  precision      the double path against the cpp_bin_float_50 path of the same trees
+and the tree-quality figures (nodes per tree, leaves with several candidate profiles, profile
+solves per Step 1 call against the oracle's 40 families), printed and written under "quality".
+For every family, on every case: the leaf-domain obligations (the path condition implies the
+leaf's declared domain) and the hit count of every edge of every tree. Edges the budget left
+unhit are steered for (unsharded runs): a case reaching the edge's source node is perturbed on
+all scales until the edge is taken, and that case is checked too; edges still unhit are listed.
 
 Options:
-  --family NAME    tree family (default type2; known: type2)
+  --family NAME    tree family (default type2; known: type2, type4)
   --samples N      cases per check over all shards (default 10000)
   --time SECONDS   stop each check after its share of SECONDS (the budget of the whole run)
   --seed S         seed of the random inputs (default 1); the same seed draws the same cases
@@ -60,9 +68,9 @@ Every failure in the result carries two replay commands: "replay" (the problem a
 check on exactly that case); failures are shrunk (RapidCheck's shrink trees) and the smallest
 failing case is recorded under "shrunk" with its own replay command.
   --replay CHECK --case JSON   rerun one check on one case and print the outcome (exit 1 if it
-                               fails)
+                               fails); with --family type4 for the type4 checks
 
-Mutation testing (--mutants): seeded faults are applied to copies of the JSON trees (every
+Mutation testing (--mutants, family type2 only): seeded faults are applied to copies of the JSON trees (every
 decision: flip the comparison, shift the threshold up and down by a relative 1e-3, swap the
 targets of then and else; every leaf: each other profile; every edge action: drop it), each
 mutant is validated, interpreted and run through step1_oracle, step2_outside, step2_inside and
@@ -84,6 +92,7 @@ hit; 2 usage error. With --mutants: 0 when every valid mutant is killed or liste
 
 Examples:
   otg verify --samples 100000 --seed 7 --output nightly.json
+  otg verify --family type4 --time 480 --output type4.json
   otg verify --mutants --output mutants.json
 )";
 }
@@ -140,6 +149,29 @@ int run_mutants(verify::mutants::Options m, const std::string& output, bool quie
   for (const auto& id : r.at("unknown_equivalents"))
     io.err << "warning: " << id.get<std::string>() << " is listed as equivalent but is no mutant of the trees\n";
   return verify::mutants::passed(r) ? kExitOk : kExitLineErrors;
+}
+
+// The tree-quality figures of a type4 result (verify/RESULT_FORMAT.md, "quality").
+void print_quality(const nlohmann::json& q, std::ostream& err) {
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "quality: %.4f profile solves per Step 1 call (%llu calls; the oracle solves %d families "
+                "per call); %.1f us per Step 1 call, %.1f us per oracle call (long double)\n",
+                q.at("mean_solves_per_step1").get<double>(),
+                static_cast<unsigned long long>(q.at("step1_calls").get<std::uint64_t>()),
+                q.at("oracle_families_per_step1").get<int>(), q.at("mean_step1_microseconds").get<double>(),
+                q.at("mean_oracle_microseconds").get<double>());
+  err << line;
+  for (const auto& t : q.at("trees")) {
+    err << "  tree " << t.at("tree").get<std::string>() << ": " << t.at("nodes") << " nodes (" << t.at("decisions")
+        << " decisions, " << t.at("leaves") << " leaves), " << t.at("edges") << " edges; "
+        << t.at("mean_candidates_per_call").get<double>() << " candidates per call; leaves with several candidates:";
+    if (t.at("multi_candidate_leaves").empty()) err << " none";
+    for (const auto& l : t.at("multi_candidate_leaves"))
+      err << " " << l.at("node").get<std::string>() << " (" << l.at("profiles").size() << " candidates, "
+          << l.at("hits") << " hits)";
+    err << "\n";
+  }
 }
 
 }  // namespace
@@ -202,7 +234,7 @@ int run_verify(std::span<const std::string_view> args, Streams io) {
     return kExitUsage;
   }
   if (!verify::known_family(o.family)) {
-    p.fail("unknown family '" + o.family + "' (known: type2)");
+    p.fail("unknown family '" + o.family + "' (known: type2, type4)");
     return kExitUsage;
   }
   if (!replay.empty() || !replay_case.empty()) {
@@ -217,19 +249,24 @@ int run_verify(std::span<const std::string_view> args, Streams io) {
     }
     nlohmann::json r;
     try {
-      r = verify::replay_check(replay, c);
+      r = verify::replay_check(o.family, replay, c);
     } catch (const nlohmann::json::exception& e) {
       p.fail(std::string("--case: ") + e.what());
       return kExitUsage;
     }
     if (r.contains("error")) {
-      p.fail("unknown check '" + replay + "' (step1_oracle, step2_outside, step2_inside, boundary, precision)");
+      p.fail("unknown check '" + replay + "' (" +
+             (o.family == "type4" ? "step1_oracle, precision" : "step1_oracle, step2_outside, step2_inside, boundary, precision") + ")");
       return kExitUsage;
     }
     io.out << r.dump() << "\n";
     return r.at("failed").get<bool>() ? kExitLineErrors : kExitOk;
   }
   if (mutants) {
+    if (o.family != "type2") {
+      p.fail("--mutants is available for the family type2 only");
+      return kExitUsage;
+    }
     if (time_or_shard) {
       p.fail("--time and --shard do not apply to --mutants");
       return kExitUsage;
@@ -253,7 +290,28 @@ int run_verify(std::span<const std::string_view> args, Streams io) {
   for (const auto& c : result.at("checks")) {
     failed += c.at("failed").get<std::uint64_t>();
     io.err << c.at("name").get<std::string>() << ": " << c.at("cases") << " cases, "
-           << c.at("failed") << " failed, " << c.at("discarded") << " discarded\n";
+           << c.at("failed") << " failed, " << c.at("discarded") << " discarded";
+    if (c.contains("failed_by_kind")) {
+      const char* sep = " (";
+      for (const auto& [kind, n] : c.at("failed_by_kind").items()) {
+        io.err << sep << n << " " << kind;
+        sep = ", ";
+      }
+      io.err << ")";
+    }
+    io.err << "\n";
+    if (c.contains("oracle"))
+      io.err << "  oracle: " << c.at("oracle").at("cpp_bin_float_50") << " cases also in cpp_bin_float_50, "
+             << c.at("oracle").at("nearby_targets") << " with nearby targets, " << c.at("oracle").at("even_readings")
+             << " by an even boundary list, " << c.at("oracle").at("inconclusive") << " inconclusive (discarded)\n";
+    if (o.family != "type2" && c.contains("decisions_differ")) {  // (type2: in the document only, as before)
+      io.err << "  decisions differ in " << c.at("decisions_differ") << " cases; largest time difference with the same "
+             << "decisions " << c.at("max_time_difference").get<double>() << " s";
+      if (c.contains("sensitive"))
+        io.err << " (" << c.at("sensitive") << " more cases differ beyond the tolerance but are backward stable, by up to "
+               << c.at("max_sensitive_difference").get<double>() << " s)";
+      io.err << "\n";
+    }
   }
   for (const auto& s : result.at("steering")) {
     io.err << "steering " << s.at("tree").get<std::string>() << " " << s.at("edge").get<std::string>()
@@ -271,6 +329,9 @@ int run_verify(std::span<const std::string_view> args, Streams io) {
            << " edges, " << u << " never hit, " << t.at("domain_violations")
            << " leaf-domain violations\n";
   }
+  if (result.contains("quality")) print_quality(result.at("quality"), io.err);
+  for (const auto& x : result.value("skipped_checks", nlohmann::json::array()))
+    io.err << "skipped " << x.at("check").get<std::string>() << ": " << x.at("reason").get<std::string>() << "\n";
   return failed > 0 || (o.shards == 1 && unhit > 0) ? kExitLineErrors : kExitOk;
 }
 

@@ -14,9 +14,11 @@ target_include_directories(otg_tree_interpreter PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(otg_tree_interpreter PUBLIC otg::runtime otg_codegen_lib)
 target_compile_options(otg_tree_interpreter PRIVATE -Wall -Wextra)
 
-# The runner behind `otg verify` (checks on a budget, result document) and `otg verify --mutants`.
+# The runner behind `otg verify` (checks on a budget, result document; type2 and type4) and
+# `otg verify --mutants` (type2).
 find_package(Threads REQUIRED)
-add_library(otg_verify_run STATIC src/run.cpp src/mutants.cpp src/steering.cpp)
+add_library(otg_verify_run STATIC src/run.cpp src/mutants.cpp src/steering.cpp src/type4_run.cpp
+            src/type4_steering.cpp)
 target_include_directories(otg_verify_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(otg_verify_run PUBLIC otg::verify otg_tree_interpreter nlohmann_json::nlohmann_json
                       Threads::Threads)

@@ -67,6 +67,42 @@ bool write_report(const nlohmann::json& merged, const std::filesystem::path& sou
              "largest time difference was "
           << c.at("max_time_difference").get<double>() << " s.</p>\n";
 
+    for (const auto& c : merged.at("checks")) {
+      if (c.contains("failed_by_kind")) {
+        h << "<p><code>" << esc(c.at("name")) << "</code> failures by kind:";
+        for (const auto& [kind, n] : c.at("failed_by_kind").items()) h << " " << esc(kind) << " " << num(n) << ";";
+        h << "</p>\n";
+      }
+      if (c.contains("oracle"))
+        h << "<p>Oracle of <code>" << esc(c.at("name")) << "</code>: " << num(c.at("oracle").at("cpp_bin_float_50"))
+          << " cases also solved in cpp_bin_float_50, " << num(c.at("oracle").at("nearby_targets"))
+          << " compared with nearby targets, " << num(c.at("oracle").at("even_readings"))
+          << " by a reading of an even boundary list, " << num(c.at("oracle").at("inconclusive"))
+          << " inconclusive (discarded).</p>\n";
+    }
+    if (merged.contains("quality")) {
+      const auto& q = merged.at("quality");
+      h << "<h2>Tree quality</h2>\n<p>" << q.at("mean_solves_per_step1").get<double>()
+        << " profile solves per Step 1 call (" << num(q.at("step1_calls")) << " calls); the enumerating "
+        << "oracle solves " << num(q.at("oracle_families_per_step1")) << " families per call. Mean time per call: "
+        << q.at("mean_step1_microseconds").get<double>() << " µs (trees), "
+        << q.at("mean_oracle_microseconds").get<double>() << " µs (oracle, long double).</p>\n"
+        << "<table><tr><th>tree</th><th>nodes</th><th>decisions</th><th>leaves</th><th>edges</th>"
+           "<th>candidates per call</th><th>leaves with several candidates (hits)</th></tr>\n";
+      for (const auto& t : q.at("trees")) {
+        h << "<tr><td>" << esc(t.at("tree")) << "</td><td class=\"n\">" << num(t.at("nodes"))
+          << "</td><td class=\"n\">" << num(t.at("decisions")) << "</td><td class=\"n\">" << num(t.at("leaves"))
+          << "</td><td class=\"n\">" << num(t.at("edges")) << "</td><td class=\"n\">"
+          << t.at("mean_candidates_per_call").get<double>() << "</td><td>";
+        for (const auto& l : t.at("multi_candidate_leaves"))
+          h << esc(l.at("node")) << " (" << l.at("profiles").size() << ": " << num(l.at("hits")) << ") ";
+        h << "</td></tr>\n";
+      }
+      h << "</table>\n";
+    }
+    for (const auto& x : merged.value("skipped_checks", nlohmann::json::array()))
+      h << "<p>Skipped check <code>" << esc(x.at("check")) << "</code>: " << esc(x.at("reason")) << "</p>\n";
+
     if (merged.contains("steering") && !merged.at("steering").empty()) {
       h << "<h2>Steered coverage</h2>\n<p>Edges the budget left unhit, steered for (a case "
            "reaching the edge's source node perturbed until the edge is taken; that case is "

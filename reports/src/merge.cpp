@@ -12,6 +12,46 @@ std::string edge_key(const nlohmann::json& e) {
   return e.at("from").get<std::string>() + ">" + e.at("to").get<std::string>() + ":" +
          e.at("branch").get<std::string>();
 }
+
+std::uint64_t u64(const nlohmann::json& j, const char* k) { return j.value(k, std::uint64_t{0}); }
+
+// The type4 parts of a check: failures by kind and the oracle's fallbacks are added.
+void merge_check_extras(nlohmann::json& m, const nlohmann::json& c) {
+  if (c.contains("failed_by_kind"))
+    for (const auto& [kind, n] : c.at("failed_by_kind").items())
+      m["failed_by_kind"][kind] = m["failed_by_kind"].value(kind, std::uint64_t{0}) + n.get<std::uint64_t>();
+  if (c.contains("oracle") && m.contains("oracle")) {
+    auto& o = m["oracle"];
+    for (const char* k : {"cpp_bin_float_50", "nearby_targets", "even_readings", "inconclusive"})
+      o[k] = u64(o, k) + u64(c.at("oracle"), k);
+    for (const auto& x : c.at("oracle").value("inconclusive_examples", nlohmann::json::array()))
+      if (o["inconclusive_examples"].size() < 20) o["inconclusive_examples"].push_back(x);
+  }
+  if (c.contains("sensitive")) m["sensitive"] = u64(m, "sensitive") + u64(c, "sensitive");
+  if (c.contains("max_sensitive_difference"))
+    m["max_sensitive_difference"] = std::max(m.value("max_sensitive_difference", 0.0),
+                                             c.at("max_sensitive_difference").get<double>());
+}
+
+// The tree-quality figures (type4): counts and times are added, the means recomputed.
+void merge_quality(nlohmann::json& m, const nlohmann::json& q) {
+  for (const char* k : {"step1_calls", "step1_solves"}) m[k] = u64(m, k) + u64(q, k);
+  for (const char* k : {"step1_seconds", "oracle_seconds"}) m[k] = m.value(k, 0.0) + q.value(k, 0.0);
+  const double n = std::max<double>(1, static_cast<double>(u64(m, "step1_calls")));
+  m["mean_solves_per_step1"] = static_cast<double>(u64(m, "step1_solves")) / n;
+  m["mean_step1_microseconds"] = 1e6 * m.value("step1_seconds", 0.0) / n;
+  m["mean_oracle_microseconds"] = 1e6 * m.value("oracle_seconds", 0.0) / n;
+  for (auto& t : m["trees"])
+    for (const auto& u : q.at("trees")) {
+      if (u.at("tree") != t.at("tree")) continue;
+      for (const char* k : {"calls", "candidates"}) t[k] = u64(t, k) + u64(u, k);
+      t["mean_candidates_per_call"] =
+          u64(t, "calls") ? static_cast<double>(u64(t, "candidates")) / static_cast<double>(u64(t, "calls")) : 0.0;
+      std::map<std::string, std::uint64_t> hits;
+      for (const auto& l : u.at("multi_candidate_leaves")) hits[l.at("node")] += l.at("hits").get<std::uint64_t>();
+      for (auto& l : t["multi_candidate_leaves"]) l["hits"] = l.at("hits").get<std::uint64_t>() + hits[l.at("node")];
+    }
+}
 }  // namespace
 
 bool merge_results(const std::vector<nlohmann::json>& results, nlohmann::json& merged,
@@ -53,9 +93,11 @@ bool merge_results(const std::vector<nlohmann::json>& results, nlohmann::json& m
                                                 c.at("max_time_difference").get<double>());
           for (const auto& f : c.at("failures"))
             if (m["failures"].size() < 50) m["failures"].push_back(f);
+          merge_check_extras(m, c);
         }
         if (!found) merged["checks"].push_back(c);
       }
+      if (r.contains("quality") && merged.contains("quality")) merge_quality(merged["quality"], r.at("quality"));
       // trees by name, edges by (from, to, branch), leaves by node
       for (const auto& t : r.at("trees")) {
         bool found = false;

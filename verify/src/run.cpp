@@ -1,125 +1,33 @@
 #include "run.hpp"
 
-#include <chrono>
 #include <cstdio>
-#include <sstream>
 #include <tuple>
+#include <utility>
 
 #include <rapidcheck.h>
 
 #include <otg/verify/type2_boundary_checks.hpp>
 
+#include "check_runner.hpp"
 #include "steering.hpp"
 #include "tree_coverage_json.hpp"
+#include "type4_run.hpp"
 
 namespace otg::verify {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-// One check over the budget: draws cases from `gen`, calls `check` (which returns a failure
-// message, or nothing; `applicable` false discards the case).
-struct CheckCounts {
-  std::uint64_t cases = 0, failed = 0, discarded = 0;
-  nlohmann::json failures = nlohmann::json::array();
-};
+using runner::check_json;
 
 // Coverage for the progress line: edges hit so far, and all edges, over the family's trees.
-template <class P>
-std::size_t hit_in(const P& p) {
-  std::size_t n = 0;
-  for (auto h : p.edges) n += h != 0;
-  return n;
-}
-std::size_t edges_hit(const type2::Probes& p) {
-  return hit_in(p.t1a) + hit_in(p.t1b) + hit_in(p.t1c) + hit_in(p.t2);
-}
-std::size_t edge_total(const type2::Probes& p) {
-  return p.t1a.edges.size() + p.t1b.edges.size() + p.t1c.edges.size() + p.t2.edges.size();
-}
-
-// The one-line command that reruns check `name` on one case (see replay_check).
-std::string replay_command(const std::string& name, const nlohmann::json& described) {
-  nlohmann::json c = {{"input", described.at("input")}};
-  for (const char* k : {"choice", "u", "relative_segment"})
-    if (described.contains(k)) c[k] = described.at(k);
-  return "otg verify --replay " + name + " --case '" + c.dump() + "'";
+std::pair<std::size_t, std::size_t> type2_coverage(const type2::Probes& p) {
+  return {runner::edges_hit(p.t1a, p.t1b, p.t1c, p.t2), runner::edge_total(p.t1a, p.t1b, p.t1c, p.t2)};
 }
 
 template <class Case, class Check, class Describe>
-CheckCounts run_one(const std::string& name, const RunOptions& o, const rc::Gen<Case>& gen,
-                    std::uint64_t salt, type2::Probes& probes, Check&& check, Describe&& describe) {
-  CheckCounts c;
-  rc::Random random(o.seed * 0x9E3779B97F4A7C15ull + salt);
-  const auto start = Clock::now();
-  const double budget = o.seconds > 0 ? o.seconds : 0;
-  auto last_report = start;
-  // case i is drawn from the i-th split of one seeded generator, so shards of a run draw exactly
-  // the cases of the unsharded run, and merging their results gives the same counts
-  for (std::uint64_t index = 0; index < o.samples; ++index) {
-    rc::Random r = random.split();
-    if (index % o.shards != o.shard) continue;
-    // sizes cycle through 0..100 as in RapidCheck's own runs
-    const auto shrinkable = gen(r, static_cast<int>(index % 101));
-    const Case value = shrinkable.value();
-    bool applicable = true;
-    const auto failure = check(value, applicable, probes);
-    if (!applicable) { ++c.discarded; continue; }
-    ++c.cases;
-    if (failure) {
-      ++c.failed;
-      if (c.failures.size() < 20) {
-        nlohmann::json f = describe(value);
-        f["message"] = *failure;
-        f["case_index"] = index;
-        f["replay_check"] = replay_command(name, f);
-        // shrink along RapidCheck's shrink tree: repeatedly take the first smaller case that
-        // still fails (its own probes, so that the coverage counts stay those of the run)
-        auto smallest = shrinkable;
-        std::string message = *failure;
-        int steps = 0;
-        for (bool smaller = true; smaller && steps < 500;) {
-          smaller = false;
-          auto shrinks = smallest.shrinks();
-          while (auto s = shrinks.next()) {
-            type2::Probes scratch;
-            bool app = true;
-            const auto f2 = check(s->value(), app, scratch);
-            if (app && f2) {
-              smallest = *s;
-              message = *f2;
-              smaller = true;
-              ++steps;
-              break;
-            }
-          }
-        }
-        if (steps > 0) {
-          f["shrunk"] = describe(smallest.value());
-          f["shrunk"]["message"] = message;
-          f["shrunk"]["replay_check"] = replay_command(name, f["shrunk"]);
-          f["shrink_steps"] = steps;
-        }
-        c.failures.push_back(f);
-      }
-    }
-    const auto now = Clock::now();
-    if (o.progress && now - last_report > std::chrono::seconds(1)) {
-      last_report = now;
-      std::ostringstream s;
-      s << name << ": " << c.cases << " cases, " << c.failed << " failed, edges hit "
-        << edges_hit(probes) << "/" << edge_total(probes);
-      o.progress(s.str());
-    }
-    if (budget > 0 && std::chrono::duration<double>(now - start).count() > budget) break;
-  }
-  return c;
-}
-
-nlohmann::json check_json(const std::string& name, const std::string& doc, const CheckCounts& c) {
-  return {{"name", name}, {"doc", doc}, {"cases", c.cases}, {"failed", c.failed},
-          {"discarded", c.discarded}, {"failures", c.failures}};
+runner::CheckCounts run_one(const std::string& name, const RunOptions& o, const rc::Gen<Case>& gen,
+                            std::uint64_t salt, type2::Probes& probes, Check&& check, Describe&& describe) {
+  return runner::run_one<Case>(name, o, gen, salt, probes, check, describe, type2_coverage);
 }
 
 nlohmann::json run_type2(const RunOptions& o) {
@@ -258,10 +166,14 @@ nlohmann::json replay_check(const std::string& check, const nlohmann::json& c) {
           {"message", f ? *f : std::string()}};
 }
 
-bool known_family(const std::string& family) { return family == "type2"; }
+nlohmann::json replay_check(const std::string& family, const std::string& check, const nlohmann::json& c) {
+  return family == "type4" ? type4_run::replay(check, c) : replay_check(check, c);
+}
+
+bool known_family(const std::string& family) { return family == "type2" || family == "type4"; }
 
 nlohmann::json run_checks(const RunOptions& o) {
-  nlohmann::json body = run_type2(o);
+  nlohmann::json body = o.family == "type4" ? type4_run::run(o) : run_type2(o);
   nlohmann::json doc = {{"format", "otg-verify-result/1"},
                         {"family", o.family},
                         {"seed", o.seed},
@@ -271,6 +183,9 @@ nlohmann::json run_checks(const RunOptions& o) {
   doc["trees"] = body["trees"];
   doc["steering"] = body["steering"];
   doc["steering_failures"] = body["steering_failures"];
+  // family-specific parts (type4: quality, skipped_checks)
+  for (const char* k : {"quality", "skipped_checks"})
+    if (body.contains(k)) doc[k] = body[k];
   return doc;
 }
 

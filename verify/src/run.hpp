@@ -19,13 +19,17 @@ struct RunOptions {
   std::function<void(const std::string&)> progress;  // called with a progress line, may be empty
 };
 
-// The families `otg verify` knows.
+// The families `otg verify` knows: type2 (Step 1 and Step 2 trees) and type4 (Step 1 trees).
 bool known_family(const std::string& family);
 
 // Reruns one check on one case: `c` is {"input": <otg solve keys>, "choice", "u",
 // "relative_segment"} as a failure of the result document records it. Returns
 // {"check", "applicable", "failed", "message"} (or {"error"} for an unknown check).
 nlohmann::json replay_check(const std::string& check, const nlohmann::json& c);
+
+// The same for a family: type2 as above; type4: "step1_oracle" or "precision" on
+// {"input": <otg solve keys, with current_acceleration and max_jerk>}.
+nlohmann::json replay_check(const std::string& family, const std::string& check, const nlohmann::json& c);
 
 // Runs the checks; the result document is returned (never throws for failing checks: they are
 // reported in the document).

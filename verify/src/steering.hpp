@@ -6,10 +6,13 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <otg/verify/type2_checks.hpp>
+#include <otg/verify/type4_checks.hpp>
 
 namespace otg::verify::steering {
 
@@ -24,5 +27,15 @@ struct Outcome {
 // Steers every unhit edge of the Type II trees (counted in `probes`); `seed` fixes the draws.
 std::vector<Outcome> steer_type2(type2::Probes& probes, std::uint64_t seed,
                                  std::uint64_t budget_per_edge);
+
+// Steers every unhit edge of the Type IV Step 1 trees (counted in `probes`; type4_steering.cpp).
+// Witnesses are kept per node and refreshed by every perturbed case that reaches the node, and
+// the unhit edges are swept until a sweep hits none, so that an edge whose source node no drawn
+// case reaches can be steered for after an edge into that node was. A perturbation moves one
+// input (or all of pt, v, a, vt) by a factor (1 + m)^(+-1), m = 10^U(-12, 0), the limits included.
+// `check` runs the ordinary check on a case that takes the edge (with `probes`, so it is counted;
+// a Step 1 that fails in an earlier tree leaves the edge uncounted, and the failure is reported).
+std::vector<Outcome> steer_type4(type4::Probes& probes, std::uint64_t seed, std::uint64_t budget_per_edge,
+                                 const std::function<std::optional<std::string>(const type4::Draw&)>& check);
 
 }  // namespace otg::verify::steering

@@ -21,6 +21,7 @@
 
 #include <rapidcheck.h>
 
+#include <otg/verify/random_gen.hpp>
 #include <otg/verify/type2_oracle.hpp>
 
 namespace otg::verify::type2 {
@@ -29,22 +30,10 @@ struct Draw {
   double p, v, pt, vt, vmax, amax;
 };
 
-// An integer uniform in [lo, hi) whatever the size parameter. (rc::gen::inRange scales its range
-// with the size: at size s it draws from [lo, lo + (hi - lo) s / 100], so with the sizes 0..100 of
-// a run its values lean towards lo. Found by `otg verify --mutants`: velocities just below +vmax,
-// the mirror image of common ones, were practically never drawn. The distribution documented
-// above holds only with the size fixed.)
-inline rc::Gen<int> uniform_int(int lo, int hi) { return rc::gen::resize(rc::kNominalSize, rc::gen::inRange<int>(lo, hi)); }
-
-inline rc::Gen<double> log_uniform(double lo, double hi) {
-  return rc::gen::map(uniform_int(0, 1000001), [lo, hi](int k) {
-    return lo * std::pow(hi / lo, k / 1000000.0);
-  });
-}
-
-inline rc::Gen<double> unit() {
-  return rc::gen::map(uniform_int(0, 1000001), [](int k) { return k / 1000000.0; });
-}
+// the generators of random_gen.hpp (uniform_int, log_uniform, unit), also under type2::
+using otg::verify::log_uniform;
+using otg::verify::uniform_int;
+using otg::verify::unit;
 
 inline rc::Gen<Draw> problems() {
   return rc::gen::exec([] {

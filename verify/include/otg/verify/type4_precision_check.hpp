@@ -1,0 +1,102 @@
+// Type IV Step 1, check (g) of `otg verify --family type4`: the double path of the generated
+// trees against their cpp_bin_float_50 path (the runtime is templated on the scalar and compiles
+// with Boost.Multiprecision). Tolerances and tags: type4_checks.hpp, verify/TYPE4_INPUTS.md.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+
+#include <otg/verify/type4_checks.hpp>
+
+namespace otg::verify::type4 {
+
+// Records the leaf a tree reached (node index; -1 before).
+struct LeafProbe {
+  int reached = -1;
+  template <class Ctx>
+  void node(int, const Ctx&) {}
+  void edge(int) {}
+  void leaf(int i) { reached = i; }
+};
+
+// Step 1 in scalar T with the leaves of the three trees.
+template <class T>
+struct Step1Path {
+  otg::type4::DofStep1<T> r;
+  LeafProbe a, b, c;
+};
+
+template <class T>
+Step1Path<T> step1_path(const DofProblem<T>& q) {
+  Step1Path<T> p;
+  p.r = otg::type4::step1(otg::type4::GeneratedTrees{}, q, p.a, p.b, p.c);
+  return p;
+}
+
+inline DofProblem<Big> big_problem(const Draw& d, double pt) {
+  return {Big(d.p), Big(d.v), Big(d.a), Big(pt), Big(d.vt), Big(d.vmax), Big(d.amax), Big(d.jmax)};
+}
+
+struct PrecisionStats {
+  std::uint64_t decisions_differ = 0;  // another leaf, profile or interval presence (or status)
+  double max_time_difference = 0;      // over the cases with the same decisions, within time_tol
+  std::uint64_t sensitive = 0;         // same decisions, difference above time_tol, but backward
+                                       // stable (within the Big results at pt -+ s)
+  double max_sensitive_difference = 0; // the largest difference of those
+};
+
+// The same generated trees in double and in cpp_bin_float_50 (step1() in both scalars). A
+// decision taken differently is counted (a double rounding on a boundary), not failed; with the
+// same decisions every time must agree within time_tol, or (a time that is a square or cube root
+// of the input, see above) lie within time_tol of the range of the cpp_bin_float_50 results at
+// pt - s, pt, pt + s. The double path failing where cpp_bin_float_50 succeeds is a failure.
+inline Failure check_precision(const Draw& d, PrecisionStats& stats) {
+  const auto x = step1_path(problem(d));
+  const auto y = step1_path(big_problem(d, d.pt));
+  if (x.r.status != Status::ok && y.r.status == Status::ok)
+    return message("[incomplete] the double path failed (", status_name(x.r.status),
+                   "), cpp_bin_float_50 succeeded");
+  if (x.r.status != y.r.status || x.a.reached != y.a.reached || x.b.reached != y.b.reached ||
+      x.c.reached != y.c.reached || x.r.profile_min != y.r.profile_min ||
+      x.r.profile_begin != y.r.profile_begin || x.r.profile_end != y.r.profile_end ||
+      x.r.has_interval != y.r.has_interval) {
+    ++stats.decisions_differ;
+    return {};
+  }
+  if (x.r.status != Status::ok) return {};  // both failed: check_step1 reports it
+  const double tol = time_tol(x.r.t_min);
+  const int n = x.r.has_interval ? 3 : 1;
+  auto times = [](const auto& r) {
+    return std::array<double, 3>{static_cast<double>(r.t_min), static_cast<double>(r.t_begin),
+                                 static_cast<double>(r.t_end)};
+  };
+  const auto td = times(x.r), tb = times(y.r);
+  bool sensitive = false;
+  for (int k = 0; k < n; ++k) {
+    const double diff = std::fabs(td[k] - tb[k]);
+    if (diff <= tol) {
+      stats.max_time_difference = std::fmax(stats.max_time_difference, diff);
+      continue;
+    }
+    const double s = position_slack(d, td[0]);
+    double lo = tb[k], hi = lo;
+    for (const double pt : {d.pt - s, d.pt + s}) {
+      const auto z = step1_path(big_problem(d, pt));
+      if (z.r.status != Status::ok || (k > 0 && !z.r.has_interval)) continue;
+      lo = std::fmin(lo, times(z.r)[k]);
+      hi = std::fmax(hi, times(z.r)[k]);
+    }
+    if (!(lo - tol <= td[k] && td[k] <= hi + tol))
+      return message(diff <= loose_time_tol(td[k]) ? "[imprecise] " : "[wrong] ",
+                     k == 0 ? "t_min" : k == 1 ? "t_begin" : "t_end", ": double ", td[k],
+                     " vs cpp_bin_float_50 ", tb[k], " (range at pt -+ ", s, ": ", lo, " .. ", hi,
+                     "), tol ", tol);
+    sensitive = true;
+    stats.max_sensitive_difference = std::fmax(stats.max_sensitive_difference, diff);
+  }
+  stats.sensitive += sensitive;
+  return {};
+}
+
+}  // namespace otg::verify::type4

@@ -1,0 +1,130 @@
+// Steered sampling for the Type IV Step 1 trees (steering.hpp).
+#include <bitset>
+#include <cmath>
+#include <random>
+
+#include "steering.hpp"
+
+namespace otg::verify::steering {
+
+namespace {
+
+namespace t4 = type4;
+
+struct Trace {
+  std::bitset<256> nodes, edges;
+  template <class Ctx>
+  void node(int i, const Ctx&) { nodes.set(static_cast<std::size_t>(i)); }
+  void edge(int k) { edges.set(static_cast<std::size_t>(k)); }
+  void leaf(int) {}
+};
+
+template <class Tree>
+Trace trace(const t4::Draw& d) {
+  Trace tr;
+  auto c = otg::type4::Context<double>::from(t4::problem(d));
+  (void)Tree::evaluate(c, tr);
+  return tr;
+}
+
+t4::Draw perturb(const t4::Draw& w, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u01(0, 1);
+  auto factor = [&] {  // (1 + m)^(+-1), m = 10^U(-12, 0): small moves and factors up to 2
+    const double mag = std::pow(10.0, -12 * u01(rng));
+    return u01(rng) < 0.5 ? 1 / (1 + mag) : 1 + mag;
+  };
+  auto nudge = [&](double x, double scale) {  // relative, or absolute where x is 0
+    return x != 0 && u01(rng) < 0.9 ? x * factor() : x + (factor() - 1) * scale;
+  };
+  t4::Draw d = w;
+  const int what = static_cast<int>(u01(rng) * 8);
+  if (what == 0 || what == 7) d.pt = d.p + (w.pt - w.p) * factor();
+  if (what == 1 || what == 7) d.v = nudge(w.v, w.vmax);
+  if (what == 2 || what == 7) d.a = nudge(w.a, w.amax);
+  if (what == 3 || what == 7) d.vt = nudge(w.vt, w.vmax);
+  if (what == 4) d.vmax = w.vmax * factor();
+  if (what == 5) d.amax = w.amax * factor();
+  if (what == 6) d.jmax = w.jmax * factor();
+  d.vt = std::fmax(-d.vmax, std::fmin(d.vmax, d.vt));
+  return d;
+}
+
+template <class Tree, class Probe, class Check>
+void steer_tree(Probe& counted, std::uint64_t seed, std::uint64_t budget, Check&& check,
+                std::vector<Outcome>& out) {
+  std::vector<int> unhit;
+  for (int k = 0; k < Tree::edge_count; ++k)
+    if (counted.edges[static_cast<std::size_t>(k)] == 0) unhit.push_back(k);
+  if (unhit.empty()) return;
+  std::mt19937_64 rng(seed * 1000003 + 4);
+  std::uniform_real_distribution<double> u01(0, 1);
+  constexpr std::size_t kPool = 16;
+  std::vector<std::vector<t4::Draw>> pool(static_cast<std::size_t>(Tree::node_count));
+  auto remember = [&](const t4::Draw& d, const Trace& tr) {
+    for (int n = 0; n < Tree::node_count; ++n) {
+      if (!tr.nodes.test(static_cast<std::size_t>(n))) continue;
+      auto& p = pool[static_cast<std::size_t>(n)];
+      if (p.size() < kPool) p.push_back(d);
+      else p[static_cast<std::size_t>(u01(rng) * kPool)] = d;  // keep the pool moving
+    }
+  };
+  std::vector<Outcome> outcome(unhit.size());
+  // witnesses from drawn cases
+  rc::Random random(seed * 7919 + 4);
+  std::uint64_t drawn = 0;
+  for (; drawn < budget; ++drawn) {
+    const t4::Draw d = t4::problems()(random.split(), rc::kNominalSize).value();
+    remember(d, trace<Tree>(d));
+    bool all = true;
+    for (int k : unhit) all = all && pool[static_cast<std::size_t>(Tree::edges[k].from)].size() >= kPool;
+    if (all) break;
+  }
+  std::vector<bool> done(unhit.size(), false);
+  for (bool progress = true; progress;) {
+    progress = false;
+    for (std::size_t i = 0; i < unhit.size(); ++i) {
+      if (done[i]) continue;
+      const int k = unhit[i];
+      auto& o = outcome[i];
+      if (counted.edges[static_cast<std::size_t>(k)] != 0) {  // by the check of a steered case
+        o.hit = done[i] = true;
+        continue;
+      }
+      const auto& witnesses = pool[static_cast<std::size_t>(Tree::edges[k].from)];
+      while (!witnesses.empty() && o.attempts < budget) {  // the budget over all sweeps
+        const t4::Draw d = perturb(witnesses[static_cast<std::size_t>(u01(rng) * witnesses.size())], rng);
+        if (!t4::detail::in_range(d)) continue;
+        ++o.attempts;
+        const Trace tr = trace<Tree>(d);
+        remember(d, tr);
+        if (!tr.edges.test(static_cast<std::size_t>(k))) continue;
+        o.hit = true;
+        if (const auto f = check(d)) o.failure = *f;
+        done[i] = progress = true;
+        break;
+      }
+    }
+  }
+  for (std::size_t i = 0; i < unhit.size(); ++i) {
+    const int k = unhit[i];
+    auto& o = outcome[i];
+    o.tree = Tree::name;
+    o.edge = std::string(Tree::nodes[Tree::edges[k].from].id) + " -> " + Tree::nodes[Tree::edges[k].to].id +
+             (Tree::edges[k].branch ? " (then)" : " (else)");
+    if (i == 0) o.attempts += drawn;  // the tree's witness draws are counted with its first edge
+    out.push_back(o);
+  }
+}
+
+}  // namespace
+
+std::vector<Outcome> steer_type4(type4::Probes& probes, std::uint64_t seed, std::uint64_t budget_per_edge,
+                                 const std::function<std::optional<std::string>(const type4::Draw&)>& check) {
+  std::vector<Outcome> out;
+  steer_tree<gen::type4::Tree1A>(probes.t1a, seed, budget_per_edge, check, out);
+  steer_tree<gen::type4::Tree1B>(probes.t1b, seed, budget_per_edge, check, out);
+  steer_tree<gen::type4::Tree1C>(probes.t1c, seed, budget_per_edge, check, out);
+  return out;
+}
+
+}  // namespace otg::verify::steering
