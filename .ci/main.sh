@@ -21,7 +21,7 @@ build/cli/otg simulate examples/scenarios/fig19_type2.json --csv "$out/examples/
 # report is written
 build/examples/otg_example_fig17 "$out/examples/fig17_type4.svg" || status=$?
 build/examples/otg_example_fig19 "$out/examples/fig19_type4.svg" "$out/examples/fig18_type4.svg" || status=$?
-for scenario in fig19; do  # fig15: fails online today (issue 4)
+for scenario in fig19 fig15; do
   build/cli/otg simulate "examples/scenarios/$scenario.json" --csv "$out/examples/$scenario.csv" \
     --summary "$out/examples/$scenario.json" --plot "$out/examples/$scenario.svg" || status=$?
 done

@@ -80,10 +80,8 @@ std::string read_text(const std::filesystem::path& p) {
 // Sec. VII, Fig. 15: from (50, 50) through the seven intermediate states the paper lists to
 // (700, 300) at rest; every target is reached in order (each 'when target_reached' event fires
 // in the cycle after), at its position and velocity (1e-9: the summary's state is the trajectory's
-// end). FAILS at the time of writing (runtime defect, reported; do not weaken): the run stops
-// with no_solution in Step 1 of DOF 1 in cycle 2255, before the first target is reached.
-// DISABLED: the online run fails on a fed-back state (tree 1B/1C); issue 4 open.
-TEST(CliType4Paper, DISABLED_Fig15Waypoints) {
+// end).
+TEST(CliType4Paper, Fig15Waypoints) {
   const auto summary = temp_path("fig15.json"), csv = temp_path("fig15.csv");
   const auto r = run_otg({"simulate", std::string(OTG_SOURCE_DIR) + "/examples/scenarios/fig15.json",
                           "--csv", csv.string(), "--summary", summary.string()});

@@ -205,9 +205,8 @@ void run_random_online(std::uint64_t seed, int problems) {
   EXPECT_EQ(st.failures, 0);
 }
 
-// DISABLED: fails on fed-back states (Step 1 trees 1B/1C on switching surfaces); issue 4 open, see the session note.
-TEST(Type4OnlineProperty, DISABLED_RandomThreeDof) { run_random_online<3>(20261214, 40); }
+TEST(Type4OnlineProperty, RandomThreeDof) { run_random_online<3>(20261214, 40); }
 
-TEST(Type4OnlineProperty, DISABLED_RandomSixDof) { run_random_online<6>(20261215, 25); }
+TEST(Type4OnlineProperty, RandomSixDof) { run_random_online<6>(20261215, 25); }
 
 }  // namespace

@@ -168,11 +168,7 @@ TEST(PaperFig17, SynchronizationAndProfiles) {
 
 // "The input parameters remained constant during the whole execution time": online, t_sync stays
 // the same in every cycle (1e-9 s) and the loop finishes at t_sync.
-// FAILS at the time of writing (runtime defect, reported; do not weaken): in cycle 3697 Step 1
-// of DOF 3 returns no_solution (tree 1B, leaf 1B.080) for the fed-back state that
-// FedBackStateOfCycle3697 below isolates.
-// DISABLED: online Fig. 17 fails at cycle 3697 (tree 1B leaf 1B.080 on a fed-back state); issue 4 open.
-TEST(PaperFig17, DISABLED_OnlineConstantInputs) {
+TEST(PaperFig17, OnlineConstantInputs) {
   otg::Input<4> in = fig17_input();
   otg::Generator<4> gen(kCycle);
   otg::Output<4> out;
@@ -202,12 +198,13 @@ TEST(PaperFig17, DISABLED_OnlineConstantInputs) {
 }
 
 // The state of DOF 3 (index 3) fed back in cycle 3697 of the online run above (a = -amax exactly:
-// the hold phase of its NegTrap), as one problem. The independent oracle (verify/, Type4Oracle in
-// long double) gives t_min 1.6411328159510395 s and the interval (1.6487202619015306,
-// 3.4023474395297922) s (t_begin family PosTriNegTrap); tolerance 1e-6 s + 1e-6 t as for the
-// reference files. FAILS at the time of writing (runtime defect, reported): type4::step1 returns
-// no_solution (tree 1B reaches leaf 1B.080, whose PosRamp candidates have no second solution).
-TEST(PaperFig17, DISABLED_FedBackStateOfCycle3697) {
+// the hold phase of its NegTrap; the target lies on the direct velocity change within eps_p), as
+// one problem. The independent oracle (verify/, Type4Oracle in long double and cpp_bin_float_50)
+// gives t_min 1.6411328159510395 s and the interval (1.6487202619015306, 3.4023474395297922) s
+// (t_begin family PosTriNegTrap); tolerance 1e-6 s + 1e-6 t as for the reference files. Step 2
+// confirms the window: it finds a profile at 1.645 s and none at 1.65 s. (Tree 1B once took the
+// ramp's end u = a, the direct change itself, for t_begin: steps.hpp, run_time_tree.)
+TEST(PaperFig17, FedBackStateOfCycle3697) {
   const otg::DofProblem<double> q{-36.959450361963917, 17.33984478531141, -300, -400, -400, 600, 300, 600};
   const auto s1 = otg::type4::step1(q);
   ASSERT_EQ(s1.status, otg::Status::ok) << otg::status_name(s1.status);
@@ -216,6 +213,11 @@ TEST(PaperFig17, DISABLED_FedBackStateOfCycle3697) {
   ASSERT_TRUE(s1.has_interval);
   EXPECT_NEAR(s1.t_begin, 1.6487202619015306, tol(1.65));
   EXPECT_NEAR(s1.t_end, 3.4023474395297922, tol(3.4));
+  // inside the window [t_min, t_begin] Step 2 has a profile, inside the interval none (eq. 29)
+  otg::DofTrajectory<double> traj;
+  otg::gen::type4::Profile prof{};
+  EXPECT_EQ(otg::type4::step2(q, 1.645, traj, prof), otg::Status::ok);
+  EXPECT_EQ(otg::type4::step2(q, 1.65, traj, prof), otg::Status::no_solution);
 }
 
 }  // namespace

@@ -35,7 +35,12 @@ bool stationary_point(const X& x, const T& lo, const T& hi, const T& xtol, T& ou
 }
 
 // The parameters x in [lo, hi] with X(x) = d, for X with at most one interior extremum (at most
-// two roots); returns their number.
+// two roots); returns their number, in ascending order. An end within `ftol` of the target is a
+// root itself (the root proper may lie a rounding further in or out, where a vanishing half, of
+// duration ~ sqrt of the parameter's distance to the end, would make its time differ by far more
+// than rounding); the other side of the extremum is searched all the same: a state on the boundary
+// of a family (online, states travel on the direct velocity change) has the degenerate solution
+// at the end and, beyond the extremum, the one that closes the inoperative interval.
 template <class T, class X>
 int crossings(const X& x, const T& lo, const T& hi, const T& d, const T& ftol, T out[2]) {
   using std::abs;
@@ -45,36 +50,27 @@ int crossings(const X& x, const T& lo, const T& hi, const T& d, const T& ftol, T
   const Dual<T> ylo = f(Dual<T>::variable(lo)), yhi = f(Dual<T>::variable(hi));
   const T flo = ylo.x, fhi = yhi.x;
   if (!num::is_finite(flo) || !num::is_finite(fhi)) return 0;
-  // An end on the target within the tolerance is taken itself for the root next to it: the root
-  // proper may lie a rounding further in, where a vanishing half (duration ~ sqrt of the
-  // parameter's distance to the end) would make its time differ by far more than rounding.
   const bool lo_on = abs(flo) <= ftol, hi_on = abs(fhi) <= ftol;
-  if ((flo < T(0)) != (fhi < T(0)) || flo == T(0) || fhi == T(0)) {
-    if (lo_on || hi_on) { out[0] = lo_on && (!hi_on || abs(flo) <= abs(fhi)) ? lo : hi; return 1; }
-    return find_root_from(f, lo, hi, ylo, yhi, ftol, out[0]) ? 1 : 0;
-  }
+  const bool change = (flo < T(0)) != (fhi < T(0));
+  // neither end on the target and a sign change: one crossing (an extremum would add a pair)
+  if (change && !lo_on && !hi_on) return find_root_from(f, lo, hi, ylo, yhi, ftol, out[0]) ? 1 : 0;
   T e;
   if (!stationary_point(x, lo, hi, ftol, e)) {
-    // monotone: an end within the tolerance is a root
-    if (abs(flo) <= ftol || abs(fhi) <= ftol) return find_root_from(f, lo, hi, ylo, yhi, ftol, out[0]) ? 1 : 0;
-    return 0;
+    // monotone: an end on the target is the root; otherwise there is none (no sign change)
+    if (!lo_on && !hi_on) return 0;
+    out[0] = lo_on && (!hi_on || abs(flo) <= abs(fhi)) ? lo : hi;
+    return 1;
   }
   const Dual<T> ye = f(Dual<T>::variable(e));
   const T fe = ye.x;
-  if (abs(fe) <= ftol && (fe < T(0)) == (flo < T(0))) { out[0] = e; return 1; }  // tangent
-  if ((fe < T(0)) == (flo < T(0))) {
-    // no crossing inside: an end on the target within the tolerance is a root (a state on the
-    // boundary of the family, e.g. on the direct velocity change)
-    int n = 0;
-    if (abs(flo) <= ftol) out[n++] = lo;
-    if (abs(fhi) <= ftol) out[n++] = hi;
-    return n;
-  }
+  // tangent: the extremum touches the target from the side of the ends (a double root)
+  const T fref = lo_on ? fhi : flo;
+  if (abs(fe) <= ftol && (fe < T(0)) == (fref < T(0))) { out[0] = e; return 1; }
   int n = 0;
   if (lo_on) out[n++] = lo;
-  else if (find_root_from(f, lo, e, ylo, ye, ftol, out[n])) ++n;
+  else if ((flo < T(0)) != (fe < T(0)) && find_root_from(f, lo, e, ylo, ye, ftol, out[n])) ++n;
   if (hi_on) out[n++] = hi;
-  else if (find_root_from(f, e, hi, ye, yhi, ftol, out[n])) ++n;
+  else if ((fhi < T(0)) != (fe < T(0)) && find_root_from(f, e, hi, ye, yhi, ftol, out[n])) ++n;
   return n;
 }
 

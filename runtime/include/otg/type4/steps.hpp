@@ -37,10 +37,14 @@ struct GeneratedTrees {
 // solution (`previous`, the profile found at `after`): where a family reaches the target twice,
 // t_begin is its second solution, while a solution of another family at t_min itself is a
 // t_begin equal to t_min (the interval starts right at t_min). A finished leaf has one candidate.
+// Which time a Step 1 tree computes.
+enum class Stage { t_min, t_begin, t_end };
+
 template <class TreeT, class T, class Probe>
 TreeTime<T> run_time_tree(const TreeT& tree, const DofProblem<T>& q, Probe& probe,
                           const T& after = -std::numeric_limits<T>::infinity(),
-                          Profile previous = Profile::None, FamilyMemo<T>* memo = nullptr) {
+                          Profile previous = Profile::None, FamilyMemo<T>* memo = nullptr,
+                          Stage stage = Stage::t_min) {
   TreeTime<T> r;
   Context<T> c = Context<T>::from(q);
   c.memo = memo;
@@ -57,9 +61,19 @@ TreeTime<T> run_time_tree(const TreeT& tree, const DofProblem<T>& q, Probe& prob
     T t;
     ++r.solves;
     bool ok = solve_time(prof, c, T(after - slack - c.elapsed), t);
-    if (ok && own == previous && c.elapsed + t <= after + slack) {
+    // The previous tree's own solution, or, in tree 1B, a ramp's solution at t_min: a ramp leaf of
+    // 1B stands for the ramp's second solution when it has two (the first is t_min's: on the
+    // direct velocity change the ramp's end u = a is that change itself, t_min's profile under
+    // another name); a ramp with only the one at t_min opens the interval there.
+    const bool ramp_begin = stage == Stage::t_begin && shape_of(gen::type4::profile_name(prof)).ramp;
+    if (ok && (own == previous || ramp_begin) && c.elapsed + t <= after + slack) {
+      // look for the family's next solution; in tree 1C, without one the solution at `after` is
+      // a double root: the interval closes where it opens (t_end = t_begin, no interval)
       ++r.solves;
-      ok = solve_time(prof, c, T(after + slack - c.elapsed), t);
+      T later;
+      const bool next = solve_time(prof, c, T(after + slack - c.elapsed), later);
+      if (next) t = later;
+      ok = next || stage == Stage::t_end || (ramp_begin && own != previous);
     }
     if (ok && (!found || c.elapsed + t < r.time)) {
       r.profile = own;
@@ -92,11 +106,11 @@ DofStep1<T> step1(const Trees& trees, const DofProblem<T>& q, P1A& pa, P1B& pb, 
   if (a.profile == Profile::None) { r.status = Status::inconsistent; return r; }
   r.t_min = a.time;
   r.profile_min = a.profile;
-  const auto b = run_time_tree(trees.t1b, q, pb, r.t_min, r.profile_min, &memo);
+  const auto b = run_time_tree(trees.t1b, q, pb, r.t_min, r.profile_min, &memo, Stage::t_begin);
   r.solves += b.solves;
   if (b.status != Status::ok) { r.status = b.status; return r; }
-  const auto c = b.profile == Profile::None ? run_time_tree(trees.t1c, q, pc, r.t_min, r.profile_min, &memo)
-                                            : run_time_tree(trees.t1c, q, pc, b.time, b.profile, &memo);
+  const auto c = b.profile == Profile::None ? run_time_tree(trees.t1c, q, pc, r.t_min, r.profile_min, &memo, Stage::t_end)
+                                            : run_time_tree(trees.t1c, q, pc, b.time, b.profile, &memo, Stage::t_end);
   r.solves += c.solves;
   if (c.status != Status::ok) { r.status = c.status; return r; }
   if ((b.profile == Profile::None) != (c.profile == Profile::None)) {
