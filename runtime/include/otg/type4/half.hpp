@@ -64,11 +64,14 @@ Half<S> half(const S& v, const S& a, const S& vc, const S& amax, const S& jmax) 
   // x >= max(a', 0) (vc' >= o'). Where vc = o within rounding the half is the ramp of a to 0
   // itself: x = max(a', 0). Taken literally, a velocity rounding dv would add a triangle of peak
   // sqrt(jmax dv) and turn ~1e-14 of velocity into ~1e-6 of position (online, states travel on
-  // exactly this surface: the acceleration ramps to 0 as the velocity reaches vt).
+  // exactly this surface: the acceleration ramps to 0 as the velocity reaches vt). The scale of
+  // the rounding is that of the problem, not of the half: a second half from (o, 0) to vt ~ 0
+  // inherits the rounding of o = v + a|a| / (2 jmax), so amax^2 / jmax (the largest such a^2 /
+  // jmax inside the limits) is part of it.
   using std::abs;
   const E &vmv = scalar_value(vm), &amv = scalar_value(am), &vcmv = scalar_value(vcm);
   const E vtol = E(256) * std::numeric_limits<E>::epsilon() *
-                 (E(1) + abs(vmv) + abs(vcmv) + amv * amv / jv);
+                 (E(1) + abs(vmv) + abs(vcmv) + (amv * amv + am_v * am_v) / jv);
   const S x_ramp = am > S(0) ? am : S(0);
   const E& xr = scalar_value(x_ramp);
   S x = scalar_value(x2) <= xr * xr + jv * vtol ? x_ramp : sqrt(x2);
