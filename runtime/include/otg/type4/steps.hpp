@@ -32,14 +32,15 @@ struct GeneratedTrees {
   gen::type4::Tree2 t2;
 };
 
+// Which time a Step 1 tree computes.
+enum class Stage { t_min, t_begin, t_end };
+
 // One Step 1 tree. Every candidate of the leaf is solved and the earliest solution from `after`
 // on is taken (1A: after = -infinity; 1B: t_min; 1C: t_begin), except the previous tree's own
 // solution (`previous`, the profile found at `after`): where a family reaches the target twice,
 // t_begin is its second solution, while a solution of another family at t_min itself is a
 // t_begin equal to t_min (the interval starts right at t_min). A finished leaf has one candidate.
-// Which time a Step 1 tree computes.
-enum class Stage { t_min, t_begin, t_end };
-
+// `stage` says which of the three times the tree computes (the refinements on the surfaces below).
 template <class TreeT, class T, class Probe>
 TreeTime<T> run_time_tree(const TreeT& tree, const DofProblem<T>& q, Probe& probe,
                           const T& after = -std::numeric_limits<T>::infinity(),
