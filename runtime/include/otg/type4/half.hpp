@@ -21,6 +21,9 @@
 
 namespace otg::type4 {
 
+// The velocity precision of a half, in ulps of the problem's velocity scale (half() below).
+inline constexpr int kHalfVelocityUlps = 64;
+
 template <class S>
 struct Half {
   int sign = 1;      // +1: Pos (first arc +jmax), -1: Neg
@@ -70,7 +73,7 @@ Half<S> half(const S& v, const S& a, const S& vc, const S& amax, const S& jmax) 
   // jmax inside the limits) is part of it.
   using std::abs;
   const E &vmv = scalar_value(vm), &amv = scalar_value(am), &vcmv = scalar_value(vcm);
-  const E vtol = E(256) * std::numeric_limits<E>::epsilon() *
+  const E vtol = E(kHalfVelocityUlps) * std::numeric_limits<E>::epsilon() *
                  (E(1) + abs(vmv) + abs(vcmv) + (amv * amv + am_v * am_v) / jv);
   const S x_ramp = am > S(0) ? am : S(0);
   const E& xr = scalar_value(x_ramp);

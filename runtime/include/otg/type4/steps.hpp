@@ -54,6 +54,13 @@ TreeTime<T> run_time_tree(const TreeT& tree, const DofProblem<T>& q, Probe& prob
   r.leaf = leaf.node;
   // solutions within `slack` of `after` are at `after` (double roots, rounding)
   const T slack = num::loose_tol(T(1 + (after < T(0) ? T(0) : after)));
+  // ... and so are those up to `below` before it: a half whose velocity change lies within the
+  // velocity precision of half() vanishes there, which shortens a solution next to t_min by up
+  // to the triangle it drops, 2 sqrt(dv / jmax) (a window [t_min, t_begin] that closes within it)
+  using std::abs;
+  using std::sqrt;
+  const T vscale = 1 + abs(q.v) + abs(q.vt) + q.vmax + (q.a * q.a + q.amax * q.amax) / q.jmax;
+  const T below = slack + 4 * sqrt(T(kHalfVelocityUlps) * std::numeric_limits<T>::epsilon() * vscale / q.jmax);
   bool found = false;
   for (int k = 0; k < leaf.count; ++k) {
     const Profile prof = leaf.profiles[k];
@@ -61,7 +68,7 @@ TreeTime<T> run_time_tree(const TreeT& tree, const DofProblem<T>& q, Probe& prob
     const Profile own = c.sign < T(0) ? mirror(prof) : prof;
     T t;
     ++r.solves;
-    bool ok = solve_time(prof, c, T(after - slack - c.elapsed), t);
+    bool ok = solve_time(prof, c, T(after - below - c.elapsed), t);
     // The previous tree's own solution, or, in tree 1B, a ramp's solution at t_min: a ramp leaf of
     // 1B stands for the ramp's second solution when it has two (the first is t_min's: on the
     // direct velocity change the ramp's end u = a is that change itself, t_min's profile under
@@ -78,7 +85,7 @@ TreeTime<T> run_time_tree(const TreeT& tree, const DofProblem<T>& q, Probe& prob
     }
     if (ok && (!found || c.elapsed + t < r.time)) {
       r.profile = own;
-      r.time = c.elapsed + t;
+      r.time = c.elapsed + t < after ? after : T(c.elapsed + t);
       found = true;
     }
   }
