@@ -11,17 +11,11 @@
 
 #include <otg/svg_plot.hpp>
 
+#include "paper_inputs.hpp"
+
 int main(int argc, char** argv) {
   const std::string out = argc > 1 ? argv[1] : "fig17_type4.svg";
-  otg::Input<4> in;
-  in.current_position = {100, -200, 400, -800};
-  in.current_velocity = {300, -200, -50, 200};
-  in.current_acceleration = {-350, -300, -50, 350};
-  in.target_position = {-800, -500, -300, -400};
-  in.target_velocity = {-50, -50, -100, -400};
-  in.max_velocity = {800, 750, 150, 600};
-  in.max_acceleration = {400, 400, 100, 300};
-  in.max_jerk = {200, 400, 100, 600};
+  const otg::Input<4> in = otg::examples::fig17_input();
   otg::Trajectory<4> tr;
   otg::Diagnostic diag;
   if (otg::calculate(in, tr, diag) != otg::Result::finished) {

@@ -14,6 +14,8 @@
 
 #include <otg/svg_plot.hpp>
 
+#include "paper_inputs.hpp"
+
 namespace {
 
 constexpr double kCycle = 0.001;
@@ -26,12 +28,7 @@ struct Run {
 };
 
 Run run(bool with_event) {
-  otg::Input<2> in;
-  in.current_position = {100, 200};
-  in.target_position = {800, 850};
-  in.max_velocity = {300, 200};
-  in.max_acceleration = {200, 300};
-  in.max_jerk = {400, 500};
+  otg::Input<2> in = otg::examples::fig19_input();
   otg::Generator<2> gen(kCycle);
   otg::Output<2> out;
   Run r;

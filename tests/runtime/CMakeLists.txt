@@ -16,6 +16,10 @@ foreach(name type4_reference_test type4_paper_test type4_online_property_test)
     OTG_TYPE4_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/../shared/reference")
   gtest_discover_tests(otg_${name} DISCOVERY_TIMEOUT 30)
 endforeach()
+# the paper's inputs (examples/paper_inputs.hpp) and the reference distribution (otg::verify)
+target_include_directories(otg_type4_paper_test PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+target_link_libraries(otg_type4_online_property_test PRIVATE otg::verify)
+target_link_libraries(otg_type2_online_property_test PRIVATE otg::verify)
 
 # The container adapters and the optional Eigen support.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

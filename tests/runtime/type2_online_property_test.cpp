@@ -2,7 +2,7 @@
 // constant target and limits and the outputs fed back, every cycle succeeds, the synchronization
 // time stays constant over the whole motion, every cycle's state lies on the first cycle's
 // trajectory, the limits hold, and the target is reached at t_sync.
-// Inputs: bench/inputs.hpp's distribution (the reference files' one, ../shared/reference/README.md),
+// Inputs: the reference files' distribution (otg::verify::ReferenceDraw, ../shared/reference/README.md),
 // plus a share of DOFs started beyond their velocity limit, and targets at rest or moving.
 // Tolerances: time 1e-9 (1 + t_sync) s. States against the first trajectory: position
 // 1e-8 (1 + |p|): re-planning from fed-back states over up to 10^5 cycles accumulates a drift of
@@ -12,19 +12,24 @@
 // a wrong profile differs by orders of magnitude more. Target within 1e-9.
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include <otg/otg.hpp>
 
-#include "../../bench/inputs.hpp"
+#include <otg/verify/reference_inputs.hpp>
 
 namespace {
 
 template <std::size_t K>
 void run_random_online(std::uint64_t seed, int problems, double& worst_sync_drift) {
-  auto inputs = otg::bench::random_inputs<K>(static_cast<std::size_t>(problems), K, seed);
+  std::vector<otg::Input<K>> inputs(static_cast<std::size_t>(problems));
   std::mt19937_64 rng(seed);
+  otg::verify::ReferenceDraw draw;
+  for (auto& in : inputs)
+    for (std::size_t k = 0; k < K; ++k) draw.dof(rng, in, k, false);
+  rng.seed(seed);  // the perturbations below draw the same sequence again, as before
   std::uniform_real_distribution<double> u01(0, 1);
   const double cycle = 0.001;
   for (int i = 0; i < problems; ++i) {

@@ -36,6 +36,7 @@
 #include <gtest/gtest.h>
 
 #include <otg/otg.hpp>
+#include <otg/verify/reference_inputs.hpp>
 
 #include "type4_trajectory_checks.hpp"
 
@@ -46,19 +47,9 @@ constexpr int kReported = 10;
 
 template <std::size_t K>
 otg::Input<K> random_input(std::mt19937_64& rng) {
-  std::normal_distribution<double> pos(0, 4), vel(0, 0.8);
-  std::uniform_real_distribution<double> u01(0, 1), lim(0.1, 12);
+  otg::verify::ReferenceDraw draw;  // the distribution of ../shared/reference
   otg::Input<K> in;
-  for (std::size_t k = 0; k < K; ++k) {
-    in.current_position[k] = pos(rng);
-    in.target_position[k] = pos(rng);
-    in.current_velocity[k] = u01(rng) < 0.9 ? vel(rng) : 0.0;
-    in.current_acceleration[k] = u01(rng) < 0.8 ? vel(rng) : 0.0;
-    in.target_velocity[k] = u01(rng) < 0.7 ? vel(rng) : 0.0;
-    in.max_velocity[k] = lim(rng) + std::fabs(in.target_velocity[k]);
-    in.max_acceleration[k] = lim(rng);
-    in.max_jerk[k] = lim(rng);
-  }
+  for (std::size_t k = 0; k < K; ++k) draw.dof(rng, in, k, true);
   return in;
 }
 

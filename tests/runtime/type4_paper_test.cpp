@@ -15,34 +15,15 @@
 
 #include <otg/otg.hpp>
 
+#include "paper_inputs.hpp"
 #include "type4_trajectory_checks.hpp"
 
 namespace {
 
 constexpr double kCycle = 0.001;
 
-otg::Input<2> fig19_input() {
-  otg::Input<2> in;
-  in.current_position = {100, 200};
-  in.target_position = {800, 850};
-  in.max_velocity = {300, 200};
-  in.max_acceleration = {200, 300};
-  in.max_jerk = {400, 500};
-  return in;
-}
-
-otg::Input<4> fig17_input() {
-  otg::Input<4> in;
-  in.current_position = {100, -200, 400, -800};
-  in.current_velocity = {300, -200, -50, 200};
-  in.current_acceleration = {-350, -300, -50, 350};
-  in.target_position = {-800, -500, -300, -400};
-  in.target_velocity = {-50, -50, -100, -400};
-  in.max_velocity = {800, 750, 150, 600};
-  in.max_acceleration = {400, 400, 100, 300};
-  in.max_jerk = {200, 400, 100, 600};
-  return in;
-}
+using otg::examples::fig17_input;
+using otg::examples::fig19_input;
 
 // Every DOF of `tr` reaches its target at t_sync, within the limits (after a brake).
 template <std::size_t N>

@@ -10,15 +10,6 @@ namespace {
 
 namespace t2 = type2;
 
-// Records the nodes visited and edges taken by one evaluation.
-struct Trace {
-  std::bitset<256> nodes, edges;
-  template <class Ctx>
-  void node(int i, const Ctx&) { nodes.set(static_cast<std::size_t>(i)); }
-  void edge(int k) { edges.set(static_cast<std::size_t>(k)); }
-  void leaf(int) {}
-};
-
 // One evaluation of tree `Tree` for the case (step 1 trees: the problem; tree 2: the problem at
 // the duration step2_time(choice, u) chooses).
 template <class Tree>

@@ -5,6 +5,8 @@
 // other case. Edges still unhit after the steering budget are reported as never hit.
 #pragma once
 
+#include <bitset>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -15,6 +17,16 @@
 #include <otg/verify/type4_checks.hpp>
 
 namespace otg::verify::steering {
+
+// A probe of the generated trees that records the nodes visited and the edges taken by one
+// evaluation (up to 256 of each; bitset::set throws std::out_of_range beyond).
+struct Trace {
+  std::bitset<256> nodes, edges;
+  template <class Ctx>
+  void node(int i, const Ctx&) { nodes.set(static_cast<std::size_t>(i)); }
+  void edge(int k) { edges.set(static_cast<std::size_t>(k)); }
+  void leaf(int) {}
+};
 
 struct Outcome {
   std::string tree;           // "1A", ...

@@ -11,14 +11,6 @@ namespace {
 
 namespace t4 = type4;
 
-struct Trace {
-  std::bitset<256> nodes, edges;
-  template <class Ctx>
-  void node(int i, const Ctx&) { nodes.set(static_cast<std::size_t>(i)); }
-  void edge(int k) { edges.set(static_cast<std::size_t>(k)); }
-  void leaf(int) {}
-};
-
 template <class Tree>
 Trace trace(const t4::Draw& d) {
   Trace tr;
