@@ -104,7 +104,7 @@ struct Context : PhaseLog<T> {
       return ramp(S(v), S(a), u, S(vt), S(amax), S(jmax)).dist;
     };
     const T lo = u0 < T(0) ? u0 : T(0), hi = u0 < T(0) ? T(0) : u0;
-    r = argmax_pieces<kRampPieces>(x, lo, hi, eps_p);
+    r = argmax_pieces<kRampPieces>(x, lo, hi);
     return memo != nullptr ? memo->ramp_peak.store(*this, u0, r) : r;
   }
   // The junction velocity in [vlo, vmax] where the up-then-down profile falls shortest.

@@ -10,26 +10,39 @@
 
 namespace otg::type4 {
 
-// The interior point of [lo, hi] where X' changes sign, if any, and if X there differs from both
-// ends by more than `xtol` (an extremum at an end, within rounding, is none: X' may vanish at an
-// end where the family touches its neighbour).
+// The root of X' in [a, b], where X' has opposite signs at the ends: Newton on X', with X'' from
+// Dual<Dual<T>>.
 template <class T, class X>
-bool stationary_point(const X& x, const T& lo, const T& hi, const T& xtol, T& out) {
+bool slope_root(const X& x, const T& a, const T& b, T& out) {
   auto slope = [&x](const Dual<T>& z) {
     using DD = Dual<Dual<T>>;
     const DD r = x(DD(Dual<T>(z.x, T(1)), Dual<T>(T(1), T(0))));
     return Dual<T>(r.d.x, r.d.d);  // X', X''
   };
+  return find_root(slope, a, b, T(0), out);
+}
+
+// X' is infinite where a phase of the family vanishes (a square root at 0), and it vanishes where
+// the family touches its neighbour, with a sign left to rounding: at an end of a search it is
+// tested this far inside. An extremum closer to an end than that differs from the end's value only
+// at rounding level.
+template <class T>
+T slope_nudge(const T& lo, const T& hi) {
+  return (hi - lo) * T(1e-6);
+}
+
+// The interior point of [lo, hi] where X' changes sign, if any, and if X there differs from both
+// ends by more than `xtol` (an extremum at an end, within rounding, is none: X' may vanish at an
+// end where the family touches its neighbour).
+template <class T, class X>
+bool stationary_point(const X& x, const T& lo, const T& hi, const T& xtol, T& out) {
   if (!(lo < hi)) return false;
-  // X' is infinite where a phase of the family vanishes (a square root at 0), and it vanishes
-  // where the family touches its neighbour, with a sign left to rounding: test it just inside.
-  // An extremum closer to an end than that differs from the end's value only at rounding level.
-  const T nudge = (hi - lo) * T(1e-6);
+  const T nudge = slope_nudge(lo, hi);
   const T a = lo + nudge, b = hi - nudge;
   // the signs of X' at the ends need the first derivative only (the same value as slope's .x)
   const T sa = x(Dual<T>::variable(a)).d, sb = x(Dual<T>::variable(b)).d;
   if (!num::is_finite(sa) || !num::is_finite(sb) || (sa < T(0)) == (sb < T(0))) return false;
-  if (!find_root(slope, a, b, T(0), out)) return false;
+  if (!slope_root(x, a, b, out)) return false;
   const T xe = value_of(x(Dual<T>(out))), xa = value_of(x(Dual<T>(lo))), xb = value_of(x(Dual<T>(hi)));
   return (xe > xa + xtol && xe > xb + xtol) || (xe < xa - xtol && xe < xb - xtol);
 }
@@ -41,13 +54,19 @@ bool stationary_point(const X& x, const T& lo, const T& hi, const T& xtol, T& ou
 // than rounding); the other side of the extremum is searched all the same: a state on the boundary
 // of a family (online, states travel on the direct velocity change) has the degenerate solution
 // at the end and, beyond the extremum, the one that closes the inoperative interval.
-template <class T, class X>
-int crossings(const X& x, const T& lo, const T& hi, const T& d, const T& ftol, T out[2]) {
+//
+// `extremum(e)` gives the interior extremum of X on [lo, hi] (true, e) or says there is none
+// (false); it is asked only when the ends do not settle the count. Families whose extremum is
+// known in closed form (pair.hpp's dip, step2's monotone cruise) pass it; `crossings` without it
+// searches for it (stationary_point). An extremum that differs from an end by no more than `ftol`
+// is none (it touches the neighbouring family, within rounding).
+//
+// crossings_from: the same for F = X - d itself, given its values and slopes at the ends.
+template <class T, class F, class Extremum>
+int crossings_from(const F& f, const T& lo, const T& hi, const Dual<T>& ylo, const Dual<T>& yhi,
+                   const T& ftol, const Extremum& extremum, T out[2]) {
   using std::abs;
   if (!(lo <= hi)) return 0;
-  auto f = [&x, &d](const Dual<T>& z) { return x(z) - Dual<T>(d); };
-  // the ends with their derivatives: find_root_from starts from them
-  const Dual<T> ylo = f(Dual<T>::variable(lo)), yhi = f(Dual<T>::variable(hi));
   const T flo = ylo.x, fhi = yhi.x;
   if (!num::is_finite(flo) || !num::is_finite(fhi)) return 0;
   const bool lo_on = abs(flo) <= ftol, hi_on = abs(fhi) <= ftol;
@@ -55,13 +74,19 @@ int crossings(const X& x, const T& lo, const T& hi, const T& d, const T& ftol, T
   // neither end on the target and a sign change: one crossing (an extremum would add a pair)
   if (change && !lo_on && !hi_on) return find_root_from(f, lo, hi, ylo, yhi, ftol, out[0]) ? 1 : 0;
   T e;
-  if (!stationary_point(x, lo, hi, ftol, e)) {
+  bool interior = lo < hi && extremum(e) && e > lo && e < hi;
+  Dual<T> ye;
+  if (interior) {
+    ye = f(Dual<T>::variable(e));
+    interior = num::is_finite(ye.x) && ((ye.x > flo + ftol && ye.x > fhi + ftol) ||
+                                        (ye.x < flo - ftol && ye.x < fhi - ftol));
+  }
+  if (!interior) {
     // monotone: an end on the target is the root; otherwise there is none (no sign change)
     if (!lo_on && !hi_on) return 0;
     out[0] = lo_on && (!hi_on || abs(flo) <= abs(fhi)) ? lo : hi;
     return 1;
   }
-  const Dual<T> ye = f(Dual<T>::variable(e));
   const T fe = ye.x;
   // tangent: the extremum touches the target from the side of the ends (a double root)
   const T fref = lo_on ? fhi : flo;
@@ -74,16 +99,69 @@ int crossings(const X& x, const T& lo, const T& hi, const T& d, const T& ftol, T
   return n;
 }
 
-// The same for X with a few extrema: [lo, hi] is cut into `Pieces` equal parts, each assumed to
-// hold at most one extremum (the ramps of ramp.hpp have up to two). Returns up to 2 * Pieces roots.
+template <class T, class X, class Extremum>
+int crossings_with(const X& x, const T& lo, const T& hi, const T& d, const T& ftol,
+                   const Extremum& extremum, T out[2]) {
+  if (!(lo <= hi)) return 0;
+  auto f = [&x, &d](const Dual<T>& z) { return x(z) - Dual<T>(d); };
+  // the ends with their derivatives: find_root_from starts from them
+  return crossings_from(f, lo, hi, f(Dual<T>::variable(lo)), f(Dual<T>::variable(hi)), ftol, extremum, out);
+}
+
+template <class T, class X>
+int crossings(const X& x, const T& lo, const T& hi, const T& d, const T& ftol, T out[2]) {
+  return crossings_with(x, lo, hi, d, ftol, [&](T& e) { return stationary_point(x, lo, hi, ftol, e); }, out);
+}
+
+// X monotone on [lo, hi]: no extremum to look for.
+inline constexpr auto kMonotone = [](auto&) { return false; };
+
+// X with a few extrema: [lo, hi] is cut into `Pieces` equal parts, each assumed to hold at most
+// one extremum (the ramps of ramp.hpp have up to two). X and X' are evaluated once at every cut;
+// a piece holds an extremum where X' changes sign over it (at lo and hi X' is taken just inside,
+// slope_nudge).
+template <int Pieces, class T>
+struct PieceGrid {
+  T cut[Pieces + 1];
+  Dual<T> y[Pieces + 1];  // X, X' at the cuts
+  T slope[Pieces + 1];    // X' at the cuts (inside at lo and hi)
+  T nudge;
+
+  template <class X>
+  PieceGrid(const X& x, const T& lo, const T& hi) : nudge(slope_nudge(lo, hi) / T(Pieces)) {
+    for (int k = 0; k <= Pieces; ++k) {
+      cut[k] = k == 0 ? lo : (k == Pieces ? hi : T(lo + (hi - lo) * T(k) / T(Pieces)));
+      y[k] = x(Dual<T>::variable(cut[k]));
+      slope[k] = y[k].d;
+    }
+    if (lo < hi) {
+      slope[0] = x(Dual<T>::variable(T(lo + nudge))).d;
+      slope[Pieces] = x(Dual<T>::variable(T(hi - nudge))).d;
+    }
+  }
+
+  // The extremum of piece k, if X' changes sign over it.
+  template <class X>
+  bool extremum(const X& x, int k, T& e) const {
+    const T sa = slope[k], sb = slope[k + 1];
+    if (!num::is_finite(sa) || !num::is_finite(sb) || (sa < T(0)) == (sb < T(0))) return false;
+    const T a = k == 0 ? T(cut[0] + nudge) : cut[k];
+    const T b = k + 1 == Pieces ? T(cut[Pieces] - nudge) : cut[k + 1];
+    return a < b && slope_root(x, a, b, e);
+  }
+};
+
+// The roots of X(x) = d on [lo, hi], ascending: up to 2 * Pieces.
 template <int Pieces, class T, class X>
 int crossings_pieces(const X& x, const T& lo, const T& hi, const T& d, const T& ftol, T* out) {
+  if (!(lo <= hi)) return 0;
+  const PieceGrid<Pieces, T> g(x, lo, hi);
+  auto f = [&x, &d](const Dual<T>& z) { return x(z) - Dual<T>(d); };
   int n = 0;
   for (int k = 0; k < Pieces; ++k) {
-    const T a = lo + (hi - lo) * T(k) / T(Pieces);
-    const T b = k + 1 == Pieces ? hi : T(lo + (hi - lo) * T(k + 1) / T(Pieces));
     T r[2];
-    const int m = crossings(x, a, b, d, ftol, r);
+    const int m = crossings_from(f, g.cut[k], g.cut[k + 1], g.y[k] - Dual<T>(d), g.y[k + 1] - Dual<T>(d), ftol,
+                                 [&](T& e) { return g.extremum(x, k, e); }, r);
     for (int i = 0; i < m; ++i)
       if (n == 0 || r[i] > out[n - 1]) out[n++] = r[i];  // a root on a cut is found twice
   }
@@ -92,19 +170,18 @@ int crossings_pieces(const X& x, const T& lo, const T& hi, const T& d, const T& 
 
 // The largest value of X on [lo, hi] (argument), with the same pieces.
 template <int Pieces, class T, class X>
-T argmax_pieces(const X& x, const T& lo, const T& hi, const T& xtol) {
+T argmax_pieces(const X& x, const T& lo, const T& hi) {
+  if (!(lo < hi)) return lo;
+  const PieceGrid<Pieces, T> g(x, lo, hi);
   T best = lo;
-  T vbest = value_of(x(Dual<T>(lo)));
+  T vbest = g.y[0].x;
   for (int k = 0; k < Pieces; ++k) {
-    const T a = lo + (hi - lo) * T(k) / T(Pieces);
-    const T b = k + 1 == Pieces ? hi : T(lo + (hi - lo) * T(k + 1) / T(Pieces));
     T e;
-    if (stationary_point(x, a, b, xtol, e)) {
+    if (g.extremum(x, k, e)) {
       const T ve = value_of(x(Dual<T>(e)));
       if (ve > vbest) { best = e; vbest = ve; }
     }
-    const T vb = value_of(x(Dual<T>(b)));
-    if (vb > vbest) { best = b; vbest = vb; }
+    if (g.y[k + 1].x > vbest) { best = g.cut[k + 1]; vbest = g.y[k + 1].x; }
   }
   return best;
 }

@@ -99,4 +99,33 @@ Half<S> half(const S& v, const S& a, const S& vc, const S& amax, const S& jmax) 
   return h;
 }
 
+// The slopes of a half with respect to its end velocity vc (sign s, peak x): in the frame mirrored
+// by s a Tri's peak moves with x^2 = jmax (vc' - v') + a'^2/2, lengthening both arcs by dx / jmax;
+// a Trap's hold grows by dvc / amax. Either way
+//     d dist / d vc = s vc / x + x / (2 jmax),   d duration / d vc = s / x.
+// A half from (vc, 0) is the reverse of the half from its end up to (vc, 0) (the same distance and
+// duration, opposite sign): its slopes in its start velocity are the same with -s. A half without
+// a peak (x = 0: it vanished, within half()'s velocity precision) has slopes 0, as in the dual
+// numbers, where its peak is then the constant of that precision band: the true slopes there are
+// infinite, with the sign of the side the search comes from, which the half's sign does not tell
+// (at vc = v it is +1), and an infinite slope would stop Newton's method at the end.
+template <class T>
+struct HalfSlope {
+  T dist, time;
+};
+
+template <class T>
+HalfSlope<T> slope_at_end(const Half<T>& h, const T& vc, const T& jmax) {
+  if (!(h.peak > T(0))) return {T(0), T(0)};
+  const T s(h.sign), ix = T(1) / h.peak;
+  return {s * vc * ix + h.peak / (2 * jmax), s * ix};
+}
+
+template <class T>
+HalfSlope<T> slope_at_start(const Half<T>& h, const T& v0, const T& jmax) {
+  HalfSlope<T> r = slope_at_end(h, T(-v0), jmax);  // -s v0 / x + x / (2 jmax), -s / x
+  r.time = -r.time;
+  return r;
+}
+
 }  // namespace otg::type4

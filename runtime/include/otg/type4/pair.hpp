@@ -7,6 +7,9 @@
 // deeper than needed) from the slower one (t_end).
 #pragma once
 
+#include <cmath>
+#include <limits>
+
 #include <otg/type4/dual.hpp>
 #include <otg/type4/half.hpp>
 #include <otg/type4/crossings.hpp>
@@ -31,20 +34,90 @@ S pair_dist(const Frame<T>& f, const S& vj) {
          half(vj, S(T(0)), S(f.vt), S(f.amax), S(f.jmax)).dist;
 }
 
+// P(vj) and P'(vj) (half.hpp's slopes), for Newton's method: two halves in T, no dual arithmetic.
+template <class T>
+Dual<T> pair_dist_slope(const Frame<T>& f, const T& vj) {
+  const Half<T> h1 = half(f.v, f.a, vj, f.amax, f.jmax), h2 = half(vj, T(0), f.vt, f.amax, f.jmax);
+  return {h1.dist + h2.dist, slope_at_end(h1, vj, f.jmax).dist + slope_at_start(h2, vj, f.jmax).dist};
+}
+
 template <class T>
 T pair_time(const Frame<T>& f, const T& vj) {
   return half(f.v, f.a, vj, f.amax, f.jmax).duration() +
          half(vj, T(0), f.vt, f.amax, f.jmax).duration();
 }
 
+// The slope of P, in closed form. A half of peak x ending at (vc, 0) has d dist / d vc =
+// vc / x + x / (2 jmax) (Tri: x^2 = jmax (vc - c) moves both arcs; Trap: x = amax, the hold grows),
+// and half 2 is half 1 run backwards (the same distance). So, with the peaks
+//     x1 = min(amax, sqrt(jmax (vj - c1))),  c1 = v - a^2 / (2 jmax),
+//     x2 = min(amax, sqrt(jmax (vj - vt))),
+//     P'(vj) = (1/x1 + 1/x2) g(vj),   g(vj) = vj + x1 x2 / (2 jmax).
+// g rises with vj (for vj < 0 both terms rise; for vj >= 0 it is positive): P falls while g < 0
+// and rises after, its one minimum (the dip) is the root of g.
+template <class T>
+T dip_slope_sign(const Frame<T>& f, const T& vj) {  // g(vj)
+  using std::sqrt;
+  const T c1 = f.v - f.a * f.a / (2 * f.jmax);
+  const T r1 = f.jmax * (vj - c1), r2 = f.jmax * (vj - f.vt);
+  const T x1 = r1 <= T(0) ? T(0) : (r1 >= f.amax * f.amax ? f.amax : T(sqrt(r1)));
+  const T x2 = r2 <= T(0) ? T(0) : (r2 >= f.amax * f.amax ? f.amax : T(sqrt(r2)));
+  return vj + x1 * x2 / (2 * f.jmax);
+}
+
+// The root of g on each piece where the halves keep their shapes (the one in its piece is the dip):
+//   Tri-Tri:   4 vj^2 = (vj - c1)(vj - vt),  the negative root of 3 vj^2 + (c1 + vt) vj - c1 vt
+//   Trap-Tri:  vj = -amax x2 / (2 jmax),  x2^2 + (amax/2) x2 + jmax vt = 0
+//   Tri-Trap:  the same with c1 for vt
+//   Trap-Trap: vj = -amax^2 / (2 jmax)
+// (each root in the form without cancellation). The dip is the candidate where |g| is smallest:
+// the others lie outside their pieces, where g, with the true shapes, is far from 0.
+template <class T>
+T dip_velocity(const Frame<T>& f, const T& lo, const T& hi) {
+  using std::abs;
+  using std::sqrt;
+  if (!(lo < hi)) return pair_dist(f, lo) <= pair_dist(f, hi) ? lo : hi;
+  if (!(dip_slope_sign(f, lo) < T(0))) return lo;
+  if (!(dip_slope_sign(f, hi) > T(0))) return hi;
+  const T A = f.amax, J = f.jmax;
+  const T c1 = f.v - f.a * f.a / (2 * J), c2 = f.vt;
+  T cand[4];
+  int n = 0;
+  cand[n++] = -A * A / (2 * J);
+  auto trap_tri = [&](const T& c) {  // the positive root x of x^2 + (A/2) x + J c = 0 (c < 0)
+    if (!(c < T(0))) return;
+    const T x = -2 * J * c / (A / 2 + sqrt(A * A / 4 - 4 * J * c));
+    cand[n++] = -A * x / (2 * J);
+  };
+  trap_tri(c2);
+  trap_tri(c1);
+  const T b = c1 + c2;
+  if (b < T(0)) {
+    const T q = -b + sqrt(b * b + 12 * c1 * c2);  // 6 times the positive root
+    if (q > T(0)) cand[n++] = -2 * c1 * c2 / q;
+  }
+  T best = lo;
+  T gbest = std::numeric_limits<T>::infinity();
+  for (int k = 0; k < n; ++k) {
+    if (!(cand[k] > lo && cand[k] < hi)) continue;
+    const T g = abs(dip_slope_sign(f, cand[k]));
+    if (g < gbest) { gbest = g; best = cand[k]; }
+  }
+  if (gbest < std::numeric_limits<T>::infinity()) return best;
+  // every candidate rounded out of (lo, hi): the root lies next to an end; bisect g
+  T a = lo, z = hi;
+  for (int it = 0; it < 200 && a < z; ++it) {
+    const T m = a + (z - a) / 2;
+    if (!(m > a && m < z)) break;
+    (dip_slope_sign(f, m) < T(0) ? a : z) = m;
+  }
+  return a + (z - a) / 2;
+}
+
 // The junction velocity in [lo, hi] where P is smallest: the dip, or an end.
 template <class T>
 T dip_junction(const Frame<T>& f, const T& lo, const T& hi) {
-  T e;
-  auto p = [&f](const auto& vj) { return pair_dist(f, vj); };
-  const T best = pair_dist(f, lo) <= pair_dist(f, hi) ? lo : hi;
-  if (stationary_point(p, lo, hi, f.eps_p, e) && pair_dist(f, e) < pair_dist(f, best)) return e;
-  return best;
+  return dip_velocity(f, lo, hi);
 }
 
 }  // namespace otg::type4

@@ -63,8 +63,13 @@ bool solve_junction(const Frame<T>& f, const Shape& sh, const T& after, T& time)
     hi = lo;  // a shape boundary: the bracket is one point
   }
   T xs[2];
-  auto p = [&f](const auto& vj) { return pair_dist(f, vj); };
-  const int n = crossings(p, lo, hi, f.d, f.eps_p, xs);
+  // crossings evaluates P in Dual<T>: a variable (d = 1) or a constant (d = 0)
+  auto p = [&f](const Dual<T>& vj) {
+    const Dual<T> r = pair_dist_slope(f, vj.x);
+    return vj.d == T(0) ? Dual<T>(r.x) : Dual<T>(r.x, r.d * vj.d);
+  };
+  // P's one extremum is the dip, in closed form (pair.hpp)
+  const int n = crossings_with(p, lo, hi, f.d, f.eps_p, [&](T& e) { e = dip_velocity(f, lo, hi); return true; }, xs);
   return earliest(xs, n, after, [&f](const T& vj) { return pair_time(f, vj); }, time);
 }
 

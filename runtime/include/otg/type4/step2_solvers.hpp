@@ -33,11 +33,13 @@ using gen::type4::Profile;
 namespace step2_detail {
 
 // Pieces of [lo, hi] where time(x) <= t (time with at most one extremum); returns their number.
-template <class T, class Time>
-int admissible(const Time& time, const T& lo, const T& hi, const T& t, const T& ttol, T (&out)[2][2]) {
+// `extremum` as in crossings_with.
+template <class T, class Time, class Extremum>
+int admissible(const Time& time, const T& lo, const T& hi, const T& t, const T& ttol,
+               const Extremum& extremum, T (&out)[2][2]) {
   if (!(lo <= hi)) return 0;
   T r[2];
-  const int n = crossings(time, lo, hi, t, ttol, r);
+  const int n = crossings_with(time, lo, hi, t, ttol, extremum, r);
   // the breakpoints lo, roots, hi split [lo, hi]; keep the parts whose midpoint is admissible
   T pts[4];
   int m = 0;
@@ -101,23 +103,43 @@ bool solve_cruise_family(Context<T>& c, const Shape& sh) {
     hi = lo;
   }
   const T t = c.t;
-  auto time = [&f](const auto& vj) {
-    using S = std::decay_t<decltype(vj)>;
-    return half(S(f.v), S(f.a), vj, S(f.amax), S(f.jmax)).duration() +
-           half(vj, S(T(0)), S(f.vt), S(f.amax), S(f.jmax)).duration();
+  // The time T(vj) of the halves and the position X(vj) = pair_dist(f, vj) + vj * (t - T(vj)),
+  // evaluated in Dual<T> (a variable, d = 1, or a constant, d = 0) with the slopes of half.hpp:
+  //   T' = T1' + T2',  X' = D1' + D2' + (t - T) - vj T'
+  auto slopes = [&f](const T& vj, Half<T>& h1, Half<T>& h2) {
+    h1 = half(f.v, f.a, vj, f.amax, f.jmax);
+    h2 = half(vj, T(0), f.vt, f.amax, f.jmax);
+    const HalfSlope<T> s1 = slope_at_end(h1, vj, f.jmax), s2 = slope_at_start(h2, vj, f.jmax);
+    return HalfSlope<T>{s1.dist + s2.dist, s1.time + s2.time};
   };
-  auto x = [&f, t](const auto& vj) {  // pair_dist(f, vj) + vj * (t - time(vj)), halves shared
-    using S = std::decay_t<decltype(vj)>;
-    const Half<S> h1 = half(S(f.v), S(f.a), vj, S(f.amax), S(f.jmax));
-    const Half<S> h2 = half(vj, S(T(0)), S(f.vt), S(f.amax), S(f.jmax));
-    return (h1.dist + h2.dist) + vj * (S(t) - (h1.duration() + h2.duration()));
+  auto time = [&slopes](const Dual<T>& vj) {
+    Half<T> h1, h2;
+    const HalfSlope<T> s = slopes(vj.x, h1, h2);
+    const T value = h1.duration() + h2.duration();
+    return vj.d == T(0) ? Dual<T>(value) : Dual<T>(value, s.time * vj.d);
   };
+  auto x = [&slopes, t](const Dual<T>& vj) {
+    Half<T> h1, h2;
+    const HalfSlope<T> s = slopes(vj.x, h1, h2);
+    const T tc = t - (h1.duration() + h2.duration());
+    const T value = (h1.dist + h2.dist) + vj.x * tc;
+    return vj.d == T(0) ? Dual<T>(value) : Dual<T>(value, (s.dist + tc - vj.x * s.time) * vj.d);
+  };
+  // The slopes in closed form (half.hpp: a half of peak x has d dist / d vc = vc/x + x/(2 jmax)
+  // and d time / d vc = 1/x; half 2 is half 1 run backwards):
+  //   s2 = -s1: T' = 1/x1 + 1/x2 > 0, X' = tc + (x1 + x2) / (2 jmax) > 0
+  //   s2 = s1:  T' = 1/x1 - 1/x2 (falls as x1 rises and x2 falls: T's one maximum is where
+  //             x1 = x2, at vj = (c1 + vt) / 2, c1 = v - a^2 / (2 jmax)),
+  //             X' = tc + x1 / (2 jmax) + x2 / (2 jmax) > 0
+  // so X is monotone on the admissible pieces and T has at most the one maximum.
+  const T t_max_at = (f.v - f.a * f.a / (2 * f.jmax) + f.vt) / 2;
+  auto time_extremum = [&](T& e) { e = t_max_at; return s2f > 0; };
   T pieces[2][2];
-  const int np = admissible(time, lo, hi, t, num::loose_tol(T(1 + t)), pieces);
+  const int np = admissible(time, lo, hi, t, num::loose_tol(T(1 + t)), time_extremum, pieces);
   const T p_scale = scale_p(c), v_scale = c.vmax + abs(c.v) + abs(c.vt) + c.amax * c.t;
   for (int k = 0; k < np; ++k) {
     T r[2];
-    const int n = crossings(x, pieces[k][0], pieces[k][1], f.d, f.eps_p, r);
+    const int n = crossings_with(x, pieces[k][0], pieces[k][1], f.d, f.eps_p, kMonotone, r);
     for (int i = 0; i < n; ++i) {
       const Half<T> h1 = half(f.v, f.a, r[i], f.amax, f.jmax);
       const Half<T> h2 = half(r[i], T(0), f.vt, f.amax, f.jmax);
@@ -156,7 +178,8 @@ bool solve_ramp_cruise(Context<T>& c, const Shape& sh) {
            S(c.vt) * (S(t) - time(um));
   };
   T pieces[2][2];
-  const int np = admissible(time, lo, hi, t, num::loose_tol(T(1 + t)), pieces);
+  const int np = admissible(time, lo, hi, t, num::loose_tol(T(1 + t)),
+                            [&](T& e) { return stationary_point(time, lo, hi, num::loose_tol(T(1 + t)), e); }, pieces);
   const T p_scale = scale_p(c), v_scale = c.vmax + abs(c.v) + abs(c.vt) + c.amax * c.t;
   for (int k = 0; k < np; ++k) {
     T r[2 * kRampPieces];
