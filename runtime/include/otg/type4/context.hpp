@@ -99,10 +99,7 @@ struct Context : PhaseLog<T> {
   T ramp_peak(const T& u0) const {
     T r;
     if (memo != nullptr && memo->ramp_peak.find(*this, u0, r)) return r;
-    auto x = [this](const auto& u) {
-      using S = std::decay_t<decltype(u)>;
-      return ramp(S(v), S(a), u, S(vt), S(amax), S(jmax)).dist;
-    };
+    auto x = [this](const Dual<T>& u) { return ramp_dist_slope(v, a, u.x, vt, amax, jmax, u.d); };
     const T lo = u0 < T(0) ? u0 : T(0), hi = u0 < T(0) ? T(0) : u0;
     r = argmax_pieces<kRampPieces>(x, lo, hi);
     return memo != nullptr ? memo->ramp_peak.store(*this, u0, r) : r;

@@ -1,7 +1,8 @@
 // Where a one-parameter profile family reaches the target: the roots of F(x) = X(x) - d on a
 // bracket on which the position X has at most one interior extremum (a junction's dip, pair.hpp;
-// a ramp's peak, ramp.hpp). X is a generic callable, evaluated in Dual<T> for Newton's method and
-// in Dual<Dual<T>> for the extremum (the root of X', with X'' for Newton).
+// a ramp's peak, ramp.hpp). X is a callable evaluated in Dual<T>: its value and slope at a
+// variable (d = 1), its value at a constant (d = 0). The families give their slopes in closed form
+// (half.hpp, ramp.hpp); Newton's method finds the roots, the extremum is the root of X'.
 #pragma once
 
 #include <otg/numeric.hpp>
@@ -10,16 +11,13 @@
 
 namespace otg::type4 {
 
-// The root of X' in [a, b], where X' has opposite signs at the ends: Newton on X', with X'' from
-// Dual<Dual<T>>.
+// The root of X' in [a, b], where X' has opposite signs sa, sb at the ends (Anderson-Bjorck on
+// X', root.hpp: no second derivative needed).
 template <class T, class X>
-bool slope_root(const X& x, const T& a, const T& b, T& out) {
-  auto slope = [&x](const Dual<T>& z) {
-    using DD = Dual<Dual<T>>;
-    const DD r = x(DD(Dual<T>(z.x, T(1)), Dual<T>(T(1), T(0))));
-    return Dual<T>(r.d.x, r.d.d);  // X', X''
-  };
-  return find_root(slope, a, b, T(0), out);
+bool slope_root(const X& x, const T& a, const T& b, const T& sa, const T& sb, T& out) {
+  if (!num::is_finite(sa) || !num::is_finite(sb) || (sa < T(0)) == (sb < T(0))) return false;
+  out = find_sign_change([&x](const T& z) { return x(Dual<T>::variable(z)).d; }, a, b, sa, sb);
+  return true;
 }
 
 // X' is infinite where a phase of the family vanishes (a square root at 0), and it vanishes where
@@ -42,7 +40,7 @@ bool stationary_point(const X& x, const T& lo, const T& hi, const T& xtol, T& ou
   // the signs of X' at the ends need the first derivative only (the same value as slope's .x)
   const T sa = x(Dual<T>::variable(a)).d, sb = x(Dual<T>::variable(b)).d;
   if (!num::is_finite(sa) || !num::is_finite(sb) || (sa < T(0)) == (sb < T(0))) return false;
-  if (!slope_root(x, a, b, out)) return false;
+  if (!slope_root(x, a, b, sa, sb, out)) return false;
   const T xe = value_of(x(Dual<T>(out))), xa = value_of(x(Dual<T>(lo))), xb = value_of(x(Dual<T>(hi)));
   return (xe > xa + xtol && xe > xb + xtol) || (xe < xa - xtol && xe < xb - xtol);
 }
@@ -147,7 +145,7 @@ struct PieceGrid {
     if (!num::is_finite(sa) || !num::is_finite(sb) || (sa < T(0)) == (sb < T(0))) return false;
     const T a = k == 0 ? T(cut[0] + nudge) : cut[k];
     const T b = k + 1 == Pieces ? T(cut[Pieces] - nudge) : cut[k + 1];
-    return a < b && slope_root(x, a, b, e);
+    return a < b && slope_root(x, a, b, sa, sb, e);
   }
 };
 

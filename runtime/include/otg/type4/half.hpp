@@ -74,7 +74,7 @@ Half<S> half(const S& v, const S& a, const S& vc, const S& amax, const S& jmax) 
   using std::abs;
   const E &vmv = scalar_value(vm), &amv = scalar_value(am), &vcmv = scalar_value(vcm);
   const E vtol = E(kHalfVelocityUlps) * std::numeric_limits<E>::epsilon() *
-                 (E(1) + abs(vmv) + abs(vcmv) + (amv * amv + am_v * am_v) / jv);
+                 (E(1) + abs(vmv) + abs(vcmv) + (amv * amv + am_v * am_v) * ij);
   const S x_ramp = am > S(0) ? am : S(0);
   const E& xr = scalar_value(x_ramp);
   S x = scalar_value(x2) <= xr * xr + jv * vtol ? x_ramp : sqrt(x2);

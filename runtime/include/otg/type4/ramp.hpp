@@ -12,6 +12,7 @@
 
 #include <cmath>
 
+#include <otg/type4/dual.hpp>
 #include <otg/type4/half.hpp>
 
 namespace otg::type4 {
@@ -62,6 +63,63 @@ Ramp<S> ramp(const S& v, const S& a, const S& u, const S& vt, const S& amax, con
   advance(p, vv, aa, jmax, r.t_end);
   r.dist = s * p;
   return r;
+}
+
+// The slopes of a ramp with respect to u (dist and duration; r = ramp(v, a, u, vt, amax, jmax),
+// r.ok). A profile of jerks j_k over [t_k, t_k+1] that ends at (vt, 0) covers, integrating by parts
+// twice,  dist = T vt + (1/6) sum_k j_k (t_k+1^3 - t_k^3),  so
+//     d dist / du = vt T' + (1/2) sum_k j_k (t_k+1^2 t_k+1' - t_k^2 t_k'),   T' = sum_k tau_k',
+// with the phase derivatives (mirrored frame, u' = s u, w' = u' / w):
+//   Tri:  (u' - a')/j -> 1/j,  (u' + w)/j -> (1 + u'/w)/j,  w/j -> (u'/w)/j
+//   Trap: (u' - a')/j -> 1/j,  (u' + amax)/j -> 1/j,  hold -> 2 u' / (j amax),  amax/j -> 0
+// (in the mirrored frame; dist = s dist' and u = s u', so d dist / du = d dist' / du' and
+// d T / du = s d T / du'). At w = 0
+// the second half vanishes and u'/w is taken as 0 (as half.hpp does for a vanished half).
+template <class T>
+struct RampSlope {
+  T dist, time;
+};
+
+template <class T>
+RampSlope<T> ramp_slope(const T& v, const T& a, const T& u, const T& vt, const T& amax, const T& jmax,
+                        const Ramp<T>& r) {
+  const T s(r.sign);
+  const T vm = s * v, am = s * a, um = s * u, vtm = s * vt;
+  const T ij = T(1) / jmax;
+  const T w2 = um * um - am * am / 2 + jmax * (vm - vtm);
+  if (w2 < T(0)) return {T(0), T(0)};  // no ramp at u (ramp() returns it empty)
+  using std::sqrt;
+  const T w = w2 > T(0) ? T(sqrt(w2)) : T(0);
+  const T q = w > T(0) ? T(um / w) : T(0);  // w'
+  T jk[4], tau[4], dtau[4];
+  int n = 0;
+  jk[n] = jmax; tau[n] = r.t_up; dtau[n++] = ij;
+  if (!r.trap) {
+    jk[n] = -jmax; tau[n] = r.t_mid; dtau[n++] = (1 + q) * ij;
+    jk[n] = jmax; tau[n] = r.t_end; dtau[n++] = q * ij;
+  } else {
+    jk[n] = -jmax; tau[n] = r.t_mid; dtau[n++] = ij;
+    jk[n] = T(0); tau[n] = r.t_hold; dtau[n++] = 2 * um * ij / amax;
+    jk[n] = jmax; tau[n] = r.t_end; dtau[n++] = T(0);
+  }
+  T t = 0, dt = 0, sum = 0;
+  for (int k = 0; k < n; ++k) {
+    const T t1 = t + tau[k], dt1 = dt + dtau[k];
+    sum += jk[k] * (t1 * t1 * dt1 - t * t * dt);
+    t = t1;
+    dt = dt1;
+  }
+  return {vtm * dt + sum / 2, s * dt};
+}
+
+// The ramp's distance and, scaled by du (1: u is the variable, 0: a constant), its slope in u,
+// as a dual number for crossings.hpp.
+template <class T>
+Dual<T> ramp_dist_slope(const T& v, const T& a, const T& u, const T& vt, const T& amax, const T& jmax,
+                        const T& du) {
+  const Ramp<T> r = ramp(v, a, u, vt, amax, jmax);
+  if (du == T(0)) return Dual<T>(r.dist);
+  return {r.dist, ramp_slope(v, a, u, vt, amax, jmax, r).dist * du};
 }
 
 // The bracket of the ramp parameter in the frame of ramp() (u' in [a', 0], s = -sign(a)) where the

@@ -42,6 +42,7 @@ bool find_root_from(const F& f, T lo, T hi, const Dual<T>& ylo, const Dual<T>& y
   // rtsafe: bisect when Newton leaves the bracket or does not at least halve the step before
   // the last (slow convergence, e.g. next to a square-root end); otherwise keep the Newton step
   T step_old = hi - lo, step = step_old;
+  T newton_old = T(0);  // the previous step, if it was Newton's (0: it was not)
   for (int it = 0; it < 200; ++it) {
     const Dual<T> y = it == 0 ? (from_lo ? ylo : yhi) : f(Dual<T>::variable(x));
     if (!num::is_finite(y.x)) return false;
@@ -52,6 +53,17 @@ bool find_root_from(const F& f, T lo, T hi, const Dual<T>& ylo, const Dual<T>& y
     if (num::is_finite(next) && abs(next - x) <= T(2) * eps * abs(x)) { x = next; return true; }
     if (!num::is_finite(next) || !(next > lo && next < hi) || abs(T(2) * y.x) > abs(step_old * y.d)) {
       next = lo + (hi - lo) / 2;
+      newton_old = T(0);
+    } else {
+      // ... or will be after this step: two Newton steps dp, dn in a row converge quadratically
+      // with e_next ~ (dn / dp^2) dn^2; below rounding, the step is the last one
+      const T dn = next - x;
+      if (newton_old != T(0) && abs(dn) < abs(newton_old) &&
+          abs(dn) * (dn / newton_old) * (dn / newton_old) <= eps * abs(next)) {
+        x = next;
+        return true;
+      }
+      newton_old = dn;
     }
     step_old = step;
     step = next - x;
@@ -62,6 +74,36 @@ bool find_root_from(const F& f, T lo, T hi, const Dual<T>& ylo, const Dual<T>& y
     x = next;
   }
   return true;  // the bracket is tiny by now
+}
+
+// The point in [a, b] where g (a plain function, no derivative) changes sign, given ga = g(a) and
+// gb = g(b) of opposite signs: the Anderson-Bjorck variant of false position, which keeps the
+// bracket and converges superlinearly (the retained end's value is scaled by 1 - g3/g2, or 1/2,
+// so that it does not stall). Stops when the step is below rounding.
+template <class T, class G>
+T find_sign_change(const G& g, const T& a, const T& b, const T& ga, const T& gb) {
+  using std::abs;
+  const T eps = std::numeric_limits<T>::epsilon();
+  T x1 = a, g1 = ga, x2 = b, g2 = gb;
+  for (int it = 0; it < 100; ++it) {
+    const T lo = x1 < x2 ? x1 : x2, hi = x1 < x2 ? x2 : x1;
+    if (hi - lo <= T(2) * eps * (abs(lo) + abs(hi))) break;
+    T x3 = x2 - g2 * (x2 - x1) / (g2 - g1);
+    if (!(x3 > lo && x3 < hi)) x3 = lo + (hi - lo) / 2;
+    const T g3 = g(x3);
+    if (!num::is_finite(g3)) return x3;
+    if (g3 == T(0) || abs(x3 - x2) <= T(2) * eps * abs(x3)) return x3;
+    if ((g3 < T(0)) != (g2 < T(0))) {
+      x1 = x2;
+      g1 = g2;
+    } else {
+      const T m = T(1) - g3 / g2;
+      g1 *= m > T(0) ? m : T(0.5);
+    }
+    x2 = x3;
+    g2 = g3;
+  }
+  return x2;
 }
 
 template <class T, class F>

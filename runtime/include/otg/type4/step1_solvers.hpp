@@ -79,9 +79,8 @@ bool solve_ramp(const Context<T>& c, const Shape& sh, const T& after, T& time) {
   T lo, hi;
   if (!ramp_bracket(c.v, c.a, c.vt, c.amax, c.jmax, sh.s1, sh.trap2, lo, hi)) return false;
   const T m(sh.s1);
-  auto x = [&c, m](const auto& um) {
-    using S = std::decay_t<decltype(um)>;
-    return ramp(S(c.v), S(c.a), S(m) * um, S(c.vt), S(c.amax), S(c.jmax)).dist;
+  auto x = [&c, m](const Dual<T>& um) {
+    return ramp_dist_slope(c.v, c.a, T(m * um.x), c.vt, c.amax, c.jmax, T(m * um.d));
   };
   T xs[2 * kRampPieces];
   const int n = crossings_pieces<kRampPieces>(x, lo, hi, T(c.pt - c.p), c.eps_p, xs);

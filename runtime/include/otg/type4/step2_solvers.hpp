@@ -168,14 +168,20 @@ bool solve_ramp_cruise(Context<T>& c, const Shape& sh) {
   if (!ramp_bracket(c.v, c.a, c.vt, c.amax, c.jmax, sh.s1, sh.trap2, lo, hi)) return false;
   const T m(sh.s1);
   const T t = c.t;
-  auto time = [&c, m](const auto& um) {
-    using S = std::decay_t<decltype(um)>;
-    return ramp(S(c.v), S(c.a), S(m) * um, S(c.vt), S(c.amax), S(c.jmax)).duration();
+  // the ramp's time T(u) and X(u) = R(u) + vt (t - T(u)), with the slopes of ramp.hpp, in Dual<T>
+  auto time = [&c, m](const Dual<T>& um) {
+    const T u = m * um.x;
+    const Ramp<T> r = ramp(c.v, c.a, u, c.vt, c.amax, c.jmax);
+    if (um.d == T(0)) return Dual<T>(r.duration());
+    return Dual<T>(r.duration(), ramp_slope(c.v, c.a, u, c.vt, c.amax, c.jmax, r).time * m * um.d);
   };
-  auto x = [&c, m, t, &time](const auto& um) {
-    using S = std::decay_t<decltype(um)>;
-    return ramp(S(c.v), S(c.a), S(m) * um, S(c.vt), S(c.amax), S(c.jmax)).dist +
-           S(c.vt) * (S(t) - time(um));
+  auto x = [&c, m, t](const Dual<T>& um) {
+    const T u = m * um.x;
+    const Ramp<T> r = ramp(c.v, c.a, u, c.vt, c.amax, c.jmax);
+    const T value = r.dist + c.vt * (t - r.duration());
+    if (um.d == T(0)) return Dual<T>(value);
+    const RampSlope<T> sl = ramp_slope(c.v, c.a, u, c.vt, c.amax, c.jmax, r);
+    return Dual<T>(value, (sl.dist - c.vt * sl.time) * m * um.d);
   };
   T pieces[2][2];
   const int np = admissible(time, lo, hi, t, num::loose_tol(T(1 + t)),
