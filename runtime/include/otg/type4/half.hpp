@@ -51,19 +51,37 @@ S reach_velocity(const S& v, const S& a, const S& jmax) {  // o
   return v + a * abs(a) / (S(2) * jmax);
 }
 
+// The phases clamped at 0 (a' = amax within rounding after a brake), then the position change,
+// integrated exactly in the frame mirrored by the half's sign from (vm, am).
 template <class S>
-Half<S> half(const S& v, const S& a, const S& vc, const S& amax, const S& jmax) {
+void integrate(Half<S>& h, const S& vm, const S& am, const S& jmax) {
+  if (h.t_up < S(0)) h.t_up = S(0);
+  if (h.t_hold < S(0)) h.t_hold = S(0);
+  S p(0), vv = vm, aa = am;
+  advance(p, vv, aa, jmax, h.t_up);
+  advance(p, vv, aa, S(0), h.t_hold);
+  advance(p, vv, aa, S(-1) * jmax, h.t_down);
+  h.dist = S(h.sign) * p;
+}
+
+// The half from (v, a) by the velocity change dv (to vc = v + dv).
+template <class S>
+Half<S> half_dv(const S& v, const S& a, const S& dv, const S& amax, const S& jmax) {
   using std::sqrt;
   Half<S> h;
   using E = typename scalar_of<S>::type;
   // decisions need values only: they are taken on the floating-point values (what the
   // comparisons of dual numbers look at), without the derivative parts
   const E& jv = scalar_value(jmax);
-  h.sign = scalar_value(vc) >= reach_velocity(scalar_value(v), scalar_value(a), jv) ? 1 : -1;
-  const S s(h.sign);
-  const S vm = s * v, am = s * a, vcm = s * vc;
   const E ij = E(1) / jv, am_v = scalar_value(amax);
-  S x2 = jmax * (vcm - vm) + am * am * E(0.5);
+  {
+    using std::abs;
+    const E& av = scalar_value(a);
+    h.sign = scalar_value(dv) >= av * abs(av) * (E(0.5) * ij) ? 1 : -1;  // vc >= o
+  }
+  const S s(h.sign);
+  const S vm = s * v, am = s * a, dvm = s * dv;
+  S x2 = jmax * dvm + am * am * E(0.5);
   // x >= max(a', 0) (vc' >= o'). Where vc = o within rounding the half is the ramp of a to 0
   // itself: x = max(a', 0). Taken literally, a velocity rounding dv would add a triangle of peak
   // sqrt(jmax dv) and turn ~1e-14 of velocity into ~1e-6 of position (online, states travel on
@@ -72,11 +90,11 @@ Half<S> half(const S& v, const S& a, const S& vc, const S& amax, const S& jmax) 
   // inherits the rounding of o = v + a|a| / (2 jmax), so amax^2 / jmax (the largest such a^2 /
   // jmax inside the limits) is part of it.
   using std::abs;
-  const E &vmv = scalar_value(vm), &amv = scalar_value(am), &vcmv = scalar_value(vcm);
-  const E vtol = E(kHalfVelocityUlps) * std::numeric_limits<E>::epsilon() *
-                 (E(1) + abs(vmv) + abs(vcmv) + (amv * amv + am_v * am_v) * ij);
+  const E &vmv = scalar_value(vm), &amv = scalar_value(am), &dvmv = scalar_value(dvm);
   const S x_ramp = am > S(0) ? am : S(0);
   const E& xr = scalar_value(x_ramp);
+  const E vtol = E(kHalfVelocityUlps) * std::numeric_limits<E>::epsilon() *
+                 (E(1) + abs(vmv) + abs(vmv + dvmv) + (amv * amv + am_v * am_v) * ij);
   S x = scalar_value(x2) <= xr * xr + jv * vtol ? x_ramp : sqrt(x2);
   if (x <= amax) {
     h.peak = x;
@@ -86,17 +104,44 @@ Half<S> half(const S& v, const S& a, const S& vc, const S& amax, const S& jmax) 
     h.trap = true;
     h.peak = amax;
     h.t_up = (amax - am) * ij;
-    h.t_hold = (vcm - vm - (S(2) * amax * amax - am * am) * (E(0.5) * ij)) * (E(1) / am_v);
+    h.t_hold = (dvm - (S(2) * amax * amax - am * am) * (E(0.5) * ij)) * (E(1) / am_v);
     h.t_down = S(am_v * ij);
   }
-  if (h.t_up < S(0)) h.t_up = S(0);  // a' = amax within rounding (after a brake)
-  if (h.t_hold < S(0)) h.t_hold = S(0);
-  S p(0), vv = vm, aa = am;
-  advance(p, vv, aa, jmax, h.t_up);
-  advance(p, vv, aa, S(0), h.t_hold);
-  advance(p, vv, aa, S(-1) * jmax, h.t_down);
-  h.dist = s * p;
+  integrate(h, vm, am, jmax);
   return h;
+}
+
+// The half of sign s from (v, a) whose peak is x (a Tri while x <= amax; beyond, the Trap whose
+// velocity change a Tri of peak x would make: hold (x^2 - amax^2) / (jmax amax)). A family near a
+// vanishing half is parametrized by that peak (pair.hpp): its phases are exact where the velocity
+// change x^2 / jmax is below the velocity's rounding.
+template <class S>
+Half<S> half_peak(int s, const S& v, const S& a, const S& x, const S& amax, const S& jmax) {
+  using E = typename scalar_of<S>::type;
+  Half<S> h;
+  h.sign = s;
+  const S sm(s);
+  const S vm = sm * v, am = sm * a;
+  const E ij = E(1) / scalar_value(jmax);
+  if (x <= amax) {
+    h.peak = x;
+    h.t_up = (x - am) * ij;
+    h.t_down = x * ij;
+  } else {
+    h.trap = true;
+    h.peak = amax;
+    h.t_up = (amax - am) * ij;
+    h.t_hold = (x * x - amax * amax) * ij / amax;
+    h.t_down = amax * ij;
+  }
+  integrate(h, vm, am, jmax);
+  return h;
+}
+
+// The half from (v, a) to (vc, 0).
+template <class S>
+Half<S> half(const S& v, const S& a, const S& vc, const S& amax, const S& jmax) {
+  return half_dv(v, a, S(vc - v), amax, jmax);
 }
 
 // The slopes of a half with respect to its end velocity vc (sign s, peak x): in the frame mirrored

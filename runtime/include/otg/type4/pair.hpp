@@ -41,6 +41,55 @@ Dual<T> pair_dist_slope(const Frame<T>& f, const T& vj) {
   return {h1.dist + h2.dist, slope_at_end(h1, vj, f.jmax).dist + slope_at_start(h2, vj, f.jmax).dist};
 }
 
+// At the lower end of the junction range a half may vanish: half 2 at vj = vt (when vt >= o),
+// half 1 at vj = o when a <= 0 (its peak max(a, 0) is 0 there). P(vj) rises like the square root
+// of vj's distance to that end, and a junction a few ulps above it is a triangle of peak
+// sqrt(jmax dvj): in vj neither the root nor its time can be resolved. There the family is
+// parametrized by the vanishing half's peak z, vj = end + z^2 / jmax, and that half is built from
+// z itself (half_peak): P(z) is smooth at z = 0 and the phases are exact.
+enum class Vanishing { half1, half2 };
+
+template <class T>
+struct PairZ {
+  T vj;
+  Half<T> h1, h2;
+};
+
+template <class T>
+PairZ<T> pair_at_z(const Frame<T>& f, Vanishing which, const T& z) {
+  const T dv = z * z / f.jmax;
+  if (which == Vanishing::half2) {
+    const T vj = f.vt + dv;
+    return {vj, half(f.v, f.a, vj, f.amax, f.jmax), half_peak(-1, vj, T(0), z, f.amax, f.jmax)};
+  }
+  const T vj = reach_velocity(f.v, f.a, f.jmax) + dv;
+  return {vj, half_peak(1, f.v, f.a, z, f.amax, f.jmax), half(vj, T(0), f.vt, f.amax, f.jmax)};
+}
+
+// The end of the range where half `which` vanishes.
+template <class T>
+T vanishing_end(const Frame<T>& f, Vanishing which) {
+  return which == Vanishing::half2 ? f.vt : reach_velocity(f.v, f.a, f.jmax);
+}
+
+// P(z) and dP/dz = P'(vj) 2z / jmax (half.hpp's slopes). The vanishing half's term,
+// (vj / x + x / (2 jmax)) 2z / jmax with z / x = 1 (Tri) or z / amax (Trap), has no singularity.
+template <class T>
+Dual<T> pair_dist_slope_z(const Frame<T>& f, Vanishing which, const T& z) {
+  const PairZ<T> p = pair_at_z(f, which, z);
+  const T dz = 2 * z / f.jmax;  // dvj / dz
+  const Half<T>& hv = which == Vanishing::half2 ? p.h2 : p.h1;
+  const T r = hv.trap ? T(z / f.amax) : T(1);  // z / x
+  const T sv = 2 * p.vj * r / f.jmax + hv.peak * z / (f.jmax * f.jmax);
+  T so(0);
+  if (which == Vanishing::half2) {
+    if (p.h1.peak > T(0)) so = slope_at_end(p.h1, p.vj, f.jmax).dist * dz;
+  } else {
+    if (p.h2.peak > T(0)) so = slope_at_start(p.h2, p.vj, f.jmax).dist * dz;
+  }
+  return {p.h1.dist + p.h2.dist, sv + so};
+}
+
 template <class T>
 T pair_time(const Frame<T>& f, const T& vj) {
   return half(f.v, f.a, vj, f.amax, f.jmax).duration() +

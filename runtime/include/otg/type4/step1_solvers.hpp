@@ -52,6 +52,7 @@ template <class T>
 bool solve_junction(const Frame<T>& f, const Shape& sh, const T& after, T& time) {
   using std::max;
   using std::min;
+  using std::sqrt;
   T lo = max(reach_velocity(f.v, f.a, f.jmax), f.vt);
   T hi = f.vmax;
   const T v_trap1 = f.v + (f.amax * f.amax - f.a * f.a / 2) / f.jmax;
@@ -63,6 +64,26 @@ bool solve_junction(const Frame<T>& f, const Shape& sh, const T& after, T& time)
     hi = lo;  // a shape boundary: the bracket is one point
   }
   T xs[2];
+  // a half vanishing at lo (pair.hpp): solve in its peak z
+  const bool half2_vanishes = lo == f.vt, half1_vanishes = !half2_vanishes && f.a <= T(0) && lo == reach_velocity(f.v, f.a, f.jmax);
+  if ((half2_vanishes || half1_vanishes) && hi > lo) {
+    const Vanishing which = half2_vanishes ? Vanishing::half2 : Vanishing::half1;
+    const T zhi = sqrt(f.jmax * (hi - lo));
+    auto p = [&f, which](const Dual<T>& z) {
+      const Dual<T> r = pair_dist_slope_z(f, which, z.x);
+      return z.d == T(0) ? Dual<T>(r.x) : Dual<T>(r.x, r.d * z.d);
+    };
+    auto dip = [&](T& e) {
+      const T vd = dip_velocity(f, lo, hi);
+      e = vd <= lo ? T(0) : (vd >= hi ? zhi : T(sqrt(f.jmax * (vd - lo))));
+      return true;
+    };
+    const int n = crossings_with(p, T(0), zhi, f.d, f.eps_p, dip, xs);
+    return earliest(xs, n, after, [&f, which](const T& z) {
+      const PairZ<T> q = pair_at_z(f, which, z);
+      return q.h1.duration() + q.h2.duration();
+    }, time);
+  }
   // crossings evaluates P in Dual<T>: a variable (d = 1) or a constant (d = 0)
   auto p = [&f](const Dual<T>& vj) {
     const Dual<T> r = pair_dist_slope(f, vj.x);
