@@ -51,6 +51,24 @@ S reach_velocity(const S& v, const S& a, const S& jmax) {  // o
   return v + a * abs(a) / (S(2) * jmax);
 }
 
+// The phases of a half of peak x in the frame mirrored by its sign, from acceleration am: a Tri
+// while x <= amax, else the Trap that holds amax for hold().
+template <class S, class Hold>
+void set_phases(Half<S>& h, const S& am, const S& x, const S& amax, const typename scalar_of<S>::type& ij,
+                const Hold& hold) {
+  if (x <= amax) {
+    h.peak = x;
+    h.t_up = (x - am) * ij;
+    h.t_down = x * ij;
+  } else {
+    h.trap = true;
+    h.peak = amax;
+    h.t_up = (amax - am) * ij;
+    h.t_hold = hold();
+    h.t_down = amax * ij;
+  }
+}
+
 // The phases clamped at 0 (a' = amax within rounding after a brake), then the position change,
 // integrated exactly in the frame mirrored by the half's sign from (vm, am).
 template <class S>
@@ -95,18 +113,8 @@ Half<S> half_dv(const S& v, const S& a, const S& dv, const S& amax, const S& jma
   const E& xr = scalar_value(x_ramp);
   const E vtol = E(kHalfVelocityUlps) * std::numeric_limits<E>::epsilon() *
                  (E(1) + abs(vmv) + abs(vmv + dvmv) + (amv * amv + am_v * am_v) * ij);
-  S x = scalar_value(x2) <= xr * xr + jv * vtol ? x_ramp : sqrt(x2);
-  if (x <= amax) {
-    h.peak = x;
-    h.t_up = (x - am) * ij;
-    h.t_down = x * ij;
-  } else {
-    h.trap = true;
-    h.peak = amax;
-    h.t_up = (amax - am) * ij;
-    h.t_hold = (dvm - (S(2) * amax * amax - am * am) * (E(0.5) * ij)) * (E(1) / am_v);
-    h.t_down = S(am_v * ij);
-  }
+  const S x = scalar_value(x2) <= xr * xr + jv * vtol ? x_ramp : sqrt(x2);
+  set_phases(h, am, x, amax, ij, [&] { return (dvm - (S(2) * amax * amax - am * am) * (E(0.5) * ij)) * (E(1) / am_v); });
   integrate(h, vm, am, jmax);
   return h;
 }
@@ -123,17 +131,7 @@ Half<S> half_peak(int s, const S& v, const S& a, const S& x, const S& amax, cons
   const S sm(s);
   const S vm = sm * v, am = sm * a;
   const E ij = E(1) / scalar_value(jmax);
-  if (x <= amax) {
-    h.peak = x;
-    h.t_up = (x - am) * ij;
-    h.t_down = x * ij;
-  } else {
-    h.trap = true;
-    h.peak = amax;
-    h.t_up = (amax - am) * ij;
-    h.t_hold = (x * x - amax * amax) * ij / amax;
-    h.t_down = amax * ij;
-  }
+  set_phases(h, am, x, amax, ij, [&] { return (x * x - amax * amax) * ij / amax; });
   integrate(h, vm, am, jmax);
   return h;
 }
