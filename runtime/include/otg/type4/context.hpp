@@ -108,7 +108,7 @@ struct Context : PhaseLog<T> {
   T dip_junction(const T& vlo) const {
     T r;
     if (memo != nullptr && memo->dip_junction.find(*this, vlo, r)) return r;
-    const auto f = Frame<T>::make(1, v, a, vt, T(pt - p), vmax, amax, jmax, eps_p);
+    const auto f = Frame<T>::make(1, v, a, vt, T(pt - p), vmax, amax, jmax, eps_p, eps_v);
     r = type4::dip_junction(f, vlo, vmax);
     return memo != nullptr ? memo->dip_junction.store(*this, vlo, r) : r;
   }
@@ -116,7 +116,7 @@ struct Context : PhaseLog<T> {
   T turn_junction(const T& vtop) const {
     T r;
     if (memo != nullptr && memo->turn_junction.find(*this, vtop, r)) return r;
-    const auto f = Frame<T>::make(-1, v, a, vt, T(pt - p), vmax, amax, jmax, eps_p);
+    const auto f = Frame<T>::make(-1, v, a, vt, T(pt - p), vmax, amax, jmax, eps_p, eps_v);
     r = -type4::dip_junction(f, T(-vtop), vmax);
     return memo != nullptr ? memo->turn_junction.store(*this, vtop, r) : r;
   }

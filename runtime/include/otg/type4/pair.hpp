@@ -17,13 +17,15 @@
 namespace otg::type4 {
 
 // The problem in the frame mirrored by s: the first half of the profile goes up.
+// eps_v: the velocity precision of the problem (context.hpp), also the rounding a state braked
+// from far outside the limits carries into the junction range's ends.
 template <class T>
 struct Frame {
-  T v, a, vt, d, vmax, amax, jmax, eps_p;
+  T v, a, vt, d, vmax, amax, jmax, eps_p, eps_v;
   static Frame make(int s, const T& v, const T& a, const T& vt, const T& d, const T& vmax,
-                    const T& amax, const T& jmax, const T& eps_p) {
+                    const T& amax, const T& jmax, const T& eps_p, const T& eps_v) {
     const T m(s);
-    return {m * v, m * a, m * vt, m * d, vmax, amax, jmax, eps_p};
+    return {m * v, m * a, m * vt, m * d, vmax, amax, jmax, eps_p, eps_v};
   }
 };
 

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 
 #include <otg/type4/dual.hpp>
 #include <otg/type4/half.hpp>
@@ -54,6 +55,19 @@ Ramp<S> ramp(const S& v, const S& a, const S& u, const S& vt, const S& amax, con
     r.t_hold = ((S(2) * um * um - am * am - S(2) * amax * amax) * (E(0.5) * ij) - (vtm - vm)) *
                (E(1) / scalar_value(amax));
     r.t_end = amax * ij;
+  }
+  // phases negative within rounding are 0 (u' = -amax, the end of a brake that stopped at a' =
+  // -amax to an ulp, or w = amax at the Tri/Trap boundary): the times of acceleration changes round
+  // on the scale (|a'| + amax) / jmax, the hold on that of the velocities over amax
+  {
+    using std::abs;
+    const E eps = E(4) * std::numeric_limits<E>::epsilon();
+    const E am_v = scalar_value(amax), av = abs(scalar_value(am));
+    const E t_tol = eps * (av + am_v) * ij;
+    const E h_tol = eps * (E(1) + abs(scalar_value(vm)) + abs(scalar_value(vtm)) + (av * av + am_v * am_v) * ij) / am_v;
+    if (r.t_up < S(0) && scalar_value(r.t_up) >= -t_tol) r.t_up = S(0);
+    if (r.t_mid < S(0) && scalar_value(r.t_mid) >= -t_tol) r.t_mid = S(0);
+    if (r.t_hold < S(0) && scalar_value(r.t_hold) >= -h_tol) r.t_hold = S(0);
   }
   r.ok = !(r.t_up < S(0)) && !(r.t_mid < S(0)) && !(r.t_hold < S(0)) && um <= S(0);
   S p(0), vv = vm, aa = am;

@@ -60,7 +60,9 @@ bool solve_junction(const Frame<T>& f, const Shape& sh, const T& after, T& time)
   if (sh.trap1) lo = max(lo, v_trap1); else hi = min(hi, v_trap1);
   if (sh.trap2) lo = max(lo, v_trap2); else hi = min(hi, v_trap2);
   if (lo > hi) {
-    if (lo - hi > num::tol(f.vmax)) return false;
+    // the ends are velocities reached from v by a|a| / (2 jmax), v maybe the end of a brake from
+    // far outside the limits: they round on the scale of the problem's velocities
+    if (lo - hi > f.eps_v) return false;
     hi = lo;  // a shape boundary: the bracket is one point
   }
   T xs[2];
@@ -131,7 +133,7 @@ bool solve_time(Profile prof, const Context<T>& c, const T& after, T& time) {
   const Shape sh = shape_of(gen::type4::profile_name(prof));
   if (!sh.valid) return false;
   if (sh.ramp) return solve_ramp(c, sh, after, time);
-  const Frame<T> f = Frame<T>::make(sh.s1, c.v, c.a, c.vt, T(c.pt - c.p), c.vmax, c.amax, c.jmax, c.eps_p);
+  const Frame<T> f = Frame<T>::make(sh.s1, c.v, c.a, c.vt, T(c.pt - c.p), c.vmax, c.amax, c.jmax, c.eps_p, c.eps_v);
   if (sh.zero) return solve_cruise(f, after, time);
   return solve_junction(f, sh, after, time);
 }

@@ -89,7 +89,7 @@ bool solve_cruise_family(Context<T>& c, const Shape& sh) {
   using std::abs;
   using std::max;
   using std::min;
-  const Frame<T> f = Frame<T>::make(sh.s1, c.v, c.a, c.vt, T(c.pt - c.p), c.vmax, c.amax, c.jmax, c.eps_p);
+  const Frame<T> f = Frame<T>::make(sh.s1, c.v, c.a, c.vt, T(c.pt - c.p), c.vmax, c.amax, c.jmax, c.eps_p, c.eps_v);
   const int s2f = sh.s1 * sh.s2;
   const T o = reach_velocity(f.v, f.a, f.jmax);
   T lo = o, hi = f.vmax;
@@ -99,7 +99,9 @@ bool solve_cruise_family(Context<T>& c, const Shape& sh) {
   const T v_trap2 = s2f < 0 ? T(f.vt + f.amax * f.amax / f.jmax) : T(f.vt - f.amax * f.amax / f.jmax);
   if ((s2f < 0) == sh.trap2) lo = max(lo, v_trap2); else hi = min(hi, v_trap2);
   if (lo > hi) {
-    if (lo - hi > num::tol(f.vmax)) return false;
+    // the ends are velocities reached from v by a|a| / (2 jmax), v maybe the end of a brake from
+    // far outside the limits: they round on the scale of the problem's velocities
+    if (lo - hi > f.eps_v) return false;
     hi = lo;
   }
   const T t = c.t;
