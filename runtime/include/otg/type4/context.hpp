@@ -57,6 +57,7 @@ struct Context : PhaseLog<T> {
   T t{};      // Step 2: time left until t_sync
   T eps_p{};  // position precision (numeric.hpp), fixed by the original problem
   T eps_v{};  // velocity precision
+  T vtol{};   // velocity precision of the halves (half_velocity_tol)
   FamilyMemo<T>* memo{};  // Step 1: shared by the three trees of one DOF (nullptr: no memo)
 
   static Context from(const DofProblem<T>& q, const T& t_left = T(0)) {
@@ -70,6 +71,7 @@ struct Context : PhaseLog<T> {
     const T v_peak = abs(q.v) + q.a * q.a / (2 * q.jmax);
     const T brake = abs(q.a) / q.jmax + v_peak / q.amax;
     c.eps_v = num::precision(T(q.vmax + abs(q.v) + abs(q.vt) + q.a * q.a / q.jmax));
+    c.vtol = half_velocity_tol(q.vmax, q.amax, q.jmax);
     c.eps_p = num::position_precision(q.p, q.pt, v_peak, q.vt, q.vmax,
                                       T(2 * q.vmax / q.amax + 2 * q.amax / q.jmax + brake));
     return c;
@@ -81,17 +83,17 @@ struct Context : PhaseLog<T> {
   }
 
   // Family functions (trees/type4/family.json), on the current state.
-  T reach_dist(const T& vc) const { return half(v, a, vc, amax, jmax).dist; }
-  T change_dist(const T& v1, const T& v2) const { return half(v1, T(0), v2, amax, jmax).dist; }
+  T reach_dist(const T& vc) const { return half(v, a, vc, amax, jmax, vtol).dist; }
+  T change_dist(const T& v1, const T& v2) const { return half(v1, T(0), v2, amax, jmax, vtol).dist; }
   T ramp_dist(const T& u) const { return ramp(v, a, u, vt, amax, jmax).dist; }
   // Step 2: duration of the two halves meeting at vj, and the position change of the cruise
   // family (step2_solvers.hpp): the halves with a cruise at vj for the rest of the time t.
   T pair_time(const T& vj) const {
-    return half(v, a, vj, amax, jmax).duration() + half(vj, T(0), vt, amax, jmax).duration();
+    return half(v, a, vj, amax, jmax, vtol).duration() + half(vj, T(0), vt, amax, jmax, vtol).duration();
   }
   // = reach_dist(vj) + change_dist(vj, vt) + vj * (t - pair_time(vj)), each half evaluated once
   T cruise_dist(const T& vj) const {
-    const Half<T> h1 = half(v, a, vj, amax, jmax), h2 = half(vj, T(0), vt, amax, jmax);
+    const Half<T> h1 = half(v, a, vj, amax, jmax, vtol), h2 = half(vj, T(0), vt, amax, jmax, vtol);
     return h1.dist + h2.dist + vj * (t - (h1.duration() + h2.duration()));
   }
   // The first-arc end acceleration between u0 and 0 where the ramp profile reaches farthest (its

@@ -24,6 +24,16 @@ namespace otg::type4 {
 // The velocity precision of a half, in ulps of the problem's velocity scale (half() below).
 inline constexpr int kHalfVelocityUlps = 64;
 
+// The velocity precision of the halves of one problem: kHalfVelocityUlps ulps of its velocity
+// scale 1 + 2 vmax + 2 amax^2 / jmax (after the brake every velocity of a half lies within vmax
+// and every a^2 / jmax within amax^2 / jmax). One value for all halves of a problem: two halves
+// that describe the same small triangle (the direct change to vt just below o, and the ramp to
+// (o, 0) followed by the change from o to vt) must drop it alike.
+template <class T>
+T half_velocity_tol(const T& vmax, const T& amax, const T& jmax) {
+  return T(kHalfVelocityUlps) * std::numeric_limits<T>::epsilon() * (1 + 2 * vmax + 2 * amax * amax / jmax);
+}
+
 template <class S>
 struct Half {
   int sign = 1;      // +1: Pos (first arc +jmax), -1: Neg
@@ -84,7 +94,8 @@ void integrate(Half<S>& h, const S& vm, const S& am, const S& jmax) {
 
 // The half from (v, a) by the velocity change dv (to vc = v + dv).
 template <class S>
-Half<S> half_dv(const S& v, const S& a, const S& dv, const S& amax, const S& jmax) {
+Half<S> half_dv(const S& v, const S& a, const S& dv, const S& amax, const S& jmax,
+                const typename scalar_of<S>::type& vtol) {
   using std::sqrt;
   Half<S> h;
   using E = typename scalar_of<S>::type;
@@ -106,13 +117,9 @@ Half<S> half_dv(const S& v, const S& a, const S& dv, const S& amax, const S& jma
   // exactly this surface: the acceleration ramps to 0 as the velocity reaches vt). The scale of
   // the rounding is that of the problem, not of the half: a second half from (o, 0) to vt ~ 0
   // inherits the rounding of o = v + a|a| / (2 jmax), so amax^2 / jmax (the largest such a^2 /
-  // jmax inside the limits) is part of it.
-  using std::abs;
-  const E &vmv = scalar_value(vm), &amv = scalar_value(am), &dvmv = scalar_value(dvm);
+  // jmax inside the limits) is part of it: vtol is half_velocity_tol of the problem.
   const S x_ramp = am > S(0) ? am : S(0);
   const E& xr = scalar_value(x_ramp);
-  const E vtol = E(kHalfVelocityUlps) * std::numeric_limits<E>::epsilon() *
-                 (E(1) + abs(vmv) + abs(vmv + dvmv) + (amv * amv + am_v * am_v) * ij);
   const S x = scalar_value(x2) <= xr * xr + jv * vtol ? x_ramp : sqrt(x2);
   set_phases(h, am, x, amax, ij, [&] { return (dvm - (S(2) * amax * amax - am * am) * (E(0.5) * ij)) * (E(1) / am_v); });
   integrate(h, vm, am, jmax);
@@ -136,10 +143,11 @@ Half<S> half_peak(int s, const S& v, const S& a, const S& x, const S& amax, cons
   return h;
 }
 
-// The half from (v, a) to (vc, 0).
+// The half from (v, a) to (vc, 0); vtol: half_velocity_tol of the problem.
 template <class S>
-Half<S> half(const S& v, const S& a, const S& vc, const S& amax, const S& jmax) {
-  return half_dv(v, a, S(vc - v), amax, jmax);
+Half<S> half(const S& v, const S& a, const S& vc, const S& amax, const S& jmax,
+             const typename scalar_of<S>::type& vtol) {
+  return half_dv(v, a, S(vc - v), amax, jmax, vtol);
 }
 
 // The slopes of a half with respect to its end velocity vc (sign s, peak x): in the frame mirrored

@@ -19,27 +19,28 @@ namespace otg::type4 {
 // The problem in the frame mirrored by s: the first half of the profile goes up.
 // eps_v: the velocity precision of the problem (context.hpp), also the rounding a state braked
 // from far outside the limits carries into the junction range's ends.
+// vtol: the velocity precision of the halves (half_velocity_tol).
 template <class T>
 struct Frame {
-  T v, a, vt, d, vmax, amax, jmax, eps_p, eps_v;
+  T v, a, vt, d, vmax, amax, jmax, eps_p, eps_v, vtol;
   static Frame make(int s, const T& v, const T& a, const T& vt, const T& d, const T& vmax,
                     const T& amax, const T& jmax, const T& eps_p, const T& eps_v) {
     const T m(s);
-    return {m * v, m * a, m * vt, m * d, vmax, amax, jmax, eps_p, eps_v};
+    return {m * v, m * a, m * vt, m * d, vmax, amax, jmax, eps_p, eps_v, half_velocity_tol(vmax, amax, jmax)};
   }
 };
 
 // Position change of the two halves meeting at vj; derivatives when S is a Dual.
 template <class S, class T>
 S pair_dist(const Frame<T>& f, const S& vj) {
-  return half(S(f.v), S(f.a), vj, S(f.amax), S(f.jmax)).dist +
-         half(vj, S(T(0)), S(f.vt), S(f.amax), S(f.jmax)).dist;
+  return half(S(f.v), S(f.a), vj, S(f.amax), S(f.jmax), f.vtol).dist +
+         half(vj, S(T(0)), S(f.vt), S(f.amax), S(f.jmax), f.vtol).dist;
 }
 
 // P(vj) and P'(vj) (half.hpp's slopes), for Newton's method: two halves in T, no dual arithmetic.
 template <class T>
 Dual<T> pair_dist_slope(const Frame<T>& f, const T& vj) {
-  const Half<T> h1 = half(f.v, f.a, vj, f.amax, f.jmax), h2 = half(vj, T(0), f.vt, f.amax, f.jmax);
+  const Half<T> h1 = half(f.v, f.a, vj, f.amax, f.jmax, f.vtol), h2 = half(vj, T(0), f.vt, f.amax, f.jmax, f.vtol);
   return {h1.dist + h2.dist, slope_at_end(h1, vj, f.jmax).dist + slope_at_start(h2, vj, f.jmax).dist};
 }
 
@@ -62,10 +63,10 @@ PairZ<T> pair_at_z(const Frame<T>& f, Vanishing which, const T& z) {
   const T dv = z * z / f.jmax;
   if (which == Vanishing::half2) {
     const T vj = f.vt + dv;
-    return {vj, half(f.v, f.a, vj, f.amax, f.jmax), half_peak(-1, vj, T(0), z, f.amax, f.jmax)};
+    return {vj, half(f.v, f.a, vj, f.amax, f.jmax, f.vtol), half_peak(-1, vj, T(0), z, f.amax, f.jmax)};
   }
   const T vj = reach_velocity(f.v, f.a, f.jmax) + dv;
-  return {vj, half_peak(1, f.v, f.a, z, f.amax, f.jmax), half(vj, T(0), f.vt, f.amax, f.jmax)};
+  return {vj, half_peak(1, f.v, f.a, z, f.amax, f.jmax), half(vj, T(0), f.vt, f.amax, f.jmax, f.vtol)};
 }
 
 // The end of the range where half `which` vanishes.
@@ -94,8 +95,8 @@ Dual<T> pair_dist_slope_z(const Frame<T>& f, Vanishing which, const T& z) {
 
 template <class T>
 T pair_time(const Frame<T>& f, const T& vj) {
-  return half(f.v, f.a, vj, f.amax, f.jmax).duration() +
-         half(vj, T(0), f.vt, f.amax, f.jmax).duration();
+  return half(f.v, f.a, vj, f.amax, f.jmax, f.vtol).duration() +
+         half(vj, T(0), f.vt, f.amax, f.jmax, f.vtol).duration();
 }
 
 // The slope of P, in closed form. A half of peak x ending at (vc, 0) has d dist / d vc =

@@ -116,8 +116,8 @@ bool solve_ramp(const Context<T>& c, const Shape& sh, const T& after, T& time) {
 // Zero: cruise at s1 vmax between the two halves.
 template <class T>
 bool solve_cruise(const Frame<T>& f, const T& after, T& time) {
-  const Half<T> h1 = half(f.v, f.a, f.vmax, f.amax, f.jmax);
-  const Half<T> h2 = half(f.vmax, T(0), f.vt, f.amax, f.jmax);
+  const Half<T> h1 = half(f.v, f.a, f.vmax, f.amax, f.jmax, f.vtol);
+  const Half<T> h2 = half(f.vmax, T(0), f.vt, f.amax, f.jmax, f.vtol);
   T tc = (f.d - h1.dist - h2.dist) / f.vmax;
   if (!num::clamp_nonnegative(tc, T(f.eps_p / f.vmax))) return false;
   time = h1.duration() + tc + h2.duration();

@@ -109,8 +109,8 @@ bool solve_cruise_family(Context<T>& c, const Shape& sh) {
   // evaluated in Dual<T> (a variable, d = 1, or a constant, d = 0) with the slopes of half.hpp:
   //   T' = T1' + T2',  X' = D1' + D2' + (t - T) - vj T'
   auto slopes = [&f](const T& vj, Half<T>& h1, Half<T>& h2) {
-    h1 = half(f.v, f.a, vj, f.amax, f.jmax);
-    h2 = half(vj, T(0), f.vt, f.amax, f.jmax);
+    h1 = half(f.v, f.a, vj, f.amax, f.jmax, f.vtol);
+    h2 = half(vj, T(0), f.vt, f.amax, f.jmax, f.vtol);
     const HalfSlope<T> s1 = slope_at_end(h1, vj, f.jmax), s2 = slope_at_start(h2, vj, f.jmax);
     return HalfSlope<T>{s1.dist + s2.dist, s1.time + s2.time};
   };
@@ -143,8 +143,8 @@ bool solve_cruise_family(Context<T>& c, const Shape& sh) {
     T r[2];
     const int n = crossings_with(x, pieces[k][0], pieces[k][1], f.d, f.eps_p, kMonotone, r);
     for (int i = 0; i < n; ++i) {
-      const Half<T> h1 = half(f.v, f.a, r[i], f.amax, f.jmax);
-      const Half<T> h2 = half(r[i], T(0), f.vt, f.amax, f.jmax);
+      const Half<T> h1 = half(f.v, f.a, r[i], f.amax, f.jmax, f.vtol);
+      const Half<T> h2 = half(r[i], T(0), f.vt, f.amax, f.jmax, f.vtol);
       T tc = t - h1.duration() - h2.duration();
       if (!num::clamp_nonnegative(tc, num::loose_tol(T(1 + t)))) continue;
       const Context<T> start = c;

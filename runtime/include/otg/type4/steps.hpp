@@ -57,10 +57,8 @@ TreeTime<T> run_time_tree(const TreeT& tree, const DofProblem<T>& q, Probe& prob
   // ... and so are those up to `below` before it: a half whose velocity change lies within the
   // velocity precision of half() vanishes there, which shortens a solution next to t_min by up
   // to the triangle it drops, 2 sqrt(dv / jmax) (a window [t_min, t_begin] that closes within it)
-  using std::abs;
   using std::sqrt;
-  const T vscale = 1 + abs(q.v) + abs(q.vt) + q.vmax + (q.a * q.a + q.amax * q.amax) / q.jmax;
-  const T below = slack + 4 * sqrt(T(kHalfVelocityUlps) * std::numeric_limits<T>::epsilon() * vscale / q.jmax);
+  const T below = slack + 4 * sqrt(T(half_velocity_tol(q.vmax, q.amax, q.jmax) / q.jmax));
   bool found = false;
   for (int k = 0; k < leaf.count; ++k) {
     const Profile prof = leaf.profiles[k];
