@@ -1,0 +1,166 @@
+// The closed forms behind the Type IV solvers (half.hpp, ramp.hpp, pair.hpp) against what they
+// replace: the slopes of a half and of a ramp against forward-mode dual numbers (the derivative of
+// the very expression that is integrated), the dip against a dense grid, the junction family in
+// the vanishing half's peak against the junction family in vj, and the monotone cruise family of
+// Step 2. Random inputs with a fixed seed, of the magnitudes of ../shared/reference.
+//
+// Tolerances (relative to 1 + |value|): slopes 1e-9 — both sides are exact to rounding, but the
+// dual numbers differentiate sqrt(x^2) and the integration's products, so near a small peak x
+// (x ~ 1e-3 amax is drawn) their rounding grows like 1/x; positions 1e-12 — two integrations of
+// the same phases in a different order (a few dozen roundings of quantities <= 1e3).
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include <otg/type4/pair.hpp>
+#include <otg/type4/ramp.hpp>
+
+namespace {
+
+using otg::type4::Dual;
+using D = Dual<double>;
+
+struct Draw {
+  std::mt19937_64 rng{20261213};
+  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
+  double vmax = 1, amax = 1, jmax = 1;
+  void limits() {
+    vmax = uniform(0.1, 12);
+    amax = uniform(0.1, 12);
+    jmax = uniform(0.1, 12);
+  }
+};
+
+bool near_rel(double a, double b, double rel) { return std::abs(a - b) <= rel * (1 + std::abs(b)); }
+
+TEST(Type4Slopes, HalfSlopesAreTheDualDerivatives) {
+  Draw g;
+  int checked = 0;
+  for (int i = 0; i < 20000; ++i) {
+    g.limits();
+    const double v = g.uniform(-g.vmax, g.vmax), a = g.uniform(-g.amax, g.amax);
+    const double vc = g.uniform(-g.vmax, g.vmax);
+    const double vtol = otg::type4::half_velocity_tol(g.vmax, g.amax, g.jmax);
+    const auto h = otg::type4::half(v, a, vc, g.amax, g.jmax, vtol);
+    if (h.peak < 1e-3 * g.amax) continue;  // the dual numbers' own rounding grows like 1/x
+    const auto hd = otg::type4::half(D(v), D(a), D::variable(vc), D(g.amax), D(g.jmax), vtol);
+    const auto s = otg::type4::slope_at_end(h, vc, g.jmax);
+    ASSERT_TRUE(near_rel(s.dist, hd.dist.d, 1e-9)) << "v " << v << " a " << a << " vc " << vc;
+    ASSERT_TRUE(near_rel(s.time, hd.duration().d, 1e-9)) << "v " << v << " a " << a << " vc " << vc;
+    // the same half read from its start: a half from (vc, 0) to v
+    const auto h2 = otg::type4::half(vc, 0.0, v, g.amax, g.jmax, vtol);
+    if (h2.peak < 1e-3 * g.amax) continue;
+    const auto h2d = otg::type4::half(D::variable(vc), D(0.0), D(v), D(g.amax), D(g.jmax), vtol);
+    const auto s2 = otg::type4::slope_at_start(h2, vc, g.jmax);
+    ASSERT_TRUE(near_rel(s2.dist, h2d.dist.d, 1e-9)) << "vc " << vc << " v " << v;
+    ASSERT_TRUE(near_rel(s2.time, h2d.duration().d, 1e-9)) << "vc " << vc << " v " << v;
+    ++checked;
+  }
+  EXPECT_GT(checked, 10000);
+}
+
+TEST(Type4Slopes, RampSlopesAreTheDualDerivatives) {
+  Draw g;
+  int checked = 0;
+  for (int i = 0; i < 20000; ++i) {
+    g.limits();
+    const double v = g.uniform(-g.vmax, g.vmax), a = g.uniform(-g.amax, g.amax);
+    const double vt = g.uniform(-g.vmax, g.vmax), u = a * g.uniform(0, 1);  // u between a and 0
+    const auto r = otg::type4::ramp(v, a, u, vt, g.amax, g.jmax);
+    if (!r.ok || r.t_end < 1e-3 * g.amax / g.jmax) continue;
+    const auto rd = otg::type4::ramp(D(v), D(a), D::variable(u), D(vt), D(g.amax), D(g.jmax));
+    const auto s = otg::type4::ramp_slope(v, a, u, vt, g.amax, g.jmax, r);
+    ASSERT_TRUE(near_rel(s.dist, rd.dist.d, 1e-9)) << "v " << v << " a " << a << " u " << u << " vt " << vt;
+    ASSERT_TRUE(near_rel(s.time, rd.duration().d, 1e-9)) << "v " << v << " a " << a << " u " << u;
+    ++checked;
+  }
+  EXPECT_GT(checked, 5000);
+}
+
+// The frame of an up-then-down junction: half 1 from (v, a) up to vj >= max(o, vt), half 2 down.
+otg::type4::Frame<double> frame(Draw& g) {
+  g.limits();
+  const double v = g.uniform(-g.vmax, g.vmax), a = g.uniform(-g.amax, g.amax), vt = g.uniform(-g.vmax, g.vmax);
+  return otg::type4::Frame<double>::make(1, v, a, vt, 0.0, g.vmax, g.amax, g.jmax, 1e-12, 1e-12);
+}
+
+TEST(Type4Slopes, DipIsTheLowestJunction) {
+  Draw g;
+  int checked = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const auto f = frame(g);
+    const double lo = std::max(otg::type4::reach_velocity(f.v, f.a, f.jmax), f.vt), hi = f.vmax;
+    if (!(lo < hi)) continue;
+    const double dip = otg::type4::dip_velocity(f, lo, hi);
+    ASSERT_GE(dip, lo);
+    ASSERT_LE(dip, hi);
+    const double p_dip = otg::type4::pair_dist(f, dip);
+    for (int k = 0; k <= 400; ++k) {
+      const double vj = lo + (hi - lo) * k / 400;
+      ASSERT_LE(p_dip, otg::type4::pair_dist(f, vj) + 1e-12 * (1 + std::abs(p_dip)))
+          << "v " << f.v << " a " << f.a << " vt " << f.vt << " dip " << dip << " vj " << vj;
+    }
+    ++checked;
+  }
+  EXPECT_GT(checked, 1000);
+}
+
+TEST(Type4Slopes, JunctionInTheVanishingPeakIsTheJunctionInVj) {
+  using otg::type4::Vanishing;
+  Draw g;
+  int checked = 0;
+  for (int i = 0; i < 5000; ++i) {
+    const auto f = frame(g);
+    const double o = otg::type4::reach_velocity(f.v, f.a, f.jmax);
+    const Vanishing which = f.vt >= o ? Vanishing::half2 : Vanishing::half1;
+    if (which == Vanishing::half1 && f.a > 0) continue;  // half 1 vanishes at o only for a <= 0
+    const double end = otg::type4::vanishing_end(f, which);
+    if (!(end < f.vmax)) continue;
+    // at z = 0 the family is the junction at the end itself
+    ASSERT_TRUE(near_rel(otg::type4::pair_dist_slope_z(f, which, 0.0).x, otg::type4::pair_dist(f, end), 1e-12));
+    const double z = g.uniform(0.05, 1) * std::sqrt(f.jmax * (f.vmax - end));
+    const double vj = end + z * z / f.jmax;
+    const Dual<double> pz = otg::type4::pair_dist_slope_z(f, which, z);
+    const Dual<double> pv = otg::type4::pair_dist_slope(f, vj);
+    ASSERT_TRUE(near_rel(pz.x, pv.x, 1e-12)) << "z " << z << " vj " << vj;
+    ASSERT_TRUE(near_rel(pz.d, pv.d * 2 * z / f.jmax, 1e-9)) << "z " << z << " vj " << vj;  // dP/dz
+    const auto q = otg::type4::pair_at_z(f, which, z);
+    ASSERT_TRUE(near_rel(q.h1.duration() + q.h2.duration(), otg::type4::pair_time(f, vj), 1e-12));
+    ++checked;
+  }
+  EXPECT_GT(checked, 2000);
+}
+
+// Step 2's cruise family X(vj) = P(vj) + vj (t - T(vj)) rises with vj where the cruise time
+// t - T(vj) is >= 0 (step2_solvers.hpp: X' = tc + (x1 + x2) / (2 jmax)), for both signs of half 2.
+TEST(Type4Slopes, CruiseFamilyRisesWithTheJunction) {
+  Draw g;
+  int checked = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const auto f = frame(g);
+    const double t = g.uniform(0.1, 20);
+    const double o = otg::type4::reach_velocity(f.v, f.a, f.jmax);
+    for (int s2 : {-1, 1}) {
+      const double lo = s2 < 0 ? std::max(o, f.vt) : o, hi = s2 < 0 ? f.vmax : std::min(f.vmax, f.vt);
+      if (!(lo < hi)) continue;
+      double prev = 0;
+      bool have = false;
+      for (int k = 0; k <= 200; ++k) {
+        const double vj = lo + (hi - lo) * k / 200;
+        const double tc = t - otg::type4::pair_time(f, vj);
+        if (tc < 0) { have = false; continue; }
+        const double x = otg::type4::pair_dist(f, vj) + vj * tc;
+        if (have) {
+          ASSERT_GE(x, prev - 1e-12 * (1 + std::abs(x))) << "s2 " << s2 << " vj " << vj;
+        }
+        prev = x;
+        have = true;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 10000);
+}
+
+}  // namespace
