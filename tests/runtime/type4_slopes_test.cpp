@@ -81,7 +81,8 @@ TEST(Type4Slopes, RampSlopesAreTheDualDerivatives) {
 // The frame of an up-then-down junction: half 1 from (v, a) up to vj >= max(o, vt), half 2 down.
 otg::type4::Frame<double> frame(Draw& g) {
   g.limits();
-  const double v = g.uniform(-g.vmax, g.vmax), a = g.uniform(-g.amax, g.amax), vt = g.uniform(-g.vmax, g.vmax);
+  const double v = g.uniform(-g.vmax, g.vmax), a = g.uniform(-g.amax, g.amax);
+  const double vt = g.uniform(-g.vmax, g.vmax);
   return otg::type4::Frame<double>::make(1, v, a, vt, 0.0, g.vmax, g.amax, g.jmax, 1e-12, 1e-12);
 }
 
@@ -118,7 +119,8 @@ TEST(Type4Slopes, JunctionInTheVanishingPeakIsTheJunctionInVj) {
     const double end = otg::type4::vanishing_end(f, which);
     if (!(end < f.vmax)) continue;
     // at z = 0 the family is the junction at the end itself
-    ASSERT_TRUE(near_rel(otg::type4::pair_dist_slope_z(f, which, 0.0).x, otg::type4::pair_dist(f, end), 1e-12));
+    ASSERT_TRUE(
+        near_rel(otg::type4::pair_dist_slope_z(f, which, 0.0).x, otg::type4::pair_dist(f, end), 1e-12));
     const double z = g.uniform(0.05, 1) * std::sqrt(f.jmax * (f.vmax - end));
     const double vj = end + z * z / f.jmax;
     const Dual<double> pz = otg::type4::pair_dist_slope_z(f, which, z);

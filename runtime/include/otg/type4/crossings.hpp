@@ -158,8 +158,9 @@ int crossings_pieces(const X& x, const T& lo, const T& hi, const T& d, const T& 
   int n = 0;
   for (int k = 0; k < Pieces; ++k) {
     T r[2];
-    const int m = crossings_from(f, g.cut[k], g.cut[k + 1], g.y[k] - Dual<T>(d), g.y[k + 1] - Dual<T>(d), ftol,
-                                 [&](T& e) { return g.extremum(x, k, e); }, r);
+    auto extremum = [&](T& e) { return g.extremum(x, k, e); };
+    const int m = crossings_from(f, g.cut[k], g.cut[k + 1], g.y[k] - Dual<T>(d), g.y[k + 1] - Dual<T>(d),
+                                 ftol, extremum, r);
     for (int i = 0; i < m; ++i)
       if (n == 0 || r[i] > out[n - 1]) out[n++] = r[i];  // a root on a cut is found twice
   }

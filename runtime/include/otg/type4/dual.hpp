@@ -7,8 +7,9 @@
 #include <cmath>
 #include <type_traits>
 
-// The solvers spend most of their time in these operators, nested (Dual<Dual<T>> for extrema);
-// GCC does not inline the nested ones by itself at -O2/-O3.
+// The families' slopes are closed-form (half.hpp, ramp.hpp) and enter the solvers as Dual<T>;
+// the generic paths (crossings.hpp's stationary_point, dip.hpp) evaluate whole profiles in these
+// operators, which GCC does not always inline by itself at -O2/-O3.
 #if defined(__GNUC__)
 #define OTG_DUAL_INLINE [[gnu::always_inline]] inline
 #else

@@ -121,7 +121,8 @@ Half<S> half_dv(const S& v, const S& a, const S& dv, const S& amax, const S& jma
   const S x_ramp = am > S(0) ? am : S(0);
   const E& xr = scalar_value(x_ramp);
   const S x = scalar_value(x2) <= xr * xr + jv * vtol ? x_ramp : sqrt(x2);
-  set_phases(h, am, x, amax, ij, [&] { return (dvm - (S(2) * amax * amax - am * am) * (E(0.5) * ij)) * (E(1) / am_v); });
+  set_phases(h, am, x, amax, ij,
+             [&] { return (dvm - (S(2) * amax * amax - am * am) * (E(0.5) * ij)) * (E(1) / am_v); });
   integrate(h, vm, am, jmax);
   return h;
 }

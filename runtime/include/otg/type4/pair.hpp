@@ -40,7 +40,8 @@ S pair_dist(const Frame<T>& f, const S& vj) {
 // P(vj) and P'(vj) (half.hpp's slopes), for Newton's method: two halves in T, no dual arithmetic.
 template <class T>
 Dual<T> pair_dist_slope(const Frame<T>& f, const T& vj) {
-  const Half<T> h1 = half(f.v, f.a, vj, f.amax, f.jmax, f.vtol), h2 = half(vj, T(0), f.vt, f.amax, f.jmax, f.vtol);
+  const Half<T> h1 = half(f.v, f.a, vj, f.amax, f.jmax, f.vtol);
+  const Half<T> h2 = half(vj, T(0), f.vt, f.amax, f.jmax, f.vtol);
   return {h1.dist + h2.dist, slope_at_end(h1, vj, f.jmax).dist + slope_at_start(h2, vj, f.jmax).dist};
 }
 

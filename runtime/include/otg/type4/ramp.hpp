@@ -64,7 +64,8 @@ Ramp<S> ramp(const S& v, const S& a, const S& u, const S& vt, const S& amax, con
     const E eps = E(4) * std::numeric_limits<E>::epsilon();
     const E am_v = scalar_value(amax), av = abs(scalar_value(am));
     const E t_tol = eps * (av + am_v) * ij;
-    const E h_tol = eps * (E(1) + abs(scalar_value(vm)) + abs(scalar_value(vtm)) + (av * av + am_v * am_v) * ij) / am_v;
+    const E h_tol =
+        eps * (E(1) + abs(scalar_value(vm)) + abs(scalar_value(vtm)) + (av * av + am_v * am_v) * ij) / am_v;
     if (r.t_up < S(0) && scalar_value(r.t_up) >= -t_tol) r.t_up = S(0);
     if (r.t_mid < S(0) && scalar_value(r.t_mid) >= -t_tol) r.t_mid = S(0);
     if (r.t_hold < S(0) && scalar_value(r.t_hold) >= -h_tol) r.t_hold = S(0);

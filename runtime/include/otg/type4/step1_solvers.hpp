@@ -10,7 +10,10 @@
 //    of half 2 at vj = vt + amax^2/jmax, |vj| <= vmax. P is not monotone over the whole bracket:
 //    in the mirrored frame of 1B/1C the target lies below P(0) (no stop-and-go reaches it), so
 //    vj = 0 separates the slower root that does not turn back (t_begin: vj <= 0) from the one that
-//    does (t_end: vj >= 0). t_min takes the whole bracket, where P crosses pt - p once.
+//    does (t_end: vj >= 0). t_min takes the whole bracket, where P crosses pt - p once. P's slope
+//    and its one extremum (the dip) are closed-form (pair.hpp); where the bracket starts at an end
+//    at which a half vanishes (vj = vt, or vj = o with a <= 0), the equation is solved in that
+//    half's peak z, vj = end + z^2 / jmax, in which P is smooth and the half exact.
 //  * Zero: both halves at vj = s1 vmax, cruise for (pt - p - P(vmax)) / vmax (closed form).
 //  * Ramp (ramp.hpp): the parameter is the first arc's end acceleration u in [a, 0].
 // Every solution is checked: its position equation within the position precision eps_p.
@@ -67,7 +70,8 @@ bool solve_junction(const Frame<T>& f, const Shape& sh, const T& after, T& time)
   }
   T xs[2];
   // a half vanishing at lo (pair.hpp): solve in its peak z
-  const bool half2_vanishes = lo == f.vt, half1_vanishes = !half2_vanishes && f.a <= T(0) && lo == reach_velocity(f.v, f.a, f.jmax);
+  const bool half2_vanishes = lo == f.vt;
+  const bool half1_vanishes = !half2_vanishes && f.a <= T(0) && lo == reach_velocity(f.v, f.a, f.jmax);
   if ((half2_vanishes || half1_vanishes) && hi > lo) {
     const Vanishing which = half2_vanishes ? Vanishing::half2 : Vanishing::half1;
     const T zhi = sqrt(f.jmax * (hi - lo));
@@ -92,7 +96,11 @@ bool solve_junction(const Frame<T>& f, const Shape& sh, const T& after, T& time)
     return vj.d == T(0) ? Dual<T>(r.x) : Dual<T>(r.x, r.d * vj.d);
   };
   // P's one extremum is the dip, in closed form (pair.hpp)
-  const int n = crossings_with(p, lo, hi, f.d, f.eps_p, [&](T& e) { e = dip_velocity(f, lo, hi); return true; }, xs);
+  auto dip = [&](T& e) {
+    e = dip_velocity(f, lo, hi);
+    return true;
+  };
+  const int n = crossings_with(p, lo, hi, f.d, f.eps_p, dip, xs);
   return earliest(xs, n, after, [&f](const T& vj) { return pair_time(f, vj); }, time);
 }
 
@@ -133,7 +141,8 @@ bool solve_time(Profile prof, const Context<T>& c, const T& after, T& time) {
   const Shape sh = shape_of(gen::type4::profile_name(prof));
   if (!sh.valid) return false;
   if (sh.ramp) return solve_ramp(c, sh, after, time);
-  const Frame<T> f = Frame<T>::make(sh.s1, c.v, c.a, c.vt, T(c.pt - c.p), c.vmax, c.amax, c.jmax, c.eps_p, c.eps_v);
+  const Frame<T> f =
+      Frame<T>::make(sh.s1, c.v, c.a, c.vt, T(c.pt - c.p), c.vmax, c.amax, c.jmax, c.eps_p, c.eps_v);
   if (sh.zero) return solve_cruise(f, after, time);
   return solve_junction(f, sh, after, time);
 }

@@ -89,7 +89,8 @@ bool solve_cruise_family(Context<T>& c, const Shape& sh) {
   using std::abs;
   using std::max;
   using std::min;
-  const Frame<T> f = Frame<T>::make(sh.s1, c.v, c.a, c.vt, T(c.pt - c.p), c.vmax, c.amax, c.jmax, c.eps_p, c.eps_v);
+  const Frame<T> f =
+      Frame<T>::make(sh.s1, c.v, c.a, c.vt, T(c.pt - c.p), c.vmax, c.amax, c.jmax, c.eps_p, c.eps_v);
   const int s2f = sh.s1 * sh.s2;
   const T o = reach_velocity(f.v, f.a, f.jmax);
   T lo = o, hi = f.vmax;
@@ -186,8 +187,9 @@ bool solve_ramp_cruise(Context<T>& c, const Shape& sh) {
     return Dual<T>(value, (sl.dist - c.vt * sl.time) * m * um.d);
   };
   T pieces[2][2];
-  const int np = admissible(time, lo, hi, t, num::loose_tol(T(1 + t)),
-                            [&](T& e) { return stationary_point(time, lo, hi, num::loose_tol(T(1 + t)), e); }, pieces);
+  const T ttol = num::loose_tol(T(1 + t));
+  auto time_extremum = [&](T& e) { return stationary_point(time, lo, hi, ttol, e); };
+  const int np = admissible(time, lo, hi, t, ttol, time_extremum, pieces);
   const T p_scale = scale_p(c), v_scale = c.vmax + abs(c.v) + abs(c.vt) + c.amax * c.t;
   for (int k = 0; k < np; ++k) {
     T r[2 * kRampPieces];
