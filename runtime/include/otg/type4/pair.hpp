@@ -26,7 +26,8 @@ struct Frame {
   static Frame make(int s, const T& v, const T& a, const T& vt, const T& d, const T& vmax,
                     const T& amax, const T& jmax, const T& eps_p, const T& eps_v) {
     const T m(s);
-    return {m * v, m * a, m * vt, m * d, vmax, amax, jmax, eps_p, eps_v, half_velocity_tol(vmax, amax, jmax)};
+    return {m * v, m * a, m * vt, m * d, vmax, amax, jmax,
+            eps_p, eps_v, half_velocity_tol(vmax, amax, jmax)};
   }
 };
 
