@@ -93,7 +93,7 @@ TEST(Type4Slopes, DipIsTheLowestJunction) {
     const auto f = frame(g);
     const double lo = std::max(otg::type4::reach_velocity(f.v, f.a, f.jmax), f.vt), hi = f.vmax;
     if (!(lo < hi)) continue;
-    const double dip = otg::type4::dip_velocity(f, lo, hi);
+    const double dip = otg::type4::dip_junction(f, lo, hi);
     ASSERT_GE(dip, lo);
     ASSERT_LE(dip, hi);
     const double p_dip = otg::type4::pair_dist(f, dip);

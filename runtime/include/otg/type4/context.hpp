@@ -15,12 +15,12 @@
 
 namespace otg::type4 {
 
-// The results of the family functions that search (ramp_peak, dip_junction, turn_junction; each a
-// root search for an extremum) for the last state and argument each was called with. The trees of
-// one Step 1 call evaluate them on the same state several times: a derived quantity is evaluated
-// at every use (p_max uses vstar twice, w1 and w2 once more), and trees 1B and 1C reach the same
-// state by the same edge actions. The key is the whole state, so a hit returns exactly what the
-// call would return.
+// The result of the family function that searches (ramp_peak: a grid and a root search for the
+// ramp's farthest reach) for the last state and argument it was called with. The trees of one
+// Step 1 call evaluate it on the same state several times: a derived quantity is evaluated at
+// every use (r_max and 1A.043 both use u_pk), and trees 1A, 1B and 1C reach the same state by the
+// same edge actions. The key is the whole state, so a hit returns exactly what the call would
+// return. (dip_junction and turn_junction are closed forms now: remembering them gained nothing.)
 template <class T>
 struct FamilyMemo {
   struct Entry {
@@ -45,7 +45,7 @@ struct FamilyMemo {
       return value;
     }
   };
-  Entry ramp_peak, dip_junction, turn_junction;
+  Entry ramp_peak;
 };
 
 template <class T>
@@ -106,21 +106,16 @@ struct Context : PhaseLog<T> {
     r = argmax_pieces<kRampPieces>(x, lo, hi);
     return memo != nullptr ? memo->ramp_peak.store(*this, u0, r) : r;
   }
-  // The junction velocity in [vlo, vmax] where the up-then-down profile falls shortest.
+  // The junction velocity in [vlo, vmax] where the up-then-down profile falls shortest (closed
+  // form, pair.hpp).
   T dip_junction(const T& vlo) const {
-    T r;
-    if (memo != nullptr && memo->dip_junction.find(*this, vlo, r)) return r;
     const auto f = Frame<T>::make(1, v, a, vt, T(pt - p), vmax, amax, jmax, eps_p, eps_v);
-    r = type4::dip_junction(f, vlo, vmax);
-    return memo != nullptr ? memo->dip_junction.store(*this, vlo, r) : r;
+    return type4::dip_junction(f, vlo, vmax);
   }
   // The junction velocity in [-vmax, vtop] where the down-then-up profile reaches farthest.
   T turn_junction(const T& vtop) const {
-    T r;
-    if (memo != nullptr && memo->turn_junction.find(*this, vtop, r)) return r;
     const auto f = Frame<T>::make(-1, v, a, vt, T(pt - p), vmax, amax, jmax, eps_p, eps_v);
-    r = -type4::dip_junction(f, T(-vtop), vmax);
-    return memo != nullptr ? memo->turn_junction.store(*this, vtop, r) : r;
+    return -type4::dip_junction(f, T(-vtop), vmax);
   }
 
   // Apply jerk u for duration d (>= 0), integrating eq. 5 exactly.

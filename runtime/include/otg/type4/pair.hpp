@@ -31,11 +31,10 @@ struct Frame {
   }
 };
 
-// Position change of the two halves meeting at vj; derivatives when S is a Dual.
-template <class S, class T>
-S pair_dist(const Frame<T>& f, const S& vj) {
-  return half(S(f.v), S(f.a), vj, S(f.amax), S(f.jmax), f.vtol).dist +
-         half(vj, S(T(0)), S(f.vt), S(f.amax), S(f.jmax), f.vtol).dist;
+// Position change of the two halves meeting at vj.
+template <class T>
+T pair_dist(const Frame<T>& f, const T& vj) {
+  return half(f.v, f.a, vj, f.amax, f.jmax, f.vtol).dist + half(vj, T(0), f.vt, f.amax, f.jmax, f.vtol).dist;
 }
 
 // P(vj) and P'(vj) (half.hpp's slopes), for Newton's method: two halves in T, no dual arithmetic.
@@ -86,12 +85,8 @@ Dual<T> pair_dist_slope_z(const Frame<T>& f, Vanishing which, const T& z) {
   const Half<T>& hv = which == Vanishing::half2 ? p.h2 : p.h1;
   const T r = hv.trap ? T(z / f.amax) : T(1);  // z / x
   const T sv = 2 * p.vj * r / f.jmax + hv.peak * z / (f.jmax * f.jmax);
-  T so(0);
-  if (which == Vanishing::half2) {
-    if (p.h1.peak > T(0)) so = slope_at_end(p.h1, p.vj, f.jmax).dist * dz;
-  } else {
-    if (p.h2.peak > T(0)) so = slope_at_start(p.h2, p.vj, f.jmax).dist * dz;
-  }
+  const T so = (which == Vanishing::half2 ? slope_at_end(p.h1, p.vj, f.jmax).dist
+                                          : slope_at_start(p.h2, p.vj, f.jmax).dist) * dz;
   return {p.h1.dist + p.h2.dist, sv + so};
 }
 
@@ -125,9 +120,10 @@ T dip_slope_sign(const Frame<T>& f, const T& vj) {  // g(vj)
 //   Tri-Trap:  the same with c1 for vt
 //   Trap-Trap: vj = -amax^2 / (2 jmax)
 // (each root in the form without cancellation). The dip is the candidate where |g| is smallest:
-// the others lie outside their pieces, where g, with the true shapes, is far from 0.
+// the others lie outside their pieces, where g, with the true shapes, is far from 0. Returns the
+// junction velocity in [lo, hi] where P is smallest: the dip, or an end.
 template <class T>
-T dip_velocity(const Frame<T>& f, const T& lo, const T& hi) {
+T dip_junction(const Frame<T>& f, const T& lo, const T& hi) {
   using std::abs;
   using std::sqrt;
   if (!(lo < hi)) return pair_dist(f, lo) <= pair_dist(f, hi) ? lo : hi;
@@ -166,12 +162,6 @@ T dip_velocity(const Frame<T>& f, const T& lo, const T& hi) {
     (dip_slope_sign(f, m) < T(0) ? a : z) = m;
   }
   return a + (z - a) / 2;
-}
-
-// The junction velocity in [lo, hi] where P is smallest: the dip, or an end.
-template <class T>
-T dip_junction(const Frame<T>& f, const T& lo, const T& hi) {
-  return dip_velocity(f, lo, hi);
 }
 
 }  // namespace otg::type4

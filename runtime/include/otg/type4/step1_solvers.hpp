@@ -80,7 +80,7 @@ bool solve_junction(const Frame<T>& f, const Shape& sh, const T& after, T& time)
       return z.d == T(0) ? Dual<T>(r.x) : Dual<T>(r.x, r.d * z.d);
     };
     auto dip = [&](T& e) {
-      const T vd = dip_velocity(f, lo, hi);
+      const T vd = dip_junction(f, lo, hi);
       e = vd <= lo ? T(0) : (vd >= hi ? zhi : T(sqrt(f.jmax * (vd - lo))));
       return true;
     };
@@ -97,7 +97,7 @@ bool solve_junction(const Frame<T>& f, const Shape& sh, const T& after, T& time)
   };
   // P's one extremum is the dip, in closed form (pair.hpp)
   auto dip = [&](T& e) {
-    e = dip_velocity(f, lo, hi);
+    e = dip_junction(f, lo, hi);
     return true;
   };
   const int n = crossings_with(p, lo, hi, f.d, f.eps_p, dip, xs);

@@ -58,7 +58,7 @@ TreeTime<T> run_time_tree(const TreeT& tree, const DofProblem<T>& q, Probe& prob
   // velocity precision of half() vanishes there, which shortens a solution next to t_min by up
   // to the triangle it drops, 2 sqrt(dv / jmax) (a window [t_min, t_begin] that closes within it)
   using std::sqrt;
-  const T below = slack + 4 * sqrt(T(half_velocity_tol(q.vmax, q.amax, q.jmax) / q.jmax));
+  const T below = slack + 4 * sqrt(T(c.vtol / q.jmax));
   bool found = false;
   for (int k = 0; k < leaf.count; ++k) {
     const Profile prof = leaf.profiles[k];
