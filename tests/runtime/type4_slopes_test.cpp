@@ -41,7 +41,7 @@ TEST(Type4Slopes, HalfSlopesAreTheDualDerivatives) {
     g.limits();
     const double v = g.uniform(-g.vmax, g.vmax), a = g.uniform(-g.amax, g.amax);
     const double vc = g.uniform(-g.vmax, g.vmax);
-    const double vtol = otg::type4::half_velocity_tol(g.vmax, g.amax, g.jmax);
+    const double vtol = otg::type4::half_velocity_tol(g.vmax, g.amax, g.jmax, 0.0);
     const auto h = otg::type4::half(v, a, vc, g.amax, g.jmax, vtol);
     if (h.peak < 1e-3 * g.amax) continue;  // the dual numbers' own rounding grows like 1/x
     const auto hd = otg::type4::half(D(v), D(a), D::variable(vc), D(g.amax), D(g.jmax), vtol);

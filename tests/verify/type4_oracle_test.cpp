@@ -23,6 +23,7 @@
 #include <vector>
 
 #include <otg/verify/type4_oracle.hpp>
+#include <otg/verify/type4_reach.hpp>
 
 #include "../common/reference_csv.hpp"
 
@@ -263,13 +264,14 @@ TEST(Type4Oracle, PrecisionCrossCheck) {
 }
 
 // Beyond the reference distribution (wider limit ratios, states far outside the limits): a
-// profile always exists, the boundary count is odd, the t_min profile reaches the target, and
-// long double agrees with cpp_bin_float_50.
+// profile always exists, the boundaries agree with the fixed-duration oracle (type4_reach.hpp),
+// the t_min profile reaches the target, and long double agrees with cpp_bin_float_50.
 TEST(Type4Oracle, RandomSelfConsistency) {
   std::mt19937_64 g(20261212);
   std::normal_distribution<double> n(0, 1);
   std::uniform_real_distribution<double> u(0, 1);
   double max_rel = 0;
+  int odd = 0;
   for (int i = 0; i < 6000; ++i) {
     const bool wide = i % 2 == 1;
     auto lim = [&] { return wide ? std::pow(10.0, 2 * u(g) - 1) : 0.1 + 12 * u(g); };
@@ -285,8 +287,12 @@ TEST(Type4Oracle, RandomSelfConsistency) {
     t4::Type4Oracle<LD> o({p0, v0, a0, pf, vf, V, A, J});
     const auto& r = o.solve();
     ASSERT_TRUE(r.ok) << where;
-    EXPECT_TRUE(r.odd) << where;
-    EXPECT_LE(r.intervals, 1) << where;
+    // the boundaries agree with the fixed-duration oracle: probes between two boundaries agree,
+    // long durations are feasible, at most one inoperative interval
+    const auto g = t4::read_boundaries(r.boundaries, t4::Type4Reach<LD>(o.problem()));
+    EXPECT_TRUE(g.consistent) << where;
+    EXPECT_LE(g.intervals, 1) << where;
+    odd += r.odd ? 1 : 0;
     const auto e = r.profile.integrate({o.problem().p0, o.problem().v0, o.problem().a0});
     const double scale = 1 + static_cast<double>(r.t_min) * (V + std::fabs(v0));
     EXPECT_LE(std::fabs(static_cast<double>(e.p - o.problem().pf)), 1e-12 * scale) << where;
@@ -295,17 +301,19 @@ TEST(Type4Oracle, RandomSelfConsistency) {
       t4::Type4Oracle<MP> om({p0, v0, a0, pf, vf, V, A, J});
       const auto& rm = om.solve();
       ASSERT_TRUE(rm.ok) << where;
-      ASSERT_EQ(rm.has_interval, r.has_interval) << where;
-      double d = std::fabs(static_cast<double>(rm.t_min) - static_cast<double>(r.t_min));
-      if (r.has_interval)
-        d = std::max({d, std::fabs(static_cast<double>(rm.t_begin) - static_cast<double>(r.t_begin)),
-                      std::fabs(static_cast<double>(rm.t_end) - static_cast<double>(r.t_end))});
+      const auto gm = t4::read_boundaries(rm.boundaries, t4::Type4Reach<MP>(om.problem()));
+      ASSERT_EQ(gm.has_interval, g.has_interval) << where;
+      double d = std::fabs(static_cast<double>(gm.t_min) - static_cast<double>(g.t_min));
+      if (g.has_interval)
+        d = std::max({d, std::fabs(static_cast<double>(gm.t_begin) - static_cast<double>(g.t_begin)),
+                      std::fabs(static_cast<double>(gm.t_end) - static_cast<double>(g.t_end))});
       const double rel = d / (1 + static_cast<double>(r.t_min));
       max_rel = std::max(max_rel, rel);
       EXPECT_LE(rel, 1e-13) << where;
     }
   }
-  std::printf("[random] 6000 problems; max |long double - cpp_bin_float_50| / (1 + t_min) = %.3g (600 problems)\n", max_rel);
+  std::printf("[random] 6000 problems (%d with an odd boundary list); max |long double - cpp_bin_float_50| / "
+              "(1 + t_min) = %.3g (600 problems)\n", odd, max_rel);
 }
 
 // feasible(T) agrees with the boundaries, and solve() on a state inside the limits needs no brake.

@@ -71,7 +71,7 @@ struct Context : PhaseLog<T> {
     const T v_peak = abs(q.v) + q.a * q.a / (2 * q.jmax);
     const T brake = abs(q.a) / q.jmax + v_peak / q.amax;
     c.eps_v = num::precision(T(q.vmax + abs(q.v) + abs(q.vt) + q.a * q.a / q.jmax));
-    c.vtol = half_velocity_tol(q.vmax, q.amax, q.jmax);
+    c.vtol = half_velocity_tol(q.vmax, q.amax, q.jmax, c.eps_v);
     c.eps_p = num::position_precision(q.p, q.pt, v_peak, q.vt, q.vmax,
                                       T(2 * q.vmax / q.amax + 2 * q.amax / q.jmax + brake));
     return c;

@@ -26,12 +26,17 @@ inline constexpr int kHalfVelocityUlps = 64;
 
 // The velocity precision of the halves of one problem: kHalfVelocityUlps ulps of its velocity
 // scale 1 + 2 vmax + 2 amax^2 / jmax (after the brake every velocity of a half lies within vmax
-// and every a^2 / jmax within amax^2 / jmax). One value for all halves of a problem: two halves
-// that describe the same small triangle (the direct change to vt just below o, and the ramp to
-// (o, 0) followed by the change from o to vt) must drop it alike.
+// and every a^2 / jmax within amax^2 / jmax), and not below the problem's velocity precision
+// eps_v (context.hpp), by which the trees take two velocities as equal (e.g. vt and o in 1A.041):
+// a velocity change the trees take as none must be dropped by the halves as well, or a leaf
+// would be reached beyond its domain (the ramp family's p_lo apart from p_d by the triangle).
+// One value for all halves of a problem: two halves that describe the same small triangle (the
+// direct change to vt just below o, and the ramp to (o, 0) followed by the change from o to vt)
+// must drop it alike.
 template <class T>
-T half_velocity_tol(const T& vmax, const T& amax, const T& jmax) {
-  return T(kHalfVelocityUlps) * std::numeric_limits<T>::epsilon() * (1 + 2 * vmax + 2 * amax * amax / jmax);
+T half_velocity_tol(const T& vmax, const T& amax, const T& jmax, const T& eps_v) {
+  const T own = T(kHalfVelocityUlps) * std::numeric_limits<T>::epsilon() * (1 + 2 * vmax + 2 * amax * amax / jmax);
+  return own < eps_v ? eps_v : own;
 }
 
 template <class S>

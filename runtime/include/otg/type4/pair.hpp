@@ -27,7 +27,7 @@ struct Frame {
                     const T& amax, const T& jmax, const T& eps_p, const T& eps_v) {
     const T m(s);
     return {m * v, m * a, m * vt, m * d, vmax, amax, jmax,
-            eps_p, eps_v, half_velocity_tol(vmax, amax, jmax)};
+            eps_p, eps_v, half_velocity_tol(vmax, amax, jmax, eps_v)};
   }
 };
 
@@ -61,13 +61,27 @@ struct PairZ {
 
 template <class T>
 PairZ<T> pair_at_z(const Frame<T>& f, Vanishing which, const T& z) {
+  using std::sqrt;
   const T dv = z * z / f.jmax;
+  const T o = reach_velocity(f.v, f.a, f.jmax);
+  // Where both halves vanish at the same end (vt = o within the velocity precision: a state
+  // travelling at its target velocity, or ramping onto it), the other half is built from its
+  // peak as well, as if vt = o exactly: x^2 = z^2 + xr^2, xr = max(a, 0) the ramp of half 1
+  // (half 2 has none). Through half() it would be dropped while z^2 / jmax < vtol and appear
+  // beyond: P would jump there, and a target inside the jump would be "reached" at the jump.
+  // Otherwise the other half's velocity change stays above vtol on the whole range, and half()
+  // builds it (the same values the trees' thresholds use).
+  const bool both = which == Vanishing::half2 ? f.vt - o <= f.vtol : o - f.vt <= f.vtol;
   if (which == Vanishing::half2) {
     const T vj = f.vt + dv;
-    return {vj, half(f.v, f.a, vj, f.amax, f.jmax, f.vtol), half_peak(-1, vj, T(0), z, f.amax, f.jmax)};
+    const T xr = f.a > T(0) ? f.a : T(0);
+    const Half<T> h1 = both ? half_peak(1, f.v, f.a, T(sqrt(z * z + xr * xr)), f.amax, f.jmax)
+                            : half(f.v, f.a, vj, f.amax, f.jmax, f.vtol);
+    return {vj, h1, half_peak(-1, vj, T(0), z, f.amax, f.jmax)};
   }
-  const T vj = reach_velocity(f.v, f.a, f.jmax) + dv;
-  return {vj, half_peak(1, f.v, f.a, z, f.amax, f.jmax), half(vj, T(0), f.vt, f.amax, f.jmax, f.vtol)};
+  const T vj = o + dv;
+  const Half<T> h2 = both ? half_peak(-1, vj, T(0), z, f.amax, f.jmax) : half(vj, T(0), f.vt, f.amax, f.jmax, f.vtol);
+  return {vj, half_peak(1, f.v, f.a, z, f.amax, f.jmax), h2};
 }
 
 // The end of the range where half `which` vanishes.

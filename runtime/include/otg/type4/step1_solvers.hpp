@@ -53,6 +53,7 @@ bool earliest(const T* xs, int n, const T& after, const TimeOf& time_of, T& time
 // Two halves at a junction velocity, in the frame where the first half goes up.
 template <class T>
 bool solve_junction(const Frame<T>& f, const Shape& sh, const T& after, T& time) {
+  using std::abs;
   using std::max;
   using std::min;
   using std::sqrt;
@@ -69,19 +70,30 @@ bool solve_junction(const Frame<T>& f, const Shape& sh, const T& after, T& time)
     hi = lo;  // a shape boundary: the bracket is one point
   }
   T xs[2];
-  // a half vanishing at lo (pair.hpp): solve in its peak z
-  const bool half2_vanishes = lo == f.vt;
-  const bool half1_vanishes = !half2_vanishes && f.a <= T(0) && lo == reach_velocity(f.v, f.a, f.jmax);
+  // a half vanishing at lo, within the velocity precision (pair.hpp): solve in its peak z. lo
+  // is max(o, vt); where o and vt agree within vtol either may be the larger by rounding, and
+  // the junction just above lo is then unresolvable in vj (a few ulps of vj are the whole
+  // triangle), so the z range starts at the vanishing end itself, vt or o.
+  const bool half2_vanishes = lo - f.vt <= f.vtol;
+  const bool half1_vanishes = !half2_vanishes && f.a <= T(0) && lo - reach_velocity(f.v, f.a, f.jmax) <= f.vtol;
   if ((half2_vanishes || half1_vanishes) && hi > lo) {
     const Vanishing which = half2_vanishes ? Vanishing::half2 : Vanishing::half1;
-    const T zhi = sqrt(f.jmax * (hi - lo));
+    // the peak z of the vanishing half at junction x: z^2 = jmax (x - end), end = vt or o. Near
+    // o the difference is taken as (x - v) - a|a| / (2 jmax): o is v plus a small term, and x - o
+    // would keep the rounding of o relative to that term (a bracket of a few 1e-12 wide keeps
+    // 1e-4 of it, and P's end at hi moves by more than eps_p)
+    auto peak_at = [&](const T& x) {
+      const T dv = half2_vanishes ? T(x - f.vt) : T((x - f.v) - f.a * abs(f.a) / (2 * f.jmax));
+      return dv > T(0) ? T(sqrt(f.jmax * dv)) : T(0);
+    };
+    const T zhi = peak_at(hi);
     auto p = [&f, which](const Dual<T>& z) {
       const Dual<T> r = pair_dist_slope_z(f, which, z.x);
       return z.d == T(0) ? Dual<T>(r.x) : Dual<T>(r.x, r.d * z.d);
     };
     auto dip = [&](T& e) {
       const T vd = dip_junction(f, lo, hi);
-      e = vd <= lo ? T(0) : (vd >= hi ? zhi : T(sqrt(f.jmax * (vd - lo))));
+      e = vd <= lo ? T(0) : (vd >= hi ? zhi : peak_at(vd));
       return true;
     };
     const int n = crossings_with(p, T(0), zhi, f.d, f.eps_p, dip, xs);

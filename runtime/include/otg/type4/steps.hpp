@@ -72,7 +72,7 @@ TreeTime<T> run_time_tree(const TreeT& tree, const DofProblem<T>& q, Probe& prob
     // direct velocity change the ramp's end u = a is that change itself, t_min's profile under
     // another name); a ramp with only the one at t_min opens the interval there.
     const bool ramp_begin = stage == Stage::t_begin && shape_of(gen::type4::profile_name(prof)).ramp;
-    if (ok && (own == previous || ramp_begin) && c.elapsed + t <= after + slack) {
+    if (ok && (own == previous || ramp_begin || stage == Stage::t_end) && c.elapsed + t <= after + slack) {
       // look for the family's next solution; in tree 1C, without one the solution at `after` is
       // a double root: the interval closes where it opens (t_end = t_begin, no interval)
       ++r.solves;

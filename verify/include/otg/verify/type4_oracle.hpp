@@ -49,6 +49,24 @@ struct Type4Problem {
   T vmax{}, amax{}, jmax{};
 };
 
+// A problem with its brake pre-trajectory (type4_brake.hpp) and the checks of the main part
+// that starts at the brake's end: what both oracles, minimum-time (Type4Oracle) and
+// fixed-duration (Type4Reach, type4_reach.hpp), build on.
+template <class T>
+struct BrakedProblem {
+  explicit BrakedProblem(const Type4Problem<T>& q)
+      : q_(q),
+        brake_(brake(State<T>{q.p0, q.v0, q.a0}, q.vmax, q.amax, q.jmax)),
+        check_(brake_.end, q.vf, q.vmax, q.amax, q.jmax) {
+    for (const auto& ph : brake_.phases) brake_time_ += ph.duration;
+  }
+
+  Type4Problem<T> q_;
+  Brake<T> brake_;
+  MainCheck<T> check_;
+  T brake_time_{0};
+};
+
 template <class T>
 struct Type4Result {
   bool ok = false;           // a profile was found (always, for valid inputs)
@@ -63,32 +81,27 @@ struct Type4Result {
 };
 
 template <class T>
-class Type4Oracle {
+class Type4Oracle : private BrakedProblem<T> {
+  using Base = BrakedProblem<T>;
+  using Base::brake_;
+  using Base::check_;
+  using Base::q_;
+
  public:
-  // Tolerances (relative; eps = machine epsilon of T):
-  //  lim_tol   = 1e4 eps      limits |a| <= amax, |v| <= vmax and durations >= 0 (a root at a
-  //                           family boundary, e.g. x1 = amax, is off by rounding only);
-  //  state_tol = 1e5 eps      final state (p, v, a) of a root, relative to the scales of the
-  //                           problem. Tight on purpose: the squared equation of Tri-Tri has
-  //                           rounding-level values at near-tangencies of the true one, which
-  //                           miss the target by ~sqrt(eps) and must be rejected; a true root
-  //                           misses by rounding only (a simple root of the polynomial is found
-  //                           to full precision; at a double root the residual is quadratic in
-  //                           the ~sqrt(eps) error of the root);
+  // Tolerances (relative; eps = machine epsilon of T), besides those of MainCheck
+  // (type4_profile.hpp: limits and durations 1e4 eps, final v and a 1e5 eps):
+  //  final p   = 1e5 eps      of the problem's position scale. Tight on purpose: the squared
+  //                           equation of Tri-Tri has rounding-level values at near-tangencies of
+  //                           the true one, which miss the target by ~sqrt(eps) and must be
+  //                           rejected; a true root misses by rounding only (a simple root of the
+  //                           polynomial is found to full precision, a root of a square is
+  //                           polished on the unsquared equation, polish());
   //  merge_tol = 16 sqrt(eps) durations within merge_tol (1 + t) are one boundary (the same
   //                           profile found by two families, or both copies of a double root).
-  explicit Type4Oracle(const Type4Problem<T>& q) : q_(q) {
+  explicit Type4Oracle(const Type4Problem<T>& q)
+      : Base(q) {
     using std::sqrt;
-    const T eps = std::numeric_limits<T>::epsilon();
-    lim_tol_ = T(10000) * eps;
-    tol_ = T(100000) * eps;
-    merge_ = T(16) * sqrt(eps);
-    brake_ = brake(State<T>{q.p0, q.v0, q.a0}, q.vmax, q.amax, q.jmax);
-    using std::abs;
-    const T A = q.amax, V = q.vmax, J = q.jmax;
-    vscale_ = V + abs(brake_.end.v) + abs(q.vf) + A * A / J;
-    tscale_ = A / J + vscale_ / A;
-    rscale_ = A * A + J * vscale_;
+    merge_ = T(16) * sqrt(std::numeric_limits<T>::epsilon());
   }
 
   const Brake<T>& brake_part() const { return brake_; }
@@ -163,40 +176,136 @@ class Type4Oracle {
   // Turn numeric phases into a profile and keep it if it is a valid solution.
   void consider(std::vector<Phase<T>> ph, const std::string& name, std::vector<Profile<T>>& out) const {
     using std::abs;
-    using std::max;
-    const T A = q_.amax, V = q_.vmax;
     const State<T> s0 = brake_.end;
-    T tsum(0);
-    for (auto& x : ph) {
-      if (x.duration < T(0)) {
-        // a slightly negative duration is a rounding of 0; the profile is checked below anyway
-        if (x.duration < -lim_tol_ * tscale_) OTG_T4_REJECT("negative duration");
-        x.duration = T(0);
-      }
-      tsum += x.duration;
-    }
+    Profile<T> m;
+    T tsum;
+    State<T> e;
+    if (const char* why = check_.check(ph, s0, m, tsum, e); *why) OTG_T4_REJECT(why);
+    if (abs(e.p - q_.pf) > check_.tol * check_.pscale(s0, q_.pf, tsum)) OTG_T4_REJECT("final p");
     Profile<T> prof;
     prof.name = name;
     prof.phases = brake_.phases;
     prof.brake_phases = static_cast<int>(brake_.phases.size());
-    for (const auto& x : ph)
-      if (x.duration > T(0)) prof.phases.push_back(x);
-    // checks on the main part
-    Profile<T> m;
-    for (std::size_t i = static_cast<std::size_t>(prof.brake_phases); i < prof.phases.size(); ++i)
-      m.phases.push_back(prof.phases[i]);
-    const State<T> e = m.integrate(s0);
-    // rounding of a phase-end acceleration (~eps A) propagates over the remaining time: A t in
-    // v and A t^2 in p (long Zero phases after long brakes)
-    const T tt = tsum + tscale_;
-    const T pscale = T(1) + abs(s0.p) + abs(q_.pf) + vscale_ * tt + A * tt * tt;
-    if (abs(e.p - q_.pf) > tol_ * pscale) OTG_T4_REJECT("final p");
-    if (abs(e.v - q_.vf) > tol_ * (vscale_ + A * tt)) OTG_T4_REJECT("final v");
-    if (abs(e.a) > tol_ * A) OTG_T4_REJECT("final a");
-    const Extremes<T> x = extremes(m, s0, 0);
-    if (x.a_abs > A * (T(1) + lim_tol_)) OTG_T4_REJECT("|a| > amax");
-    if (!velocity_ok(m, s0, V, T(lim_tol_ * (vscale_ + A * tt)))) OTG_T4_REJECT("|v| > vmax");
+    for (const auto& x : m.phases) prof.phases.push_back(x);
     out.push_back(std::move(prof));
+  }
+
+  // A root of a squared equation (Tri-Tri, (P + Q w)(P - Q w) = 0), refined by Newton on the
+  // unsquared one: `f(x, fx, dfx)` gives its value and slope. Where both factors vanish at once
+  // (e.g. a second half of zero displacement, vf = -vc), the square has a double root, found to
+  // about sqrt(eps) only, while the unsquared equation has a simple one. A step is kept only if
+  // it lowers |f|, so a root that is already exact stays, and one of the mirror factor (no root
+  // of f nearby) stays a non-solution that consider() rejects.
+  template <class Fn>
+  static T polish(const Fn& f, T x, const T& lo, const T& hi) {
+    using std::abs;
+    T fx, dfx;
+    f(x, fx, dfx);
+    for (int it = 0; it < 32 && fx != T(0) && dfx != T(0); ++it) {
+      T xn = x - fx / dfx;
+      if (xn < lo) xn = lo;
+      if (xn > hi) xn = hi;
+      T fn, dn;
+      f(xn, fn, dn);
+      if (!(abs(fn) < abs(fx))) break;
+      x = xn;
+      fx = fn;
+      dfx = dn;
+    }
+    return x;
+  }
+
+  // A polynomial in w plus one times u, where u^2 = U2(w) (Tri-Tri in its second peak w).
+  struct InU {
+    P a, b;
+  };
+  static InU mul(const InU& x, const InU& y, const P& U2) {
+    return {x.a * y.a + x.b * y.b * U2, x.a * y.b + x.b * y.a};
+  }
+  static InU add(const InU& x, const InU& y) { return {x.a + y.a, x.b + y.b}; }
+  static InU scale(const InU& x, const T& s) { return {x.a * s, x.b * s}; }
+
+  // Tri-Tri solved in the second peak w instead of u. The u-pass finds w = sqrt(R(u)), which is
+  // ill-conditioned where the second half vanishes (w -> 0: dw/du ~ 1/w), so a root a few ulps
+  // in u from R = 0 misses the target by far more than rounding and is rejected. In w the same
+  // family is smooth there: the velocity equation gives u^2 = U2(w) = w^2 + a0^2/2 + s1 J
+  // (vf - v0), the position is A(w) + B(w) u after replacing u^2 by U2(w), and A + B u = 0
+  // squared is A^2 - B^2 U2 = 0 (degree 6). Each root is tried with both signs of u (u < 0: the
+  // partly reversed first arc), polished on A + B u; consider() keeps only valid profiles, and
+  // durations that both passes find are merged in compute().
+  void tri_tri_in_w(int s1, std::vector<Profile<T>>& out) const {
+    using std::abs;
+    using std::max;
+    using std::sqrt;
+    const T A = q_.amax, J = q_.jmax, S1(s1);
+    const State<T> s0 = brake_.end;
+    const T a0 = s0.a;
+    const P w = P::x();
+    const P U2 = w * w + P(a0 * a0 / 2 + S1 * J * (q_.vf - s0.v));
+    InU p{P(s0.p), P()}, v{P(s0.v), P()}, a{P(a0), P()};
+    auto arc = [&](const T& j, const InU& t) {  // exact phase advance, durations in (w, u)
+      const InU t2 = mul(t, t, U2);
+      const InU t3 = mul(t2, t, U2);
+      p = add(add(add(p, mul(v, t, U2)), scale(mul(a, t2, U2), T(1) / T(2))), scale(t3, j / T(6)));
+      v = add(add(v, mul(a, t, U2)), scale(t2, j / T(2)));
+      a = add(a, scale(t, j));
+    };
+    arc(S1 * J, InU{P(-S1 * a0 / J), P(T(1) / J)});  // a0 -> s1 u
+    arc(-S1 * J, InU{w / J, P(T(1) / J)});           // s1 u -> -s1 w
+    arc(S1 * J, InU{w / J, P()});                     // -s1 w -> 0
+    const P F = p.a - P(q_.pf);
+    const P Sq = F * F - p.b * p.b * U2;
+    {  // identically vanishing (the degenerate case of the u-pass): nothing to add
+      const T eps = std::numeric_limits<T>::epsilon();
+      const P mag = abs_coeffs(F) * abs_coeffs(F) + abs_coeffs(p.b) * abs_coeffs(p.b) * abs_coeffs(U2);
+      bool vanishes = true;
+      for (int i = 0; i <= Sq.deg; ++i)
+        if (abs(Sq.c[static_cast<std::size_t>(i)]) > T(64) * eps * mag.c[static_cast<std::size_t>(i)]) vanishes = false;
+      if (vanishes) return;
+    }
+    const P dF = F.derivative(), db = p.b.derivative();
+    for (const T& x2 : real_roots(Sq, T(0), A)) {
+      const T u2 = U2(x2);
+      if (u2 < -check_.lim_tol * check_.rscale) continue;
+      const T ru = sqrt(max(T(0), u2));
+      for (const T& sign : {T(1), T(-1)}) {
+        // A + B u with u = sign sqrt(U2(w)), and its slope (d sqrt(U2) / dw = w / u)
+        auto unsquared = [&](const T& x, T& fx, T& dfx) {
+          const T u = sign * sqrt(max(T(0), U2(x)));
+          fx = F(x) + p.b(x) * u;
+          dfx = u != T(0) ? T(dF(x) + db(x) * u + p.b(x) * x / u) : T(0);
+        };
+        const T w2 = ru == T(0) ? x2 : polish(unsquared, x2, T(0), A);
+        const T x1 = sign * sqrt(max(T(0), U2(w2)));
+        if (x1 < S1 * a0 - check_.lim_tol * A || x1 > A * (T(1) + check_.lim_tol)) continue;
+        consider({{S1 * J, (x1 - S1 * a0) / J}, {-S1 * J, (x1 + w2) / J}, {S1 * J, w2 / J}},
+                 std::string(half_name(s1, false)) + half_name(-s1, false), out);
+        if (ru == T(0)) break;
+      }
+    }
+  }
+
+  // The direct velocity change to (vf, 0), one half in closed form: the member of the families
+  // in which the other half vanishes (Tri-Tri at w = 0, or at u = 0 when vf = o). There the
+  // squared Tri-Tri equation has a multiple root (w = |u| when vf = o), found to about sqrt(eps)
+  // only and then rejected, while the closed form is exact. The sign s is that of vf - o,
+  // o = v0 + a0 |a0| / (2 J) the velocity where a reaches 0 (the half rises in the frame of s).
+  void direct_change(std::vector<Profile<T>>& out) const {
+    using std::abs;
+    using std::max;
+    using std::sqrt;
+    const T A = q_.amax, J = q_.jmax;
+    const State<T> s0 = brake_.end;
+    const T o = s0.v + s0.a * abs(s0.a) / (2 * J);
+    const T S = q_.vf >= o ? T(1) : T(-1);
+    const T x2 = S * J * (q_.vf - s0.v) + s0.a * s0.a / 2;  // the Tri peak, squared
+    if (x2 <= A * A) {
+      const T x = sqrt(max(T(0), x2));
+      consider({{S * J, (x - S * s0.a) / J}, {-S * J, x / J}}, half_name(S > T(0) ? 1 : -1, false), out);
+    } else {
+      const T h = (q_.vf - s0.v - S * (2 * A * A - s0.a * s0.a) / (2 * J)) / (S * A);
+      consider({{S * J, (A - S * s0.a) / J}, {T(0), h}, {-S * J, A / J}}, half_name(S > T(0) ? 1 : -1, true), out);
+    }
   }
 
   void enumerate(std::vector<Profile<T>>& out) const {
@@ -207,6 +316,7 @@ class Type4Oracle {
     const State<T> s0 = brake_.end;
     const T a0 = s0.a, v0 = s0.v, p0 = s0.p, pf = q_.pf, vf = q_.vf;
     const P u = P::x();
+    direct_change(out);
     for (int s1 : {1, -1}) {
       const T S1(s1);
       // signed peak u = s1 * a_peak1 of the first arc: u >= s1 a0 (jerk s1 J moves a from a0 to
@@ -245,13 +355,22 @@ class Type4Oracle {
             xs.push_back(lo1);
             xs.push_back(A);
           }
-          for (const T& x1 : xs) {
+          const P dPp = Pp.derivative(), dQ = Q.derivative(), dR = R.derivative();
+          auto unsquared = [&](const T& x, T& fx, T& dfx) {  // P + Q w and its slope, w = sqrt(R)
+            const T Rx = R(x);
+            const T w = sqrt(max(T(0), Rx));
+            fx = Pp(x) + Q(x) * w;
+            dfx = w > T(0) ? T(dPp(x) + dQ(x) * w + Q(x) * dR(x) / (2 * w)) : T(0);
+          };
+          for (T x1 : xs) {
+            x1 = polish(unsquared, x1, lo1, A);
             const T Rv = R(x1);
-            if (Rv < -lim_tol_ * rscale_) continue;
+            if (Rv < -check_.lim_tol * check_.rscale) continue;
             const T x2 = sqrt(max(T(0), Rv));
             consider({{S1 * J, (x1 - S1 * a0) / J}, {-S1 * J, (x1 + x2) / J}, {-S2 * J, x2 / J}},
                      std::string(half_name(s1, false)) + half_name(s2, false), out);
           }
+          tri_tri_in_w(s1, out);
         }
         // Trap-Tri: x1 = A, u = x2 in [0, A], h1 from the velocity equation
         if (A >= S1 * a0) {
@@ -307,29 +426,11 @@ class Type4Oracle {
       // ---------------- with a Zero phase at vc = +-V (closed form) ----------------
       for (const T& vc : {V, T(-V)}) {
         for (int s2 : {1, -1}) {
-          const T S2(s2);
           for (int trap1 = 0; trap1 < 2; ++trap1) {
-            std::vector<Phase<T>> h1ph;
-            if (!trap1) {
-              const T r = S1 * J * (vc - v0) + a0 * a0 / 2;
-              if (r < -lim_tol_ * rscale_) continue;
-              const T x1 = sqrt(max(T(0), r));
-              h1ph = {{S1 * J, (x1 - S1 * a0) / J}, {-S1 * J, x1 / J}};
-            } else {
-              const T h1 = (vc - v0 - S1 * (2 * A * A - a0 * a0) / (2 * J)) / (S1 * A);
-              h1ph = {{S1 * J, (A - S1 * a0) / J}, {T(0), h1}, {-S1 * J, A / J}};
-            }
+            std::vector<Phase<T>> h1ph, h2ph;
+            if (!check_.half_phases(v0, a0, vc, s1, trap1, h1ph)) continue;
             for (int trap2 = 0; trap2 < 2; ++trap2) {
-              std::vector<Phase<T>> h2ph;
-              if (!trap2) {
-                const T r = S2 * J * (vf - vc);
-                if (r < -lim_tol_ * rscale_) continue;
-                const T x2 = sqrt(max(T(0), r));
-                h2ph = {{S2 * J, x2 / J}, {-S2 * J, x2 / J}};
-              } else {
-                const T h2 = (vf - vc - S2 * A * A / J) / (S2 * A);
-                h2ph = {{S2 * J, A / J}, {T(0), h2}, {-S2 * J, A / J}};
-              }
+              if (!check_.half_phases(vc, T(0), vf, s2, trap2, h2ph)) continue;
               // position without the Zero phase
               State<T> s = s0;
               for (const auto& x : h1ph) s = advance(s, x.jerk, x.duration);
@@ -346,10 +447,7 @@ class Type4Oracle {
     }
   }
 
-  Type4Problem<T> q_;
-  Brake<T> brake_;
-  T lim_tol_, tol_, merge_;
-  T vscale_, tscale_, rscale_;  // scales of velocities, durations and squared accelerations
+  T merge_;
   mutable bool solved_ = false;
   mutable Type4Result<T> result_;
 };

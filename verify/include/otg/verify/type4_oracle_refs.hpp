@@ -12,6 +12,7 @@
 #include <otg/problem.hpp>
 #include <otg/verify/type4_inputs.hpp>
 #include <otg/verify/type4_oracle.hpp>
+#include <otg/verify/type4_reach.hpp>
 
 namespace otg::verify::type4 {
 
@@ -36,11 +37,32 @@ inline double time_tol(double t) { return 1e-9 * (1 + std::fabs(t)); }
 // precision); "[wrong]" beyond that, or an interval where there is none (or the reverse).
 inline double loose_time_tol(double t) { return 1e-6 * (1 + std::fabs(t)); }
 
-// The position slack of the backward-stability comparison (see above).
+// The position slack of the backward-stability comparison (type4_checks.hpp): 1000 eps of the
+// position scale 1 + |p| + |pt| + (v_peak + |vt| + vmax) phase. v_peak = |v| + a^2 / (2 jmax) is
+// the speed a state may reach before it is braked, phase the longest phase: a velocity change
+// across the range with its ramps, after the brake (|a| / jmax + v_peak / amax), or the whole
+// motion t when it is longer. This is the runtime's eps_p (type4/context.hpp) with the motion's
+// duration added: the rounding of a position integrated at speed v_peak over such a phase.
 inline double position_slack(const Draw& d, double t) {
-  const double phase = std::fmax(t, 2 * d.vmax / d.amax + 2 * d.amax / d.jmax);
+  const double v_peak = std::fabs(d.v) + d.a * d.a / (2 * d.jmax);
+  const double brake = std::fabs(d.a) / d.jmax + v_peak / d.amax;
+  const double phase = std::fmax(t, 2 * d.vmax / d.amax + 2 * d.amax / d.jmax + brake);
   return 1000 * std::numeric_limits<double>::epsilon() *
-         (1 + std::fabs(d.p) + std::fabs(d.pt) + (std::fabs(d.v) + std::fabs(d.vt) + d.vmax) * phase);
+         (1 + std::fabs(d.p) + std::fabs(d.pt) + (v_peak + std::fabs(d.vt) + d.vmax) * phase);
+}
+
+// The velocity slack of the same comparison: 1000 eps of the velocity scale 1 + |v| + |vt| +
+// vmax + (a^2 + amax^2) / jmax, the magnitude of the terms of a half's velocity equation (v +
+// (x^2 - a^2/2) / jmax, peaks x up to amax). The runtime decides velocities within 64 eps of
+// 1 + 2 vmax + 2 amax^2 / jmax (half_velocity_tol, type4/half.hpp), below this. Two surfaces
+// are decided by that rounding: a state whose overshoot velocity o = v + a|a| / (2 jmax) lies
+// within the slack of +-vmax will overshoot the limit (and is braked first) or just reach it; a
+// target velocity within the slack of +-vmax is reached from the limit by a triangle of peak
+// sqrt(jmax |vt -+ vmax|) or not at all. The checks accept the exact result of the problem
+// moved onto the surface as well (nearby_refs).
+inline double velocity_slack(const Draw& d) {
+  return 1000 * std::numeric_limits<double>::epsilon() *
+         (1 + std::fabs(d.v) + std::fabs(d.vt) + d.vmax + (d.a * d.a + d.amax * d.amax) / d.jmax);
 }
 
 using LD = long double;
@@ -48,6 +70,7 @@ using LD = long double;
 // An oracle result in double, whatever scalar the oracle ran in.
 struct Ref {
   bool ok = false, odd = true;
+  bool consistent = true;  // the fixed-duration probes agree (solve_ref)
   int intervals = 0;
   double t_min = 0, t_begin = 0, t_end = 0;
   bool has_interval = false;
@@ -55,8 +78,8 @@ struct Ref {
   std::string profile;             // the t_min profile's family
   const char* scalar = "";
   double target = 0;               // the target position it was solved for
-  // one profile, an odd boundary count and at most one interval (Type IV)
-  bool conclusive() const { return ok && odd && intervals <= 1; }
+  // one profile, consistent probes and at most one interval (Type IV)
+  bool conclusive() const { return ok && consistent && intervals <= 1; }
 };
 
 // A result from its boundary list (t_min, then the interval ends).
@@ -73,19 +96,32 @@ inline Ref from_boundaries(const std::vector<double>& b, const Ref& like) {
   return r;
 }
 
+// The oracle at `target`: its boundaries, read by the fixed-duration oracle (read_boundaries,
+// type4_reach.hpp), which also reads boundaries of multiplicity two.
 template <class T>
-Ref solve_ref(const Draw& d, const T& target, const char* scalar) {
+Ref solve_ref(const Draw& d, const T& target, const char* scalar, const T* v0 = nullptr,
+              const T* vf = nullptr) {
   auto q = oracle_problem<T>(d);
   q.pf = target;
+  if (v0) q.v0 = *v0;  // a state or a target velocity moved onto a surface (nearby_refs)
+  if (vf) q.vf = *vf;
   const Type4Oracle<T> oracle(q);
   const auto& x = oracle.solve();
-  Ref like;
-  like.profile = x.profile.name;
-  like.scalar = scalar;
-  like.target = static_cast<double>(target);
-  std::vector<double> b;
-  for (const auto& t : x.boundaries) b.push_back(static_cast<double>(t));
-  return from_boundaries(b, like);
+  Ref r;
+  r.profile = x.profile.name;
+  r.scalar = scalar;
+  r.target = static_cast<double>(target);
+  for (const auto& t : x.boundaries) r.boundaries.push_back(static_cast<double>(t));
+  r.odd = x.boundaries.size() % 2 == 1;
+  const Reading<T> g = read_boundaries(x.boundaries, Type4Reach<T>(q));
+  r.ok = g.ok;
+  r.consistent = g.consistent;
+  r.intervals = g.intervals;
+  r.t_min = static_cast<double>(g.t_min);
+  r.has_interval = g.has_interval;
+  r.t_begin = static_cast<double>(g.t_begin);
+  r.t_end = static_cast<double>(g.t_end);
+  return r;
 }
 
 // The readings of a result with an even boundary count (a boundary missed, e.g. a tangent root
@@ -106,7 +142,9 @@ inline std::vector<Ref> interpretations(const Ref& x) {
 }
 
 // The oracle (scalar T) at targets within s of pt: pt -+ s, and the switching surfaces of the
-// direct velocity change and of coming to rest (from the oracle's braked state) where within s.
+// direct velocity change and of coming to rest (from the oracle's braked state) where within s;
+// and at the initial state moved onto the brake surface o = +-vmax, or the target velocity onto
+// +-vmax or onto o_b (the braked state's o), where within the velocity slack (velocity_slack).
 // Only conclusive results are kept.
 template <class T>
 std::vector<Ref> nearby_refs(const Draw& d, double s, const char* scalar) {
@@ -125,6 +163,32 @@ std::vector<Ref> nearby_refs(const Draw& d, double s, const char* scalar) {
     Ref x = solve_ref<T>(d, target, scalar);
     if (x.conclusive()) r.push_back(std::move(x));
   }
+  // the state moved onto the brake surface o = +-vmax, where within the velocity slack
+  const double o = d.v + d.a * std::fabs(d.a) / (2 * d.jmax);
+  for (const double side : {1.0, -1.0}) {
+    if (std::fabs(o - side * d.vmax) > velocity_slack(d)) continue;
+    const T v_on = T(side * d.vmax) - T(d.a) * T(std::fabs(d.a)) / (2 * T(d.jmax));
+    Ref x = solve_ref<T>(d, T(d.pt), scalar, &v_on);
+    if (x.conclusive()) r.push_back(std::move(x));
+  }
+  // the target velocity moved onto the limit +-vmax, where within the velocity slack: a half
+  // between vmax and vt is a triangle of peak sqrt(jmax |vt -+ vmax|), which the runtime drops
+  // below its velocity precision, and with it up to 2 sqrt(|vt -+ vmax| / jmax) of time
+  std::vector<T> vts;
+  for (const double side : {1.0, -1.0})
+    if (d.vt != side * d.vmax && std::fabs(d.vt - side * d.vmax) <= velocity_slack(d)) vts.push_back(T(side * d.vmax));
+  // ... and onto the velocity o_b where the braked state's acceleration reaches 0: the direct
+  // change to vt is then the bare ramp of a to 0, while just beside it the half dips to a peak
+  // of sqrt(jmax |vt - o_b|) (the same triangle, the other way round)
+  {
+    using std::abs;
+    const T o_b = b.v + b.a * abs(b.a) / (2 * J);
+    if (abs(T(o_b - vt)) <= T(velocity_slack(d)) && o_b != vt) vts.push_back(o_b);
+  }
+  for (const T& vt_on : vts) {
+    Ref x = solve_ref<T>(d, T(d.pt), scalar, nullptr, &vt_on);
+    if (x.conclusive()) r.push_back(std::move(x));
+  }
   return r;
 }
 
@@ -139,7 +203,8 @@ inline std::string describe(const Ref& x) {
   m << "t_min " << x.t_min << " " << x.profile;
   if (x.has_interval) m << ", (" << x.t_begin << ", " << x.t_end << ")";
   else m << ", none";
-  if (!x.odd || x.intervals > 1) {
+  if (!x.consistent) m << ", probes inconsistent";
+  if (!x.odd || !x.consistent || x.intervals > 1) {
     m << ", boundaries";
     for (double b : x.boundaries) m << " " << b;
   }

@@ -8,6 +8,7 @@
 // (cubic polynomials per phase, evaluated in each phase's local time).
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -150,5 +151,86 @@ bool velocity_ok(const Profile<T>& prof, const State<T>& s0, const T& V, const T
   }
   return true;
 }
+
+// The checks of a main profile (after the brake) that both oracles apply, fixed-duration
+// (type4_reach.hpp) and minimum-time (type4_oracle.hpp): durations >= 0, final v = vf and
+// a = 0, |a| <= A and the velocity limit (velocity_ok). Tolerances, relative to the problem's
+// scales (eps = machine epsilon of T): limits and negative durations lim_tol = 1e4 eps (a root
+// at a family boundary, e.g. x1 = amax, is off by rounding only), final state tol = 1e5 eps
+// (see type4_oracle.hpp). The final position is left to the caller.
+template <class T>
+struct MainCheck {
+  T vf{}, V{}, A{}, J{};
+  T lim_tol{}, tol{};
+  T vscale{}, tscale{}, rscale{};  // scales of velocities, durations and squared accelerations
+
+  MainCheck(const State<T>& s0, const T& vf_, const T& V_, const T& A_, const T& J_)
+      : vf(vf_), V(V_), A(A_), J(J_) {
+    using std::abs;
+    const T eps = std::numeric_limits<T>::epsilon();
+    lim_tol = T(10000) * eps;
+    tol = T(100000) * eps;
+    vscale = V + abs(s0.v) + abs(vf) + A * A / J;
+    tscale = A / J + vscale / A;
+    rscale = A * A + J * vscale;
+  }
+
+  // Scale of the final position of a main part of duration tsum from s0 to pf: rounding of a
+  // phase-end acceleration (~eps A) propagates over the remaining time, A t in v and A t^2 in p
+  // (long Zero phases after long brakes).
+  T pscale(const State<T>& s0, const T& pf, const T& tsum) const {
+    using std::abs;
+    const T tt = tsum + tscale;
+    return T(1) + abs(s0.p) + abs(pf) + vscale * tt + A * tt * tt;
+  }
+
+  // The phases of one acceleration half of sign s from velocity v and acceleration a to
+  // (vt, 0): a triangle (trap = false, peak x = sqrt(s J (vt - v) + a^2/2)) or a trapezoid
+  // (trap = true, peak A, constant-acceleration phase from the velocity balance). False when
+  // the triangle's peak is imaginary beyond rounding; a trapezoid's negative plateau is left to
+  // check().
+  bool half_phases(const T& v, const T& a, const T& vt, int s, bool trap, std::vector<Phase<T>>& ph) const {
+    using std::max;
+    using std::sqrt;
+    const T S(s);
+    if (!trap) {
+      const T r = S * J * (vt - v) + a * a / 2;
+      if (r < -lim_tol * rscale) return false;
+      const T x = sqrt(max(T(0), r));
+      ph = {{S * J, (x - S * a) / J}, {-S * J, x / J}};
+    } else {
+      const T h = (vt - v - S * (2 * A * A - a * a) / (2 * J)) / (S * A);
+      ph = {{S * J, (A - S * a) / J}, {T(0), h}, {-S * J, A / J}};
+    }
+    return true;
+  }
+
+  // Main phases `ph` from s0: clamps durations negative within rounding to 0 and drops empty
+  // phases, writes the profile's phases, its duration and its end state; "" when valid, else
+  // the reason.
+  const char* check(std::vector<Phase<T>>& ph, const State<T>& s0, Profile<T>& m, T& tsum, State<T>& e) const {
+    using std::abs;
+    tsum = T(0);
+    for (auto& x : ph) {
+      if (x.duration < T(0)) {
+        // a slightly negative duration is a rounding of 0; the profile is checked below anyway
+        if (x.duration < -lim_tol * tscale) return "negative duration";
+        x.duration = T(0);
+      }
+      tsum += x.duration;
+    }
+    m.phases.clear();
+    for (const auto& x : ph)
+      if (x.duration > T(0)) m.phases.push_back(x);
+    e = m.integrate(s0);
+    const T tt = tsum + tscale;
+    if (abs(e.v - vf) > tol * (vscale + A * tt)) return "final v";
+    if (abs(e.a) > tol * A) return "final a";
+    const Extremes<T> x = extremes(m, s0, 0);
+    if (x.a_abs > A * (T(1) + lim_tol)) return "|a| > amax";
+    if (!velocity_ok(m, s0, V, T(lim_tol * (vscale + A * tt)))) return "|v| > vmax";
+    return "";
+  }
+};
 
 }  // namespace otg::verify::type4
