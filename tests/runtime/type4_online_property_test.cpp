@@ -23,12 +23,11 @@
 // CI time: ~21 s on one core when every problem passes (the 40 + 25 problems move for 289 s and
 // 355 s, i.e. 6.4e5 cycles at ~18 and ~44 us per 3- and 6-DOF cycle); the printed figures are
 // over the cycles before a problem's first failure.
-// FAILS at the time of writing (runtime defects, reported; do not weaken): most problems end
-// with no_solution in Step 1 (trees 1B, leaf 1B.080; 1C, leaves 1C.070/1C.071/1C.036) or a
-// jump of t_sync (tree 1A returns a non-optimal t_min) on fed-back states; every failure is
-// printed with the problem and the failing cycle's input in %.17g.
+// Longer runs (nightly, closing notes): OTG_ONLINE_PROBLEMS=N sets the problem count of both tests
+// (same seeds: the first problems are those of the CI run).
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <random>
 #include <string>
 #include <vector>
@@ -183,6 +182,10 @@ bool run_one(const otg::Input<K>& start, int id, Stats& st) {
 
 template <std::size_t K>
 void run_random_online(std::uint64_t seed, int problems) {
+  if (const char* n = std::getenv("OTG_ONLINE_PROBLEMS")) {
+    problems = std::atoi(n);
+    ASSERT_GT(problems, 0) << "OTG_ONLINE_PROBLEMS must be a positive count, not '" << n << "'";
+  }
   std::mt19937_64 rng(seed);
   Stats st;
   for (int i = 0; i < problems; ++i) {

@@ -33,6 +33,12 @@ set_tests_properties(type4_step1_properties PROPERTIES
   # `ctest -R type4_step1_properties -C all` / the binary itself until the trees are fixed
   DISABLED TRUE)
 
+# Type IV Step 1 on fixed problems the properties once failed, and the fixed-duration oracle.
+add_executable(otg_type4_step1_cases_test type4_step1_cases_test.cpp)
+target_link_libraries(otg_type4_step1_cases_test PRIVATE otg::verify GTest::gtest_main)
+target_compile_options(otg_type4_step1_cases_test PRIVATE -Wall -Wextra)
+add_test(NAME type4_step1_cases COMMAND otg_type4_step1_cases_test)
+
 # The tree interpreter against the generated code (bitwise), and the mutation test machinery.
 add_executable(otg_interpreter_test interpreter_test.cpp)
 target_link_libraries(otg_interpreter_test PRIVATE otg::verify otg_tree_interpreter GTest::gtest_main)

@@ -1,7 +1,8 @@
 // The state a Type IV tree works on (trees/FORMAT.md, family "type4", control "j"): the DOF's
 // problem transformed by the edge actions taken so far. `phase` applies a constant jerk for a
 // duration and, in Step 2, emits the segment; `negate` mirrors the problem. The family functions of
-// trees/type4/family.json (reach_dist, change_dist, ramp_dist, ramp_peak, dip_junction, turn_junction, pair_time, cruise_dist) are its const members.
+// trees/type4/family.json (reach_dist, change_dist, ramp_dist, ramp_peak, ramp_first_peak,
+// ramp_low, dip_junction, turn_junction, pair_time, cruise_dist) are its const members.
 #pragma once
 
 #include <type_traits>
@@ -105,6 +106,18 @@ struct Context : PhaseLog<T> {
     const T lo = u0 < T(0) ? u0 : T(0), hi = u0 < T(0) ? T(0) : u0;
     r = argmax_pieces<kRampPieces>(x, lo, hi);
     return memo != nullptr ? memo->ramp_peak.store(*this, u0, r) : r;
+  }
+  // The first-arc end acceleration between u0 and 0 where the ramp profile falls shortest, and
+  // the first one, walking from u0 towards 0, where it has a local maximum: the ramp's position
+  // may rise, dip and rise again (kRampPieces), so a target can be reached three times by ramps.
+  T ramp_low(const T& u0) const {
+    auto x = [this](const Dual<T>& u) { return -ramp_dist_slope(v, a, u.x, vt, amax, jmax, u.d); };
+    const T lo = u0 < T(0) ? u0 : T(0), hi = u0 < T(0) ? T(0) : u0;
+    return argmax_pieces<kRampPieces>(x, lo, hi);
+  }
+  T ramp_first_peak(const T& u0) const {
+    auto x = [this](const Dual<T>& u) { return ramp_dist_slope(v, a, u.x, vt, amax, jmax, u.d); };
+    return first_max_pieces<kRampPieces>(x, u0, T(0));
   }
   // The junction velocity in [vlo, vmax] where the up-then-down profile falls shortest (closed
   // form, pair.hpp).

@@ -185,4 +185,23 @@ T argmax_pieces(const X& x, const T& lo, const T& hi) {
   return best;
 }
 
+// The first local maximum of X met walking from `from` towards `to` (either order), with the
+// same pieces: `from` itself when X falls from there, `to` when X rises all the way.
+template <int Pieces, class T, class X>
+T first_max_pieces(const X& x, const T& from, const T& to) {
+  if (!(from != to)) return from;
+  const bool up = from < to;
+  const T lo = up ? from : to, hi = up ? to : from;
+  const PieceGrid<Pieces, T> g(x, lo, hi);
+  // rising in the walking direction: X' > 0 walking up, X' < 0 walking down
+  auto rising = [up](const T& slope) { return up ? slope > T(0) : slope < T(0); };
+  if (!rising(g.slope[up ? 0 : Pieces])) return from;
+  for (int i = 0; i < Pieces; ++i) {
+    const int k = up ? i : Pieces - 1 - i;
+    T e;
+    if (g.extremum(x, k, e)) return e;  // the first sign change of X' after rising is a maximum
+  }
+  return to;
+}
+
 }  // namespace otg::type4

@@ -141,52 +141,72 @@ inline std::vector<Ref> interpretations(const Ref& x) {
   return r;
 }
 
-// The oracle (scalar T) at targets within s of pt: pt -+ s, and the switching surfaces of the
-// direct velocity change and of coming to rest (from the oracle's braked state) where within s;
-// and at the initial state moved onto the brake surface o = +-vmax, or the target velocity onto
-// +-vmax or onto o_b (the braked state's o), where within the velocity slack (velocity_slack).
-// Only conclusive results are kept.
+// The problems near d whose exact results the comparisons accept for d (backward stability,
+// verify/TYPE4_INPUTS.md), in scalar T. Velocities: d's own, the initial state moved onto the
+// brake surface o = +-vmax, and the target velocity moved onto +-vmax or onto o_b (the braked
+// state's o), each where within the velocity slack (velocity_slack). For each of these, the
+// targets: pt -+ s, and the switching surfaces of the direct velocity change and of coming to
+// rest (from that problem's braked state) where within s of pt (the problem as well as moved
+// onto a surface, e.g. a target that a bare ramp reaches when vt is moved onto o_b); for moved
+// velocities also pt itself.
 template <class T>
-std::vector<Ref> nearby_refs(const Draw& d, double s, const char* scalar) {
-  std::vector<Ref> r;
-  const Type4Oracle<T> base(oracle_problem<T>(d));
-  const State<T> b = base.brake_part().end;
-  const T pt(d.pt), sl(s), A(d.amax), J(d.jmax), vt(d.vt);
-  const T direct = b.p + half_move<T>(b.v, b.a, vt, A, J).dist;
-  const T stop = b.p + half_move<T>(b.v, b.a, T(0), A, J).dist + half_move<T>(T(0), T(0), vt, A, J).dist;
-  std::vector<T> targets{T(pt - sl), T(pt + sl)};
-  for (const T& surface : {direct, stop}) {
-    using std::abs;
-    if (abs(T(surface - pt)) <= sl) targets.push_back(surface);
-  }
-  for (const T& target : targets) {
-    Ref x = solve_ref<T>(d, target, scalar);
-    if (x.conclusive()) r.push_back(std::move(x));
-  }
-  // the state moved onto the brake surface o = +-vmax, where within the velocity slack
+struct Nearby {
+  T pt, v0, vt;
+};
+
+template <class T>
+std::vector<Nearby<T>> nearby_problems(const Draw& d, double s) {
+  using std::abs;
+  const T pt(d.pt), sl(s), A(d.amax), J(d.jmax), v0(d.v), vt(d.vt);
+  const T sv(velocity_slack(d));
+  std::vector<Nearby<T>> velocities{{pt, v0, vt}};
+  // the state moved onto the brake surface o = +-vmax
   const double o = d.v + d.a * std::fabs(d.a) / (2 * d.jmax);
-  for (const double side : {1.0, -1.0}) {
-    if (std::fabs(o - side * d.vmax) > velocity_slack(d)) continue;
-    const T v_on = T(side * d.vmax) - T(d.a) * T(std::fabs(d.a)) / (2 * T(d.jmax));
-    Ref x = solve_ref<T>(d, T(d.pt), scalar, &v_on);
-    if (x.conclusive()) r.push_back(std::move(x));
-  }
-  // the target velocity moved onto the limit +-vmax, where within the velocity slack: a half
-  // between vmax and vt is a triangle of peak sqrt(jmax |vt -+ vmax|), which the runtime drops
-  // below its velocity precision, and with it up to 2 sqrt(|vt -+ vmax| / jmax) of time
-  std::vector<T> vts;
   for (const double side : {1.0, -1.0})
-    if (d.vt != side * d.vmax && std::fabs(d.vt - side * d.vmax) <= velocity_slack(d)) vts.push_back(T(side * d.vmax));
+    if (std::fabs(o - side * d.vmax) <= velocity_slack(d))
+      velocities.push_back({pt, T(T(side * d.vmax) - T(d.a) * T(std::fabs(d.a)) / (2 * J)), vt});
+  // the target velocity moved onto the limit +-vmax: a half between vmax and vt is a triangle
+  // of peak sqrt(jmax |vt -+ vmax|), which the runtime drops below its velocity precision, and
+  // with it up to 2 sqrt(|vt -+ vmax| / jmax) of time
+  for (const double side : {1.0, -1.0})
+    if (d.vt != side * d.vmax && std::fabs(d.vt - side * d.vmax) <= velocity_slack(d))
+      velocities.push_back({pt, v0, T(side * d.vmax)});
   // ... and onto the velocity o_b where the braked state's acceleration reaches 0: the direct
   // change to vt is then the bare ramp of a to 0, while just beside it the half dips to a peak
   // of sqrt(jmax |vt - o_b|) (the same triangle, the other way round)
-  {
-    using std::abs;
-    const T o_b = b.v + b.a * abs(b.a) / (2 * J);
-    if (abs(T(o_b - vt)) <= T(velocity_slack(d)) && o_b != vt) vts.push_back(o_b);
+  const Type4Oracle<T> base(oracle_problem<T>(d));
+  const State<T> b0 = base.brake_part().end;
+  const T o_b = b0.v + b0.a * abs(b0.a) / (2 * J);
+  if (abs(T(o_b - vt)) <= sv && o_b != vt) velocities.push_back({pt, v0, o_b});
+  for (std::size_t k = velocities.size(); k-- > 1;)  // the same velocities twice (o_b = vmax)
+    for (std::size_t i = 0; i < k; ++i)
+      if (velocities[i].v0 == velocities[k].v0 && velocities[i].vt == velocities[k].vt) {
+        velocities.erase(velocities.begin() + static_cast<std::ptrdiff_t>(k));
+        break;
+      }
+  std::vector<Nearby<T>> r;
+  for (std::size_t k = 0; k < velocities.size(); ++k) {
+    const Nearby<T> n = velocities[k];
+    if (k > 0) r.push_back(n);
+    r.push_back({T(pt - sl), n.v0, n.vt});
+    r.push_back({T(pt + sl), n.v0, n.vt});
+    auto q = oracle_problem<T>(d);
+    q.v0 = n.v0;
+    const State<T> b = Type4Oracle<T>(q).brake_part().end;
+    const T direct = b.p + half_move<T>(b.v, b.a, n.vt, A, J).dist;
+    const T stop = b.p + half_move<T>(b.v, b.a, T(0), A, J).dist + half_move<T>(T(0), T(0), n.vt, A, J).dist;
+    for (const T& surface : {direct, stop})
+      if (abs(T(surface - pt)) <= sl) r.push_back({surface, n.v0, n.vt});
   }
-  for (const T& vt_on : vts) {
-    Ref x = solve_ref<T>(d, T(d.pt), scalar, nullptr, &vt_on);
+  return r;
+}
+
+// The oracle (scalar T) on the nearby problems; only conclusive results are kept.
+template <class T>
+std::vector<Ref> nearby_refs(const Draw& d, double s, const char* scalar) {
+  std::vector<Ref> r;
+  for (const auto& n : nearby_problems<T>(d, s)) {
+    Ref x = solve_ref<T>(d, n.pt, scalar, &n.v0, &n.vt);
     if (x.conclusive()) r.push_back(std::move(x));
   }
   return r;

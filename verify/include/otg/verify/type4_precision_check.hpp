@@ -34,9 +34,10 @@ Step1Path<T> step1_path(const DofProblem<T>& q) {
   return p;
 }
 
-inline DofProblem<Big> big_problem(const Draw& d, double pt) {
-  return {Big(d.p), Big(d.v), Big(d.a), Big(pt), Big(d.vt), Big(d.vmax), Big(d.amax), Big(d.jmax)};
+inline DofProblem<Big> big_problem(const Draw& d, const Big& pt, const Big& v, const Big& vt) {
+  return {Big(d.p), v, Big(d.a), pt, vt, Big(d.vmax), Big(d.amax), Big(d.jmax)};
 }
+inline DofProblem<Big> big_problem(const Draw& d) { return big_problem(d, Big(d.pt), Big(d.v), Big(d.vt)); }
 
 struct PrecisionStats {
   std::uint64_t decisions_differ = 0;  // another leaf, profile or interval presence (or status)
@@ -49,11 +50,12 @@ struct PrecisionStats {
 // The same generated trees in double and in cpp_bin_float_50 (step1() in both scalars). A
 // decision taken differently is counted (a double rounding on a boundary), not failed; with the
 // same decisions every time must agree within time_tol, or (a time that is a square or cube root
-// of the input, see above) lie within time_tol of the range of the cpp_bin_float_50 results at
-// pt - s, pt, pt + s. The double path failing where cpp_bin_float_50 succeeds is a failure.
+// of the input, see above) lie within time_tol of the range of the cpp_bin_float_50 results on
+// the problem and the nearby problems of the oracle comparison (nearby_problems: pt -+ s and the
+// switching surfaces within the position and velocity slacks). The double path failing where cpp_bin_float_50 succeeds is a failure.
 inline Failure check_precision(const Draw& d, PrecisionStats& stats) {
   const auto x = step1_path(problem(d));
-  const auto y = step1_path(big_problem(d, d.pt));
+  const auto y = step1_path(big_problem(d));
   if (x.r.status != Status::ok && y.r.status == Status::ok)
     return message("[incomplete] the double path failed (", status_name(x.r.status),
                    "), cpp_bin_float_50 succeeded");
@@ -81,8 +83,8 @@ inline Failure check_precision(const Draw& d, PrecisionStats& stats) {
     }
     const double s = position_slack(d, td[0]);
     double lo = tb[k], hi = lo;
-    for (const double pt : {d.pt - s, d.pt + s}) {
-      const auto z = step1_path(big_problem(d, pt));
+    for (const auto& n : nearby_problems<Big>(d, s)) {
+      const auto z = step1_path(big_problem(d, n.pt, n.v0, n.vt));
       if (z.r.status != Status::ok || (k > 0 && !z.r.has_interval)) continue;
       lo = std::fmin(lo, times(z.r)[k]);
       hi = std::fmax(hi, times(z.r)[k]);
@@ -90,7 +92,7 @@ inline Failure check_precision(const Draw& d, PrecisionStats& stats) {
     if (!(lo - tol <= td[k] && td[k] <= hi + tol))
       return message(diff <= loose_time_tol(td[k]) ? "[imprecise] " : "[wrong] ",
                      k == 0 ? "t_min" : k == 1 ? "t_begin" : "t_end", ": double ", td[k],
-                     " vs cpp_bin_float_50 ", tb[k], " (range at pt -+ ", s, ": ", lo, " .. ", hi,
+                     " vs cpp_bin_float_50 ", tb[k], " (range at the nearby problems, pt -+ ", s, ": ", lo, " .. ", hi,
                      "), tol ", tol);
     sensitive = true;
     stats.max_sensitive_difference = std::fmax(stats.max_sensitive_difference, diff);

@@ -83,6 +83,8 @@ class Type4Reach : private BrakedProblem<T> {
   }
 
   const T& brake_time() const { return brake_time_; }
+  // The problem's time scale (MainCheck::tscale): amax / jmax + velocity scale / amax.
+  const T& time_scale() const { return check_.tscale; }
 
  private:
   template <class Take>
@@ -100,6 +102,7 @@ class Type4Reach : private BrakedProblem<T> {
       out[1] = -b / 2 + r;
       return 2;
     };
+    take({});  // no phase: the braked state is the target state (tau = 0 only)
     for (int s1 : {1, -1}) {
       const T S1(s1);
       // ---------------- no Zero phase: s2 = -s1 ----------------
@@ -168,8 +171,8 @@ class Type4Reach : private BrakedProblem<T> {
 // boundary list, this also reads a boundary of multiplicity two: an isolated feasible t_min
 // (feasible set {t_min} u [t_end, inf), e.g. a target exactly at the end of a forced brake) or
 // a hole of width 0 (a tangency). Each gap is probed at 1/4, 1/2 and 3/4 of its width, the
-// durations after the last boundary at twice it: probes that disagree (a boundary missed), or
-// an infeasible tail, make the reading inconsistent.
+// durations after the last boundary at twice it (at least one time scale after it): probes
+// that disagree (a boundary missed), or an infeasible tail, make the reading inconsistent.
 template <class T>
 struct Reading {
   bool ok = false;          // some profile (t_min exists)
@@ -197,7 +200,8 @@ Reading<T> read_boundaries(const std::vector<T>& b, const Type4Reach<T>& reach) 
       r.t_end = b[k + 1];
     }
   }
-  if (!reach.feasible(T(2 * b[n - 1]))) r.consistent = false;
+  using std::max;
+  if (!reach.feasible(T(b[n - 1] + max(b[n - 1], reach.time_scale())))) r.consistent = false;
   return r;
 }
 

@@ -1,0 +1,134 @@
+// Type IV Step 1 on fixed problems that the random properties once failed (issue 3), each with
+// the reason it failed, checked like every random case (check_step1: completeness, t_min and the
+// inoperative interval against the oracle, leaf domains), and, where the answer is known in
+// closed form or was established by both oracles, against that number directly.
+//
+// Time tolerance of the direct checks: 1e-9 (1 + t), the time_tol of the properties
+// (verify/TYPE4_INPUTS.md).
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include <otg/verify/type4_checks.hpp>
+#include <otg/verify/type4_reach.hpp>
+
+namespace {
+
+namespace t4 = otg::verify::type4;
+
+struct Case {
+  const char* why;
+  t4::Draw d;  // p, v, a, pt, vt, vmax, amax, jmax
+};
+
+// clang-format off
+const std::vector<Case> kCases = {
+  {"1C took a shape-boundary sibling (PosTrapNegTrap with a zero plateau = PosTrapNegTri) at "
+   "t_begin for t_end",
+   {-2.13182, -6.0370226293459304, -0.23253412823969605, -125.74884250927114, -3.034603818723657,
+    3.034603818723657, 0.11080567405693005, 6.1518820479101333}},
+  {"tiny distance at vt = v: the junction's vanishing half solved in its peak z (a tolerance, "
+   "not exact equality, selects it)",
+   {-4.8596599999999999, 0.21259458376500906, 0, -4.8596580792850128, 0.21259458376500906,
+    0.42466258592347295, 4.15554509946144, 0.21959072875196406}},
+  {"isolated t_min: at the target already, cruising at vmax; every other duration below 6 s "
+   "is infeasible (boundaries 0 and 6, an even list the parity rule misreads)",
+   {0, 1, 0, 0, 1, 1, 1, 1}},
+  {"1B/1C: the ramps' position rises, dips below the target and rises again: three ramps reach "
+   "it (t_min, t_begin, t_end), the dip past the farthest ramp (1B.019/1C.019: r_low)",
+   {9.3153199999999998, 0.031570958375062574, -0.072046262834308705, 9.1414462706422128,
+    -0.15768921819620685, 0.15768921819620685, 0.23092343019791756, 0.10965135429937951}},
+  {"the same, the dip before the farthest ramp (the ramp at u = 0): r_top, r_low from the first "
+   "local maximum",
+   {6.7107199999999985, 0.037796097511464795, -0.041351896061190385, 6.3459658569834447,
+    -0.16816817582923907, 0.34741614743239202, 0.10029978451983318, 0.029730171295909515}},
+  {"verifier: vt within the velocity slack of vmax = o_b after an overshoot brake, the target at "
+   "the bare ramp's end: accepted as the problem with vt on o_b and the target on the ramp surface",
+   {8.1136800000000022, -0.64830403138354287, -2.3775125135328974, -25.9311004967511,
+    0.87614099171302406, 0.87614099171508342, 2.66791506876833, 0.55562528361897245}},
+};
+// clang-format on
+
+double time_tol(double t) { return 1e-9 * (1 + std::fabs(t)); }
+
+TEST(Type4Step1Cases, EachPassesTheOracleCheck) {
+  t4::Probes probes;
+  t4::Step1Stats stats;
+  for (const auto& c : kCases) {
+    bool applicable = true;
+    const auto f = t4::check_step1(c.d, probes, stats, applicable);
+    EXPECT_TRUE(applicable) << c.why;
+    EXPECT_FALSE(f) << c.why << ": " << (f ? *f : std::string());
+  }
+  EXPECT_EQ(probes.t1a.domain_violation_count + probes.t1b.domain_violation_count +
+                probes.t1c.domain_violation_count,
+            0u);
+}
+
+TEST(Type4Step1Cases, KnownResults) {
+  {  // case 0: the interval both oracles (long double, cpp_bin_float_50) give
+    const auto r = otg::type4::step1(t4::problem(kCases[0].d));
+    ASSERT_EQ(r.status, otg::Status::ok);
+    ASSERT_TRUE(r.has_interval);
+    EXPECT_NEAR(r.t_begin, 27.2457625318, 1e-9 + time_tol(r.t_begin));  // 12 digits given
+    EXPECT_NEAR(r.t_end, 136.684567053, 1e-8 + time_tol(r.t_end));      // 12 digits given
+  }
+  {  // case 1: t_min of the tiny move
+    const auto r = otg::type4::step1(t4::problem(kCases[1].d));
+    ASSERT_EQ(r.status, otg::Status::ok);
+    EXPECT_NEAR(r.t_min, 9.0346374448e-6, 1e-16 + time_tol(r.t_min));  // 11 digits given
+  }
+  {  // case 2, in closed form: t_min = 0 (at the target already). Ending at (0, 1) after T > 0
+     // needs an average velocity of 0, so v must go below 0 and back; with v >= -1 the fastest
+     // way is v: 1 -> -1 -> 1, two trapezoids of dv / amax + amax / jmax = 3 s, each of zero
+     // displacement (v antisymmetric about the middle of each): t_end = 6, and no T in (0, 6)
+    const auto r = otg::type4::step1(t4::problem(kCases[2].d));
+    ASSERT_EQ(r.status, otg::Status::ok);
+    EXPECT_NEAR(r.t_min, 0.0, time_tol(0));
+    ASSERT_TRUE(r.has_interval);
+    EXPECT_NEAR(r.t_begin, 0.0, time_tol(0));
+    EXPECT_NEAR(r.t_end, 6.0, time_tol(6));
+  }
+  {  // case 3: the three PosTriNegTri solutions of both oracles (long double, cpp_bin_float_50)
+    const auto r = otg::type4::step1(t4::problem(kCases[3].d));
+    ASSERT_EQ(r.status, otg::Status::ok);
+    EXPECT_NEAR(r.t_min, 2.1303669993121, 1e-12 + time_tol(r.t_min));  // 14 digits given
+    ASSERT_TRUE(r.has_interval);
+    EXPECT_NEAR(r.t_begin, 2.4439692547304, 1e-12 + time_tol(r.t_begin));
+    EXPECT_NEAR(r.t_end, 3.0910817641395, 1e-12 + time_tol(r.t_end));
+  }
+}
+
+// The fixed-duration oracle (type4_reach.hpp) against closed forms.
+TEST(Type4Reach, ClosedForms) {
+  using LD = long double;
+  {  // rest to rest with only the jerk limit active: the extremal PosTriNegTri of duration T
+     // travels J T^3 / 32 (peak J T / 4 = 1 < A, peak velocity J T^2 / 16 = 0.5 < V at T = 2)
+    const LD J = 2, A = 10, V = 10;
+    const t4::Type4Reach<LD> reach({0, 0, 0, 1, 0, V, A, J});
+    const auto r = reach.at(2);
+    ASSERT_TRUE(r.ok);
+    EXPECT_NEAR(static_cast<double>(r.pmax), 0.5, 1e-15);
+    EXPECT_NEAR(static_cast<double>(r.pmin), -0.5, 1e-15);
+    const LD t_min = std::cbrt(LD(32) / J);  // pmax(t_min) = d = 1
+    EXPECT_NEAR(static_cast<double>(reach.at(t_min).pmax), 1.0, 1e-15);
+    EXPECT_TRUE(reach.feasible(t_min * LD(1.001)));
+    EXPECT_FALSE(reach.feasible(t_min * LD(0.999)));
+  }
+  {  // case 2 above: only 0 and [6, inf)
+    const t4::Type4Reach<LD> reach({0, 1, 0, 0, 1, 1, 1, 1});
+    EXPECT_TRUE(reach.feasible(0));
+    for (LD t : {0.5L, 3.0L, 5.99L}) EXPECT_FALSE(reach.feasible(t)) << static_cast<double>(t);
+    for (LD t : {6.0L, 6.5L, 20.0L}) EXPECT_TRUE(reach.feasible(t)) << static_cast<double>(t);
+    const t4::Type4Oracle<LD> oracle({0, 1, 0, 0, 1, 1, 1, 1});
+    const auto g = t4::read_boundaries(oracle.solve().boundaries, reach);
+    EXPECT_TRUE(g.consistent);
+    EXPECT_EQ(g.intervals, 1);
+    EXPECT_NEAR(static_cast<double>(g.t_min), 0.0, 1e-15);
+    EXPECT_NEAR(static_cast<double>(g.t_end), 6.0, 1e-12);
+  }
+}
+
+}  // namespace
