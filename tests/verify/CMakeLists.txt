@@ -29,7 +29,8 @@ add_test(NAME type4_step1_properties COMMAND otg_type4_step1_properties)
 set_tests_properties(type4_step1_properties PROPERTIES
   ENVIRONMENT "RC_PARAMS=max_success=${OTG_TYPE4_PROPERTY_SAMPLES} seed=20261213 max_size=100"
   TIMEOUT 300
-  # MatchesOracle fails on ~1.8% of the hard inputs today (issue 3 open): run it with
+  # MatchesOracle fails on ~1e-5 of the hard inputs today (issue 3 open; this seed: case 18919,
+  # an isolated feasible t_min with vt = vmax, trees/type4/README.md "Known limits"): run it with
   # `ctest -R type4_step1_properties -C all` / the binary itself until the trees are fixed
   DISABLED TRUE)
 
