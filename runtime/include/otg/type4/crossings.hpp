@@ -189,7 +189,7 @@ T argmax_pieces(const X& x, const T& lo, const T& hi) {
 // same pieces: `from` itself when X falls from there, `to` when X rises all the way.
 template <int Pieces, class T, class X>
 T first_max_pieces(const X& x, const T& from, const T& to) {
-  if (!(from != to)) return from;
+  if (from == to) return from;
   const bool up = from < to;
   const T lo = up ? from : to, hi = up ? to : from;
   const PieceGrid<Pieces, T> g(x, lo, hi);
