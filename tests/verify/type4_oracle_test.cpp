@@ -289,9 +289,9 @@ TEST(Type4Oracle, RandomSelfConsistency) {
     ASSERT_TRUE(r.ok) << where;
     // the boundaries agree with the fixed-duration oracle: probes between two boundaries agree,
     // long durations are feasible, at most one inoperative interval
-    const auto g = t4::read_boundaries(r.boundaries, t4::Type4Reach<LD>(o.problem()));
-    EXPECT_TRUE(g.consistent) << where;
-    EXPECT_LE(g.intervals, 1) << where;
+    const auto reading = t4::read_boundaries(r.boundaries, t4::Type4Reach<LD>(o.problem()));
+    EXPECT_TRUE(reading.consistent) << where;
+    EXPECT_LE(reading.intervals, 1) << where;
     odd += r.odd ? 1 : 0;
     const auto e = r.profile.integrate({o.problem().p0, o.problem().v0, o.problem().a0});
     const double scale = 1 + static_cast<double>(r.t_min) * (V + std::fabs(v0));
@@ -301,12 +301,12 @@ TEST(Type4Oracle, RandomSelfConsistency) {
       t4::Type4Oracle<MP> om({p0, v0, a0, pf, vf, V, A, J});
       const auto& rm = om.solve();
       ASSERT_TRUE(rm.ok) << where;
-      const auto gm = t4::read_boundaries(rm.boundaries, t4::Type4Reach<MP>(om.problem()));
-      ASSERT_EQ(gm.has_interval, g.has_interval) << where;
-      double d = std::fabs(static_cast<double>(gm.t_min) - static_cast<double>(g.t_min));
-      if (g.has_interval)
-        d = std::max({d, std::fabs(static_cast<double>(gm.t_begin) - static_cast<double>(g.t_begin)),
-                      std::fabs(static_cast<double>(gm.t_end) - static_cast<double>(g.t_end))});
+      const auto rm_reading = t4::read_boundaries(rm.boundaries, t4::Type4Reach<MP>(om.problem()));
+      ASSERT_EQ(rm_reading.has_interval, reading.has_interval) << where;
+      auto diff = [](const auto& x, const auto& y) { return std::fabs(static_cast<double>(x) - static_cast<double>(y)); };
+      double d = diff(rm_reading.t_min, reading.t_min);
+      if (reading.has_interval)
+        d = std::max({d, diff(rm_reading.t_begin, reading.t_begin), diff(rm_reading.t_end, reading.t_end)});
       const double rel = d / (1 + static_cast<double>(r.t_min));
       max_rel = std::max(max_rel, rel);
       EXPECT_LE(rel, 1e-13) << where;

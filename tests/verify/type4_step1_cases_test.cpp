@@ -4,7 +4,7 @@
 // closed form or was established by both oracles, against that number directly.
 //
 // Time tolerance of the direct checks: 1e-9 (1 + t), the time_tol of the properties
-// (verify/TYPE4_INPUTS.md).
+// (verify/TYPE4_INPUTS.md); the expected times are the long-double oracle's (17 digits).
 #include <cmath>
 #include <string>
 #include <vector>
@@ -68,17 +68,21 @@ TEST(Type4Step1Cases, EachPassesTheOracleCheck) {
 }
 
 TEST(Type4Step1Cases, KnownResults) {
-  {  // case 0: the interval both oracles (long double, cpp_bin_float_50) give
+  {  // case 0
     const auto r = otg::type4::step1(t4::problem(kCases[0].d));
     ASSERT_EQ(r.status, otg::Status::ok);
+    EXPECT_NEAR(r.t_min, 27.245747470419449, time_tol(27.245747470419449));
     ASSERT_TRUE(r.has_interval);
-    EXPECT_NEAR(r.t_begin, 27.2457625318, 1e-9 + time_tol(r.t_begin));  // 12 digits given
-    EXPECT_NEAR(r.t_end, 136.684567053, 1e-8 + time_tol(r.t_end));      // 12 digits given
+    EXPECT_NEAR(r.t_begin, 27.245762531846623, time_tol(27.245762531846623));
+    EXPECT_NEAR(r.t_end, 136.68456705331471, time_tol(136.68456705331471));
   }
-  {  // case 1: t_min of the tiny move
+  {  // case 1: the tiny move, an isolated t_min
     const auto r = otg::type4::step1(t4::problem(kCases[1].d));
     ASSERT_EQ(r.status, otg::Status::ok);
-    EXPECT_NEAR(r.t_min, 9.0346374448e-6, 1e-16 + time_tol(r.t_min));  // 11 digits given
+    EXPECT_NEAR(r.t_min, 9.0346374448379406e-06, time_tol(9.0346374448379406e-06));
+    ASSERT_TRUE(r.has_interval);
+    EXPECT_NEAR(r.t_begin, 9.0346374448379406e-06, time_tol(9.0346374448379406e-06));
+    EXPECT_NEAR(r.t_end, 5.5660068263445588, time_tol(5.5660068263445588));
   }
   {  // case 2, in closed form: t_min = 0 (at the target already). Ending at (0, 1) after T > 0
      // needs an average velocity of 0, so v must go below 0 and back; with v >= -1 the fastest
@@ -91,13 +95,13 @@ TEST(Type4Step1Cases, KnownResults) {
     EXPECT_NEAR(r.t_begin, 0.0, time_tol(0));
     EXPECT_NEAR(r.t_end, 6.0, time_tol(6));
   }
-  {  // case 3: the three PosTriNegTri solutions of both oracles (long double, cpp_bin_float_50)
+  {  // case 3: the three PosTriNegTri solutions
     const auto r = otg::type4::step1(t4::problem(kCases[3].d));
     ASSERT_EQ(r.status, otg::Status::ok);
-    EXPECT_NEAR(r.t_min, 2.1303669993121, 1e-12 + time_tol(r.t_min));  // 14 digits given
+    EXPECT_NEAR(r.t_min, 2.1303669993121019, time_tol(2.1303669993121019));
     ASSERT_TRUE(r.has_interval);
-    EXPECT_NEAR(r.t_begin, 2.4439692547304, 1e-12 + time_tol(r.t_begin));
-    EXPECT_NEAR(r.t_end, 3.0910817641395, 1e-12 + time_tol(r.t_end));
+    EXPECT_NEAR(r.t_begin, 2.4439692547304213, time_tol(2.4439692547304213));
+    EXPECT_NEAR(r.t_end, 3.0910817641394908, time_tol(3.0910817641394908));
   }
 }
 

@@ -16,10 +16,11 @@
 
 namespace otg::type4 {
 
-// The result of the family function that searches (ramp_peak: a grid and a root search for the
-// ramp's farthest reach) for the last state and argument it was called with. The trees of one
+// The result of the family functions that search (ramp_peak, ramp_first_peak: a grid and a root
+// search for the ramp's farthest reach, resp. its first local maximum) for the last state and
+// argument each was called with. The trees of one
 // Step 1 call evaluate it on the same state several times: a derived quantity is evaluated at
-// every use (r_max and 1A.043 both use u_pk), and trees 1A, 1B and 1C reach the same state by the
+// every use (r_max and 1A.043 both use u_pk; r_top and r_low both use u_p1), and trees 1A, 1B and 1C reach the same state by the
 // same edge actions. The key is the whole state, so a hit returns exactly what the call would
 // return. (dip_junction and turn_junction are closed forms now: remembering them gained nothing.)
 template <class T>
@@ -46,7 +47,7 @@ struct FamilyMemo {
       return value;
     }
   };
-  Entry ramp_peak;
+  Entry ramp_peak, ramp_first_peak;
 };
 
 template <class T>
@@ -116,8 +117,11 @@ struct Context : PhaseLog<T> {
     return argmax_pieces<kRampPieces>(x, lo, hi);
   }
   T ramp_first_peak(const T& u0) const {
+    T r;
+    if (memo != nullptr && memo->ramp_first_peak.find(*this, u0, r)) return r;
     auto x = [this](const Dual<T>& u) { return ramp_dist_slope(v, a, u.x, vt, amax, jmax, u.d); };
-    return first_max_pieces<kRampPieces>(x, u0, T(0));
+    r = first_max_pieces<kRampPieces>(x, u0, T(0));
+    return memo != nullptr ? memo->ramp_first_peak.store(*this, u0, r) : r;
   }
   // The junction velocity in [vlo, vmax] where the up-then-down profile falls shortest (closed
   // form, pair.hpp).

@@ -70,7 +70,9 @@ TreeTime<T> run_time_tree(const TreeT& tree, const DofProblem<T>& q, Probe& prob
     // The previous tree's own solution, or, in tree 1B, a ramp's solution at t_min: a ramp leaf of
     // 1B stands for the ramp's second solution when it has two (the first is t_min's: on the
     // direct velocity change the ramp's end u = a is that change itself, t_min's profile under
-    // another name); a ramp with only the one at t_min opens the interval there.
+    // another name); a ramp with only the one at t_min opens the interval there. In tree 1C any
+    // candidate's solution at t_begin counts as 1B's: on a shape boundary the sibling family is
+    // the same profile (PosTrapNegTrap with a zero plateau is PosTrapNegTri).
     const bool ramp_begin = stage == Stage::t_begin && shape_of(gen::type4::profile_name(prof)).ramp;
     if (ok && (own == previous || ramp_begin || stage == Stage::t_end) && c.elapsed + t <= after + slack) {
       // look for the family's next solution; in tree 1C, without one the solution at `after` is
