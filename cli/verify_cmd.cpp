@@ -38,12 +38,22 @@ format otg-verify-result/1, documented in verify/RESULT_FORMAT.md). Family type2
                  segments) both sides give the same trajectory (eq. 31)
   precision      the double path against the cpp_bin_float_50 path: decisions taken
                  differently (counted) and the largest difference of the results
-Family type4 (Step 1 trees 1A/1B/1C; inputs: verify/TYPE4_INPUTS.md):
+Family type4 (trees 1A/1B/1C and 2; inputs: verify/TYPE4_INPUTS.md):
   step1_oracle   completeness (every valid input gets a result) and optimality: t_min and the
                  inoperative interval equal the enumerating oracle's (verify/TYPE4_ORACLE.md)
                  within 1e-9 (1 + t), or backward stable within the position precision;
                  failures are tagged [incomplete], [imprecise] (within 1e-6 (1 + t)) or [wrong]
   precision      the double path against the cpp_bin_float_50 path of the same trees
+  step2_outside  tree 2 reaches the target exactly, within the limits, at t_min, t_begin,
+                 t_end, beyond them and at t_begin + the time precision; the fixed-duration
+                 oracle (verify/include/otg/verify/type4_reach.hpp) reaches it then too
+  step2_inside   strictly inside the interval tree 2 finds no profile, and the fixed-duration
+                 oracle confirms that none exists (the holes, eq. 28-30)
+  boundary       on every decision boundary of tree 2 both sides give the same trajectory
+  sync           2 to 6 DOFs through otg::calculate: t_sync is the smallest time >= every
+                 t_min in no inoperative interval, every DOF reaches its target at t_sync
+                 within its limits, and earlier candidates are infeasible by the oracle
+                 (verify/include/otg/verify/type4_step2_checks.hpp has the tolerances)
 and the tree-quality figures (nodes per tree, leaves with several candidate profiles, profile
 solves per Step 1 call against the oracle's 40 families), printed and written under "quality".
 For every family, on every case: the leaf-domain obligations (the path condition implies the
@@ -330,6 +340,13 @@ int run_verify(std::span<const std::string_view> args, Streams io) {
            << " leaf-domain violations\n";
   }
   if (result.contains("quality")) print_quality(result.at("quality"), io.err);
+  if (result.contains("step2")) {
+    const auto& s2 = result.at("step2");
+    io.err << "step 2: " << s2.at("profiles") << " profiles, " << s2.at("no_profile") << " durations without one ("
+           << s2.at("no_profile_at_a_boundary") << " within the oracle's margin of a boundary), "
+           << s2.at("found_by_retry") << " found by the retry at t_min / t_begin; valid profiles the "
+           << "fixed-duration oracle rules out: " << s2.at("oracle_disagrees") << "\n";
+  }
   for (const auto& x : result.value("skipped_checks", nlohmann::json::array()))
     io.err << "skipped " << x.at("check").get<std::string>() << ": " << x.at("reason").get<std::string>() << "\n";
   return failed > 0 || (o.shards == 1 && unhit > 0) ? kExitLineErrors : kExitOk;

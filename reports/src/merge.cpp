@@ -27,6 +27,11 @@ void merge_check_extras(nlohmann::json& m, const nlohmann::json& c) {
     for (const auto& x : c.at("oracle").value("inconclusive_examples", nlohmann::json::array()))
       if (o["inconclusive_examples"].size() < 20) o["inconclusive_examples"].push_back(x);
   }
+  // the sync check's counts (type4_step2_checks.hpp)
+  for (const char* k : {"t_sync_after_interval", "earlier_candidates_ruled_out", "oracle_disagrees"})
+    if (c.contains(k)) m[k] = u64(m, k) + u64(c, k);
+  for (const auto& x : c.value("oracle_disagree_examples", nlohmann::json::array()))
+    if (m["oracle_disagree_examples"].size() < 20) m["oracle_disagree_examples"].push_back(x);
   if (c.contains("sensitive")) m["sensitive"] = u64(m, "sensitive") + u64(c, "sensitive");
   if (c.contains("max_sensitive_difference"))
     m["max_sensitive_difference"] = std::max(m.value("max_sensitive_difference", 0.0),
@@ -98,6 +103,13 @@ bool merge_results(const std::vector<nlohmann::json>& results, nlohmann::json& m
         if (!found) merged["checks"].push_back(c);
       }
       if (r.contains("quality") && merged.contains("quality")) merge_quality(merged["quality"], r.at("quality"));
+      if (r.contains("step2") && merged.contains("step2")) {  // type4: the Step 2 figures
+        auto& m = merged["step2"];
+        for (const char* k : {"profiles", "no_profile", "no_profile_at_a_boundary", "found_by_retry", "oracle_disagrees"})
+          m[k] = u64(m, k) + u64(r.at("step2"), k);
+        for (const auto& x : r.at("step2").value("oracle_disagree_examples", nlohmann::json::array()))
+          if (m["oracle_disagree_examples"].size() < 20) m["oracle_disagree_examples"].push_back(x);
+      }
       // trees by name, edges by (from, to, branch), leaves by node
       for (const auto& t : r.at("trees")) {
         bool found = false;

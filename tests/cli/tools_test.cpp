@@ -129,17 +129,24 @@ TEST(CliVerifyType4, DISABLED_ShortRunPassesAndHitsEveryEdge) {
                           "--output", out.string()});
   const auto doc = read_json(out);
   EXPECT_EQ(doc.at("family"), "type4");
-  ASSERT_EQ(doc.at("checks").size(), 2u);
+  ASSERT_EQ(doc.at("checks").size(), 6u);
   EXPECT_EQ(doc["checks"][0]["name"], "step1_oracle");
   EXPECT_EQ(doc["checks"][1]["name"], "precision");
+  EXPECT_EQ(doc["checks"][2]["name"], "step2_outside");
+  EXPECT_EQ(doc["checks"][3]["name"], "step2_inside");
+  EXPECT_EQ(doc["checks"][4]["name"], "boundary");
+  EXPECT_EQ(doc["checks"][5]["name"], "sync");
   for (const auto& c : doc.at("checks")) {
     EXPECT_EQ(c.at("failed"), 0) << c.at("name") << ": " << c.value("failed_by_kind", nlohmann::json::object()).dump();
     for (const auto& f : c.at("failures")) ADD_FAILURE() << c.at("name") << ": " << f.at("message") << "\n  " << f.at("replay_check");
-    EXPECT_GT(c.at("cases").get<int>(), 2500) << c.at("name");
+    // (step2_inside and boundary discard the cases without an interval, resp. a boundary)
+    if (c.at("name") != "step2_inside" && c.at("name") != "boundary") {
+      EXPECT_GT(c.at("cases").get<int>(), 2500) << c.at("name");
+    }
   }
   for (const auto& s : doc.at("steering"))
     EXPECT_EQ(s.at("failure"), "") << s.dump();
-  ASSERT_EQ(doc.at("trees").size(), 3u);
+  ASSERT_EQ(doc.at("trees").size(), 4u);
   for (const auto& t : doc.at("trees")) {
     EXPECT_EQ(t.at("domain_violations"), 0) << t.at("tree") << " " << t.at("domain_violation_examples").dump();
     for (const auto& e : t.at("edges")) EXPECT_GT(e.at("hits").get<int>(), 0) << t.at("tree") << " " << e.dump();
@@ -149,7 +156,7 @@ TEST(CliVerifyType4, DISABLED_ShortRunPassesAndHitsEveryEdge) {
   EXPECT_EQ(q.at("oracle_families_per_step1"), 40);
   EXPECT_GT(q.at("step1_calls").get<int>(), 2500);
   EXPECT_GE(q.at("mean_solves_per_step1").get<double>(), 1.0);
-  ASSERT_EQ(q.at("trees").size(), 3u);
+  ASSERT_EQ(q.at("trees").size(), 4u);
   for (const auto& t : q.at("trees")) EXPECT_GT(t.at("nodes").get<int>(), 0);
   EXPECT_EQ(doc.at("skipped_checks").at(0).at("check"), "step1_profile");
   EXPECT_EQ(r.status, 0) << r.err;
@@ -162,11 +169,20 @@ TEST(CliVerifyType4, ReplayAndUsage) {
       "\"current_acceleration\":[1.2893497768326645],\"target_position\":[0.7122273085805213],"
       "\"target_velocity\":[-0.13604408439239568],\"max_velocity\":[9.6092299549795079],"
       "\"max_acceleration\":[2.249209071944172],\"max_jerk\":[7.6470299618090438]}}";
-  const auto r = run_otg({"verify", "--family", "type4", "--replay", "step1_oracle", "--case", row});
-  EXPECT_EQ(r.status, 0) << r.out << r.err;
-  EXPECT_NE(r.out.find("\"failed\":false"), std::string::npos) << r.out;
-  EXPECT_EQ(run_otg({"verify", "--family", "type4", "--replay", "precision", "--case", row}).status, 0);
-  EXPECT_EQ(run_otg({"verify", "--family", "type4", "--replay", "step2_outside", "--case", row}).status, 2);
+  auto passes = [](const char* check, const std::string& c) {
+    const auto s = run_otg({"verify", "--family", "type4", "--replay", check, "--case", c});
+    EXPECT_EQ(s.status, 0) << check << ": " << s.out << s.err;
+    EXPECT_NE(s.out.find("\"failed\":false"), std::string::npos) << check << ": " << s.out;
+  };
+  // every check on that row (t_min, no interval: step2_inside discards it), and the sync check on
+  // two DOFs
+  for (const char* check : {"step1_oracle", "precision", "step2_outside", "step2_inside", "boundary"}) passes(check, row);
+  passes("sync",
+         "{\"input\":{\"current_position\":[-6.8564509583506474,0],\"current_velocity\":[-0.49234526492260272,0],"
+         "\"current_acceleration\":[1.2893497768326645,0],\"target_position\":[0.7122273085805213,1],"
+         "\"target_velocity\":[-0.13604408439239568,0],\"max_velocity\":[9.6092299549795079,1],"
+         "\"max_acceleration\":[2.249209071944172,1],\"max_jerk\":[7.6470299618090438,1]}}");
+  EXPECT_EQ(run_otg({"verify", "--family", "type4", "--replay", "no_such_check", "--case", row}).status, 2);
   EXPECT_EQ(run_otg({"verify", "--family", "type4", "--mutants"}).status, 2);
   const auto h = run_otg({"verify", "--help"});
   EXPECT_NE(h.out.find("type4"), std::string::npos);

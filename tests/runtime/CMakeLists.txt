@@ -10,7 +10,8 @@ endforeach()
 # message, when the files are missing), the paper's examples, the online property.
 foreach(name type4_reference_test type4_paper_test type4_online_property_test)
   add_executable(otg_${name} ${name}.cpp)
-  target_link_libraries(otg_${name} PRIVATE otg::runtime GTest::gtest_main)
+  # otg::verify: the trajectory checks (otg/verify/type4_trajectory_checks.hpp)
+  target_link_libraries(otg_${name} PRIVATE otg::runtime otg::verify GTest::gtest_main)
   target_compile_options(otg_${name} PRIVATE -Wall -Wextra)
   target_compile_definitions(otg_${name} PRIVATE
     OTG_TYPE4_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/../shared/reference")
@@ -18,7 +19,6 @@ foreach(name type4_reference_test type4_paper_test type4_online_property_test)
 endforeach()
 # the paper's inputs (examples/paper_inputs.hpp) and the reference distribution (otg::verify)
 target_include_directories(otg_type4_paper_test PRIVATE ${PROJECT_SOURCE_DIR}/examples)
-target_link_libraries(otg_type4_online_property_test PRIVATE otg::verify)
 target_link_libraries(otg_type2_online_property_test PRIVATE otg::verify)
 
 # The container adapters and the optional Eigen support.

@@ -17,7 +17,7 @@
 //     a wrong profile differs by orders of magnitude more. The largest deviations are printed.
 //   limits: |v| <= vmax, |a| <= amax relative 1e-12; jerk |a(t+T) - a(t)| <= jmax T (1 + 1e-9)
 //     (a finite difference of accelerations, rounding ~1e-15 amax); checked for a DOF from the
-//     first cycle whose input state is inside its limits (otg::test::inside_limits) on.
+//     first cycle whose input state is inside its limits (otg::verify::trajectory::inside_limits) on.
 //   target: the last trajectory reaches it (type4_trajectory_checks.hpp: 1e-8 p, v / 1e-10 a), and
 //     the output of the last cycle is the target (moving on with the target velocity).
 // CI time: ~21 s on one core when every problem passes (the 40 + 25 problems move for 289 s and
@@ -37,7 +37,7 @@
 #include <otg/otg.hpp>
 #include <otg/verify/reference_inputs.hpp>
 
-#include "type4_trajectory_checks.hpp"
+#include <otg/verify/type4_trajectory_checks.hpp>
 
 namespace {
 
@@ -104,15 +104,15 @@ bool run_one(const otg::Input<K>& start, int id, Stats& st) {
   bool inside[K];
   double prev_a[K];
   for (std::size_t k = 0; k < K; ++k) {
-    inside[k] = otg::test::inside_limits({in.current_position[k], in.current_velocity[k], in.current_acceleration[k]},
-                                         otg::test::problem_of(in, k));
+    inside[k] = otg::verify::trajectory::inside_limits({in.current_position[k], in.current_velocity[k], in.current_acceleration[k]},
+                                         otg::verify::trajectory::problem_of(in, k));
     prev_a[k] = in.current_acceleration[k];
   }
   char buf[400];
   for (int c = 0;; ++c) {
     const double t_next = (c + 1) * kCycle;
     for (std::size_t k = 0; k < K; ++k) {
-      const auto q = otg::test::problem_of(in, k);
+      const auto q = otg::verify::trajectory::problem_of(in, k);
       const auto e = first.at(k, t_next);
       const double dp = std::fabs(out.new_position[k] - e.p), dv = std::fabs(out.new_velocity[k] - e.v),
                    da = std::fabs(out.new_acceleration[k] - e.a);
@@ -126,8 +126,8 @@ bool run_one(const otg::Input<K>& start, int id, Stats& st) {
         return false;
       }
       if (inside[k]) {
-        const bool ok = std::fabs(out.new_velocity[k]) <= q.vmax * (1 + otg::test::kLimitRel) &&
-                        std::fabs(out.new_acceleration[k]) <= q.amax * (1 + otg::test::kLimitRel) &&
+        const bool ok = std::fabs(out.new_velocity[k]) <= q.vmax * (1 + otg::verify::trajectory::kLimitRel) &&
+                        std::fabs(out.new_acceleration[k]) <= q.amax * (1 + otg::verify::trajectory::kLimitRel) &&
                         std::fabs(out.new_acceleration[k] - prev_a[k]) <= q.jmax * kCycle * (1 + 1e-9);
         if (!ok) {
           std::snprintf(buf, sizeof buf, ": cycle %d DOF %zu beyond the limits: v %.17g, a %.17g (before: %.17g)",
@@ -142,13 +142,13 @@ bool run_one(const otg::Input<K>& start, int id, Stats& st) {
     if (r == otg::Result::finished) {
       // the last trajectory ends at the target; the output is the target, moved on with vt
       for (std::size_t k = 0; k < K; ++k) {
-        const auto q = otg::test::problem_of(in, k);
-        const std::string reach = otg::test::reaches_target(gen.trajectory().dof[k], q);
+        const auto q = otg::verify::trajectory::problem_of(in, k);
+        const std::string reach = otg::verify::trajectory::reaches_target(gen.trajectory().dof[k], q);
         const double late = t_next - t_sync;
         if (!reach.empty() ||
-            std::fabs(out.new_position[k] - (q.pt + q.vt * late)) > otg::test::kEndTolPV ||
-            std::fabs(out.new_velocity[k] - q.vt) > otg::test::kEndTolPV ||
-            std::fabs(out.new_acceleration[k]) > otg::test::kEndTolA) {
+            std::fabs(out.new_position[k] - (q.pt + q.vt * late)) > otg::verify::trajectory::kEndTolPV ||
+            std::fabs(out.new_velocity[k] - q.vt) > otg::verify::trajectory::kEndTolPV ||
+            std::fabs(out.new_acceleration[k]) > otg::verify::trajectory::kEndTolA) {
           std::snprintf(buf, sizeof buf, ": cycle %d DOF %zu does not end at the target: ", c, k);
           st.fail(tag + buf + reach);
           return false;
@@ -159,8 +159,8 @@ bool run_one(const otg::Input<K>& start, int id, Stats& st) {
     out.pass_to_input(in);
     for (std::size_t k = 0; k < K; ++k)
       if (!inside[k])
-        inside[k] = otg::test::inside_limits({in.current_position[k], in.current_velocity[k], in.current_acceleration[k]},
-                                             otg::test::problem_of(in, k));
+        inside[k] = otg::verify::trajectory::inside_limits({in.current_position[k], in.current_velocity[k], in.current_acceleration[k]},
+                                             otg::verify::trajectory::problem_of(in, k));
     r = gen.update(in, out);
     if (r != otg::Result::working && r != otg::Result::finished) {
       const auto& d = gen.diagnostic();

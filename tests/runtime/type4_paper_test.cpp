@@ -16,7 +16,7 @@
 #include <otg/otg.hpp>
 
 #include "paper_inputs.hpp"
-#include "type4_trajectory_checks.hpp"
+#include <otg/verify/type4_trajectory_checks.hpp>
 
 namespace {
 
@@ -30,12 +30,12 @@ template <std::size_t N>
 void expect_reaches_target_within_limits(const otg::Input<N>& in, const otg::Trajectory<N>& tr,
                                          const char* what) {
   for (std::size_t k = 0; k < N; ++k) {
-    const auto q = otg::test::problem_of(in, k);
+    const auto q = otg::verify::trajectory::problem_of(in, k);
     EXPECT_EQ(tr.dof[k].duration, tr.duration) << what << " DOF " << k;
-    EXPECT_EQ(otg::test::reaches_target(tr.dof[k], q), "") << what << " DOF " << k;
-    const int first = otg::test::first_checked_segment(tr.dof[k], q);
+    EXPECT_EQ(otg::verify::trajectory::reaches_target(tr.dof[k], q), "") << what << " DOF " << k;
+    const int first = otg::verify::trajectory::first_checked_segment(tr.dof[k], q);
     EXPECT_LT(first, tr.dof[k].count) << what << " DOF " << k;
-    EXPECT_EQ(otg::test::limit_violation(tr.dof[k], q, first), "") << what << " DOF " << k;
+    EXPECT_EQ(otg::verify::trajectory::limit_violation(tr.dof[k], q, first), "") << what << " DOF " << k;
   }
 }
 
@@ -120,9 +120,9 @@ TEST(PaperFig19, OnlineWithSensorEvent) {
   EXPECT_GE(reached[2], 5.998);
   EXPECT_LE(reached[2], 5.999);
   for (std::size_t k = 0; k < 2; ++k) {
-    EXPECT_NEAR(out.new_position[k], in.target_position[k], otg::test::kEndTolPV) << k;
-    EXPECT_NEAR(out.new_velocity[k], 0, otg::test::kEndTolPV) << k;
-    EXPECT_NEAR(out.new_acceleration[k], 0, otg::test::kEndTolA) << k;
+    EXPECT_NEAR(out.new_position[k], in.target_position[k], otg::verify::trajectory::kEndTolPV) << k;
+    EXPECT_NEAR(out.new_velocity[k], 0, otg::verify::trajectory::kEndTolPV) << k;
+    EXPECT_NEAR(out.new_acceleration[k], 0, otg::verify::trajectory::kEndTolA) << k;
   }
 }
 
@@ -172,9 +172,9 @@ TEST(PaperFig17, OnlineConstantInputs) {
   EXPECT_EQ(cycle + 1, static_cast<int>(std::ceil(t_sync / kCycle)));  // cycles 0 .. cycle
   for (std::size_t k = 0; k < 4; ++k) {
     EXPECT_NEAR(out.new_position[k], in.target_position[k] + in.target_velocity[k] * ((cycle + 1) * kCycle - t_sync),
-                otg::test::kEndTolPV) << k;
-    EXPECT_NEAR(out.new_velocity[k], in.target_velocity[k], otg::test::kEndTolPV) << k;
-    EXPECT_NEAR(out.new_acceleration[k], 0, otg::test::kEndTolA) << k;
+                otg::verify::trajectory::kEndTolPV) << k;
+    EXPECT_NEAR(out.new_velocity[k], in.target_velocity[k], otg::verify::trajectory::kEndTolPV) << k;
+    EXPECT_NEAR(out.new_acceleration[k], 0, otg::verify::trajectory::kEndTolA) << k;
   }
 }
 

@@ -22,7 +22,7 @@
 #include <otg/otg.hpp>
 
 #include "../common/reference_csv.hpp"
-#include "type4_trajectory_checks.hpp"
+#include <otg/verify/type4_trajectory_checks.hpp>
 
 #ifndef OTG_TYPE4_REFERENCE_DIR
 #error "OTG_TYPE4_REFERENCE_DIR must point at shared/reference"
@@ -129,14 +129,14 @@ void check_trajectory(Summary& s, const otg::Trajectory<N>& tr, const otg::DofPr
                       std::size_t k, const std::string& where, const std::string& line) {
   const auto& dt = tr.dof[k];
   double end_error = 0;
-  const std::string reach = otg::test::reaches_target(dt, q, &end_error);
+  const std::string reach = otg::verify::trajectory::reaches_target(dt, q, &end_error);
   s.max_end_error = std::fmax(s.max_end_error, end_error);
   if (!reach.empty()) s.fail(where + " (" + tr.profile[k] + "): " + reach + "; input " + line);
-  const int first = otg::test::first_checked_segment(dt, q);
+  const int first = otg::verify::trajectory::first_checked_segment(dt, q);
   if (first == 0) ++s.limits_from_start;
   else if (first < dt.count) ++s.limits_after_brake;
   else ++s.limits_skipped;
-  const std::string lim = otg::test::limit_violation(dt, q, first);
+  const std::string lim = otg::verify::trajectory::limit_violation(dt, q, first);
   if (!lim.empty()) s.fail(where + " (" + tr.profile[k] + "): " + lim + "; input " + line);
 }
 

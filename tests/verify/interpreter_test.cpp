@@ -183,7 +183,7 @@ TEST(Interpreter, StepsWithEitherTreeSetAgree) {
     ASSERT_EQ(bits(a.t_end), bits(b.t_end)) << t2::to_json(d);
     ASSERT_EQ(a.profile_min, b.profile_min) << t2::to_json(d);
     if (a.status != otg::Status::ok) continue;
-    const double t = t2::step2_time(a, i % 6, 0.37);
+    const double t = otg::verify::step2_time(a, i % 6, 0.37);
     otg::DofTrajectory<double> ta, tb;
     gen::Profile pa{}, pb{};
     const auto sa = otg::type2::step2(q, t, ta, pa);

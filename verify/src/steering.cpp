@@ -19,7 +19,7 @@ Trace trace(const t2::Draw& d, int choice, double u) {
   if constexpr (Tree::computes == TreeKind::profile) {
     const auto r = otg::type2::step1(q);
     if (r.status != Status::ok) return tr;
-    auto c = otg::type2::Context<double>::from(q, t2::step2_time(r, choice, u, otg::time_precision(q)));
+    auto c = otg::type2::Context<double>::from(q, step2_time(r, choice, u, otg::time_precision(q)));
     (void)Tree::evaluate(c, tr);
   } else {
     auto c = otg::type2::Context<double>::from(q);

@@ -66,7 +66,8 @@ inline nlohmann::json quality_json(const type4::Probes& p, const type4::Step1Sta
           {"oracle_seconds", s.oracle_seconds},
           {"mean_step1_microseconds", 1e6 * s.step1_seconds / n},
           {"mean_oracle_microseconds", 1e6 * s.oracle_seconds / n},
-          {"trees", {tree_quality_json(p.t1a), tree_quality_json(p.t1b), tree_quality_json(p.t1c)}}};
+          {"trees", {tree_quality_json(p.t1a), tree_quality_json(p.t1b), tree_quality_json(p.t1c),
+                     tree_quality_json(p.t2)}}};
 }
 
 }  // namespace otg::verify::type4_run

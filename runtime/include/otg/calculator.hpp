@@ -116,17 +116,11 @@ Result calculate(const Input<N, T>& in, Trajectory<N, T>& out, Diagnostic& diag)
     Status s;
     if (num::is_finite(q.jmax)) {
       gen::type4::Profile prof{};
-      s = type4::step2(q, t_sync, out.dof[k], prof);
-      // t_sync a few ulps past a t_min or t_begin that opens a hole (two DOFs on their switching
-      // surfaces, online): solve at that instant and stretch the last phase to t_sync; the end
-      // moves by at most speed * t_precision, i.e. the position precision (time_precision above)
+      // with the retry at t_min or t_begin when t_sync lies a few ulps past one (steps.hpp)
       const DofTiming<T>& tk = out.timing[k];
-      const T slack = tk.t_precision + num::tol(t_sync);
-      for (const T& anchor : {tk.t_begin, tk.t_min}) {
-        if (s == Status::ok || !(anchor > T(0)) || !(t_sync - anchor <= slack) || t_sync < anchor) continue;
-        s = type4::step2(q, anchor, out.dof[k], prof);
-        if (s == Status::ok) out.dof[k].duration = t_sync;
-      }
+      const NoProbe none;
+      s = type4::step2_synced(type4::GeneratedTrees{}, q, t_sync, tk.t_min, tk.t_begin, tk.t_precision,
+                              out.dof[k], prof, none);
       out.profile[k] = gen::type4::profile_name(prof);
     } else {
       gen::type2::Profile prof{};

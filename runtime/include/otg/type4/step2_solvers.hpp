@@ -33,13 +33,20 @@ using gen::type4::Profile;
 namespace step2_detail {
 
 // Pieces of [lo, hi] where time(x) <= t (time with at most one extremum); returns their number.
-// `extremum` as in crossings_with.
+// `extremum` as in crossings_with. A piece is admissible where time - t <= ttol (loose: online
+// states lie on the surfaces only up to the rounding of many cycles); its ends are the roots of
+// time = t, where an end of [lo, hi] within `root_tol` of t counts as a root itself. The solvers
+// try root_tol = ttol first (an online state whose T(lo) exceeds t by rounding has its solution
+// at lo itself; the profile found there is the one of the cycles before), then, when that finds
+// no profile, root_tol = tol (rounding): with the loose ttol an end taken as the root drops the
+// piece between it and the true root, e.g. [lo, lo + 1.4e-9] at t_min when T(lo) = t - 1.1e-8
+// (the t_min profile's junction just above a Tri/Trap threshold).
 template <class T, class Time, class Extremum>
-int admissible(const Time& time, const T& lo, const T& hi, const T& t, const T& ttol,
+int admissible(const Time& time, const T& lo, const T& hi, const T& t, const T& ttol, const T& root_tol,
                const Extremum& extremum, T (&out)[2][2]) {
   if (!(lo <= hi)) return 0;
   T r[2];
-  const int n = crossings_with(time, lo, hi, t, ttol, extremum, r);
+  const int n = crossings_with(time, lo, hi, t, root_tol, extremum, r);
   // the breakpoints lo, roots, hi split [lo, hi]; keep the parts whose midpoint is admissible
   T pts[4];
   int m = 0;
@@ -60,6 +67,28 @@ int admissible(const Time& time, const T& lo, const T& hi, const T& t, const T& 
     ++pieces;
   }
   return pieces;
+}
+
+// A root r of X in an admissible piece [lo, hi] where the phases take longer than t (tc < 0: the
+// pieces end where T(r) = t within the loose tolerance ttol). Clamping tc to 0 would move the end
+// by r |tc| (the cruise velocity times the excess, e.g. 3.6e-10 at vj = 6.7 with tc = -5.4e-11
+// at t_min, where the admissible set is the one point T(r) = t). Newton on T(r) = t moves r there
+// instead, which moves the position by X' dr only. Steps are kept while they reduce |T - t| and
+// stay in [lo, hi].
+template <class T, class Time>
+T onto_time(const Time& time, T r, const T& t, const T& lo, const T& hi) {
+  using std::abs;
+  Dual<T> y = time(Dual<T>::variable(r));
+  for (int k = 0; k < 4 && y.x > t; ++k) {
+    if (!(y.d != T(0)) || !num::is_finite(y.d)) break;
+    const T next = r - (y.x - t) / y.d;
+    if (!(next >= lo && next <= hi)) break;
+    const Dual<T> yn = time(Dual<T>::variable(next));
+    if (!(abs(yn.x - t) < abs(y.x - t))) break;
+    r = next;
+    y = yn;
+  }
+  return r;
 }
 
 template <class T>
@@ -137,13 +166,16 @@ bool solve_cruise_family(Context<T>& c, const Shape& sh) {
   // so X is monotone on the admissible pieces and T has at most the one maximum.
   const T t_max_at = (f.v - f.a * f.a / (2 * f.jmax) + f.vt) / 2;
   auto time_extremum = [&](T& e) { e = t_max_at; return s2f > 0; };
-  T pieces[2][2];
-  const int np = admissible(time, lo, hi, t, num::loose_tol(T(1 + t)), time_extremum, pieces);
   const T p_scale = scale_p(c), v_scale = c.vmax + abs(c.v) + abs(c.vt) + c.amax * c.t;
+  const T ttol = num::loose_tol(T(1 + t));
+  for (const T& root_tol : {ttol, num::tol(T(1 + t))}) {
+  T pieces[2][2];
+  const int np = admissible(time, lo, hi, t, ttol, root_tol, time_extremum, pieces);
   for (int k = 0; k < np; ++k) {
     T r[2];
     const int n = crossings_with(x, pieces[k][0], pieces[k][1], f.d, f.eps_p, kMonotone, r);
     for (int i = 0; i < n; ++i) {
+      r[i] = onto_time(time, r[i], t, pieces[k][0], pieces[k][1]);
       const Half<T> h1 = half(f.v, f.a, r[i], f.amax, f.jmax, f.vtol);
       const Half<T> h2 = half(r[i], T(0), f.vt, f.amax, f.jmax, f.vtol);
       T tc = t - h1.duration() - h2.duration();
@@ -159,6 +191,7 @@ bool solve_cruise_family(Context<T>& c, const Shape& sh) {
       c = start;
       if (c.sink) c.sink->count = segs;
     }
+  }
   }
   return false;
 }
@@ -186,15 +219,17 @@ bool solve_ramp_cruise(Context<T>& c, const Shape& sh) {
     const RampSlope<T> sl = ramp_slope(c.v, c.a, u, c.vt, c.amax, c.jmax, r);
     return Dual<T>(value, (sl.dist - c.vt * sl.time) * m * um.d);
   };
-  T pieces[2][2];
   const T ttol = num::loose_tol(T(1 + t));
   auto time_extremum = [&](T& e) { return stationary_point(time, lo, hi, ttol, e); };
-  const int np = admissible(time, lo, hi, t, ttol, time_extremum, pieces);
   const T p_scale = scale_p(c), v_scale = c.vmax + abs(c.v) + abs(c.vt) + c.amax * c.t;
+  for (const T& root_tol : {ttol, num::tol(T(1 + t))}) {
+  T pieces[2][2];
+  const int np = admissible(time, lo, hi, t, ttol, root_tol, time_extremum, pieces);
   for (int k = 0; k < np; ++k) {
     T r[2 * kRampPieces];
     const int n = crossings_pieces<kRampPieces>(x, pieces[k][0], pieces[k][1], T(c.pt - c.p), c.eps_p, r);
     for (int i = 0; i < n; ++i) {
+      r[i] = onto_time(time, r[i], t, pieces[k][0], pieces[k][1]);
       const Ramp<T> rp = ramp(c.v, c.a, T(m * r[i]), c.vt, c.amax, c.jmax);
       if (!rp.ok) continue;
       T tc = t - rp.duration();
@@ -209,6 +244,7 @@ bool solve_ramp_cruise(Context<T>& c, const Shape& sh) {
       c = start;
       if (c.sink) c.sink->count = segs;
     }
+  }
   }
   return false;
 }

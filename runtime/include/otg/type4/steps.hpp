@@ -173,6 +173,25 @@ Status step2(const Trees& trees, const DofProblem<T>& q, const T& t_sync, DofTra
   return Status::no_solution;
 }
 
+// Step 2 at the synchronization time t_sync of a DOF whose Step 1 gave t_min and t_begin (0
+// without an interval) and whose time precision is t_precision (otg::time_precision). t_sync a
+// few ulps past a t_min or t_begin that opens a hole (two DOFs on their switching surfaces,
+// online): solve at that instant and stretch the last phase to t_sync; the end moves by at most
+// speed * t_precision, i.e. the position precision. This is what otg::calculate runs per DOF.
+template <class Trees, class T, class Probe>
+Status step2_synced(const Trees& trees, const DofProblem<T>& q, const T& t_sync, const T& t_min,
+                    const T& t_begin, const T& t_precision, DofTrajectory<T>& traj, Profile& profile,
+                    Probe& probe) {
+  Status s = step2(trees, q, t_sync, traj, profile, probe);
+  const T slack = t_precision + num::tol(t_sync);
+  for (const T& anchor : {t_begin, t_min}) {
+    if (s == Status::ok || !(anchor > T(0)) || !(t_sync - anchor <= slack) || t_sync < anchor) continue;
+    s = step2(trees, q, anchor, traj, profile, probe);
+    if (s == Status::ok) traj.duration = t_sync;
+  }
+  return s;
+}
+
 template <class T, class Probe = const NoProbe>
 Status step2(const DofProblem<T>& q, const T& t_sync, DofTrajectory<T>& traj, Profile& profile,
              Probe& probe) {

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <otg/verify/leaf_bisection.hpp>
 #include <otg/verify/type2_checks.hpp>
 
 namespace otg::verify::type2 {
@@ -67,20 +68,11 @@ inline BoundaryCase boundary_case(const Draw& d, int which, double u, double rel
 template <class Trees, class P>
 Failure check_boundary(const Trees& trees, const BoundaryCase& bc, P& pr, bool& applicable) {
   applicable = false;
-  const int la = tree2_leaf(trees, bc.a, bc.ta), lb = tree2_leaf(trees, bc.b, bc.tb);
-  if (la < 0 || lb < 0 || la == lb) return {};
-  double lo = 0, hi = 1;
-  int leaf_lo = la;
-  for (int i = 0; i < 200 && hi - lo > 4 * std::numeric_limits<double>::epsilon(); ++i) {
-    const double mid = (lo + hi) / 2;
-    const int lm = tree2_leaf(trees, lerp(bc.a, bc.b, mid), bc.ta + mid * (bc.tb - bc.ta));
-    if (lm == leaf_lo) lo = mid;
-    else hi = mid;
-  }
-  const Draw dl = lerp(bc.a, bc.b, lo), dh = lerp(bc.a, bc.b, hi);
-  const double tl = bc.ta + lo * (bc.tb - bc.ta), th = bc.ta + hi * (bc.tb - bc.ta);
-  const int l1 = tree2_leaf(trees, dl, tl), l2 = tree2_leaf(trees, dh, th);
-  if (l1 == l2) return {};  // (several boundaries in the segment; the bisection found none)
+  const auto located = locate_boundary([&](double s) {
+    return tree2_leaf(trees, lerp(bc.a, bc.b, s), bc.ta + s * (bc.tb - bc.ta));
+  });
+  if (!located) return {};
+  const auto [dl, dh, tl, th] = boundary_sides(bc, *located, lerp);
   DofTrajectory<double> ra, rb;
   gen::type2::Profile pa{}, pb{};
   // both sides must be feasible durations (the segment may leave the feasible set)
@@ -90,14 +82,11 @@ Failure check_boundary(const Trees& trees, const BoundaryCase& bc, P& pr, bool& 
   // (a cruise velocity is fixed only up to the position precision over the time it lasts, at
   // most t_sync: for very short motions the velocities may differ by ptol / t_sync)
   const double ptol = boundary_position_tol(dl), vtol = boundary_velocity_tol(dl) + ptol / tl;
-  for (int k = 0; k <= 16; ++k) {
-    const double t = tl * k / 16;
-    const auto sa = ra.at(t), sb = rb.at(t);
-    if (!(std::fabs(sa.p - sb.p) <= ptol) || !(std::fabs(sa.v - sb.v) <= vtol))
-      return message("boundary ", trees.t2.nodes[l1].id, " | ", trees.t2.nodes[l2].id, " (", gen::type2::profile_name(pa), " | ",
-                     gen::type2::profile_name(pb), ") at t_sync ", tl, ": at t = ", t,
-                     " positions ", sa.p, " / ", sb.p, ", velocities ", sa.v, " / ", sb.v,
-                     "; problem ", to_json(dl));
+  if (const auto t = first_difference(ra, rb, tl, ptol, vtol, std::numeric_limits<double>::infinity())) {
+    const auto sa = ra.at(*t), sb = rb.at(*t);
+    return message("boundary ", trees.t2.nodes[located->leaf_lo].id, " | ", trees.t2.nodes[located->leaf_hi].id, " (",
+                   gen::type2::profile_name(pa), " | ", gen::type2::profile_name(pb), ") at t_sync ", tl, ": at t = ", *t,
+                   " positions ", sa.p, " / ", sb.p, ", velocities ", sa.v, " / ", sb.v, "; problem ", to_json(dl));
   }
   return {};
 }

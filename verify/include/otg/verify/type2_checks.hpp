@@ -23,6 +23,7 @@
 #include <otg/calculator.hpp>
 #include <otg/type2/steps.hpp>
 #include <otg/verify/probes.hpp>
+#include <otg/verify/step2_times.hpp>
 #include <otg/verify/type2_inputs.hpp>
 #include <otg/verify/type2_oracle.hpp>
 
@@ -233,24 +234,6 @@ inline Failure check_trajectory(const Draw& d, const DofTrajectory<double>& tr, 
   if (!(std::fabs(s.v - d.vt) <= std::fmax(1e-9, velocity_slack(d, t_sync))))
     return message("final velocity error ", s.v - d.vt);
   return {};
-}
-
-// Durations for the Step 2 check: which = 0 t_min, 1-2 beyond it, 3 t_begin, 4 t_end,
-// 5 after t_end; never strictly inside the interval except within the time precision:
-// 6 t_begin + the DOF's time precision (what synchronize() still takes as t_begin).
-inline double step2_time(const otg::type2::DofStep1<double>& r, int which, double u,
-                         double time_precision = 0) {
-  double t = r.t_min;
-  if (which == 1) t = r.t_min + u * (1 + r.t_min);
-  if (which == 2) t = r.t_min * (1 + 10 * u) + 100 * u;
-  if (r.has_interval) {
-    if (which == 3) t = r.t_begin;
-    if (which == 4) t = r.t_end;
-    if (which == 5) t = r.t_end + u * (r.t_end - r.t_begin + 1);
-    if (which == 6) return std::fmin(r.t_begin + u * time_precision, r.t_end);
-    if (r.t_begin < t && t < r.t_end) t = r.t_end + u;
-  }
-  return t;
 }
 
 // Step 2 reaches the target exactly at every duration >= t_min outside the interval.

@@ -66,6 +66,7 @@ struct Probes {
   CoverageProbe<gen::type4::Tree1A> t1a;
   CoverageProbe<gen::type4::Tree1B> t1b;
   CoverageProbe<gen::type4::Tree1C> t1c;
+  CoverageProbe<gen::type4::Tree2> t2;  // the Step 2 checks (type4_step2_checks.hpp)
 };
 
 // What the Step 1 calls of a run cost (the tree-quality figures, verify/RESULT_FORMAT.md), and

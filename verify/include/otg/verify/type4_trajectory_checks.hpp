@@ -1,16 +1,18 @@
-// Checks of one DOF's Type IV trajectory (otg::DofTrajectory) shared by the Type IV runtime tests:
-// the segments evaluated forward from the initial state reach the target, at() agrees with them,
-// and velocity, acceleration and jerk stay within the limits (from the end of a brake on).
+// Checks of one DOF's Type IV trajectory (otg::DofTrajectory), shared by the Type IV runtime tests
+// and the Step 2 checks of `otg verify --family type4` (type4_step2_checks.hpp): the segments
+// evaluated forward from the initial state reach the target, at() agrees with them, and velocity,
+// acceleration and jerk stay within the limits (from the end of a brake on). Needs the runtime only.
 #pragma once
 
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 #include <otg/otg.hpp>
 
-namespace otg::test {
+namespace otg::verify::trajectory {
 
 // Final position and velocity within 1e-8, acceleration within 1e-10 (absolute): the accuracy the
 // reference itself reaches when its trajectories are stepped to their end
@@ -20,6 +22,30 @@ inline constexpr double kEndTolPV = 1e-8;
 inline constexpr double kEndTolA = 1e-10;
 // Limits: relative 1e-12 (rounding of a phase that ends exactly on a limit, a few ulps).
 inline constexpr double kLimitRel = 1e-12;
+
+// Absolute tolerances of the end state (and of the joints between segments): position, velocity,
+// acceleration. The defaults are the ones above; problems of other magnitudes (the scaled units of
+// otg::verify's inputs) pass the precision contract of their own scale.
+// `loose_start`: the first segment may start off the initial state by these tolerances too (else
+// by 1e-12 relative): a half whose velocity change lies within the velocity precision vanishes
+// (type4/half.hpp), so a profile may begin at a velocity that far from the initial one.
+struct EndTol {
+  double p = kEndTolPV, v = kEndTolPV, a = kEndTolA;
+  bool loose_start = false;
+};
+
+// Evaluating a segment at an absolute time t (the start of the next segment, the end of the
+// trajectory) rounds its duration, formed from absolute times, by a few ulps of t; over that
+// duration the state moves by speed dt, acceleration dt and jerk dt. The comparisons between
+// segments and the limits allow this on top of their own tolerances.
+inline double time_rounding(double t) { return 4 * std::numeric_limits<double>::epsilon() * std::fabs(t); }
+
+inline EndTol widened(const EndTol& tol, const DofProblem<double>& q, double t) {
+  const double dt = time_rounding(t);
+  const double speed = std::fmax(q.vmax, std::fabs(q.v) + q.a * q.a / (2 * q.jmax));
+  const double accel = std::fmax(q.amax, std::fabs(q.a));
+  return {tol.p + speed * dt, tol.v + accel * dt, tol.a + q.jmax * dt, tol.loose_start};
+}
 
 using State = MotionState<double>;
 
@@ -55,9 +81,8 @@ inline std::string fmt_state(const char* what, const State& s) {
   return buf;
 }
 
-inline bool near_state(const State& x, const State& y, double tol_pv, double tol_a) {
-  return std::fabs(x.p - y.p) <= tol_pv && std::fabs(x.v - y.v) <= tol_pv &&
-         std::fabs(x.a - y.a) <= tol_a;
+inline bool near_state(const State& x, const State& y, const EndTol& tol) {
+  return std::fabs(x.p - y.p) <= tol.p && std::fabs(x.v - y.v) <= tol.v && std::fabs(x.a - y.a) <= tol.a;
 }
 
 // The segments start at the initial state, join (each ends where the next starts) and end at
@@ -65,34 +90,37 @@ inline bool near_state(const State& x, const State& y, double tol_pv, double tol
 // evaluation. "" when all holds, else what failed. `end_error` receives the largest |forward
 // end - target| of p and v.
 inline std::string reaches_target(const DofTrajectory<double>& tr, const DofProblem<double>& q,
-                                  double* end_error = nullptr) {
+                                  double* end_error = nullptr, const EndTol& tol = {}) {
   const State target{q.pt, q.vt, 0};
   const State start{q.p, q.v, q.a};
   if (tr.count == 0) {
-    return near_state(start, target, kEndTolPV, kEndTolA) ? "" : "no segments, but not at the target";
+    return near_state(start, target, tol) ? "" : "no segments, but not at the target";
   }
   const Segment<double>& s0 = tr.segments[0];
-  if (s0.t0 != 0 || !near_state({s0.p, s0.v, s0.a}, start, 1e-12 * (1 + std::fabs(q.p) + std::fabs(q.v)), 1e-12 * (1 + std::fabs(q.a))))
+  const double pv0 = 1e-12 * (1 + std::fabs(q.p) + std::fabs(q.v));
+  const EndTol start_tol = tol.loose_start ? tol : EndTol{pv0, pv0, 1e-12 * (1 + std::fabs(q.a))};
+  if (s0.t0 != 0 || !near_state({s0.p, s0.v, s0.a}, start, start_tol))
     return fmt_state("the first segment does not start at the initial state", {s0.p, s0.v, s0.a});
+  const EndTol along = widened(tol, q, tr.duration);
   for (int i = 0; i + 1 < tr.count; ++i) {
     const Segment<double>& n = tr.segments[static_cast<std::size_t>(i + 1)];
     const State e = tr.segments[static_cast<std::size_t>(i)].at(n.t0);
     if (!(n.t0 >= tr.segments[static_cast<std::size_t>(i)].t0))
       return "segment " + std::to_string(i + 1) + " starts before segment " + std::to_string(i);
-    if (!near_state(e, {n.p, n.v, n.a}, kEndTolPV, kEndTolA))
+    if (!near_state(e, {n.p, n.v, n.a}, along))
       return fmt_state(("segment " + std::to_string(i) + " ends off the start of the next").c_str(), e);
   }
   const State fe = forward_end(tr);
   if (end_error) *end_error = std::fmax(std::fabs(fe.p - q.pt), std::fabs(fe.v - q.vt));
-  if (!near_state(fe, target, kEndTolPV, kEndTolA)) return fmt_state("forward end off the target", fe);
-  if (!near_state(tr.at(tr.duration), target, kEndTolPV, kEndTolA))
+  if (!near_state(fe, target, along)) return fmt_state("forward end off the target", fe);
+  if (!near_state(tr.at(tr.duration), target, tol))
     return fmt_state("at(duration) off the target", tr.at(tr.duration));
   for (int i = 1; i < 8; ++i) {
     const double t = tr.duration * i / 8;
     int k = 0;
     while (k + 1 < tr.count && !(t < tr.segments[static_cast<std::size_t>(k + 1)].t0)) ++k;
     const State f = tr.segments[static_cast<std::size_t>(k)].at(t), b = tr.at(t);
-    if (!near_state(f, b, kEndTolPV, kEndTolA))
+    if (!near_state(f, b, along))
       return fmt_state(("at(" + std::to_string(t) + ") differs from the forward evaluation").c_str(), b) +
              fmt_state(" vs", f);
   }
@@ -111,7 +139,8 @@ inline int first_checked_segment(const DofTrajectory<double>& tr, const DofProbl
 }
 
 // |j| <= jmax on every segment; |a| <= amax and |v| <= vmax (relative kLimitRel) on every segment
-// from `first` on (v at the ends and at its extremum inside the segment). "" or the violation.
+// from `first` on (v at the ends and at its extremum inside the segment), the ends evaluated at
+// absolute times: up to the time rounding (above) times jmax, resp. amax. "" or the violation.
 inline std::string limit_violation(const DofTrajectory<double>& tr, const DofProblem<double>& q,
                                    int first) {
   char buf[200];
@@ -124,7 +153,8 @@ inline std::string limit_violation(const DofTrajectory<double>& tr, const DofPro
     if (i < first) continue;
     const double d = segment_end_time(tr, i) - s.t0;
     const State e = s.at(s.t0 + d);
-    if (std::fmax(std::fabs(s.a), std::fabs(e.a)) > q.amax * (1 + kLimitRel)) {
+    const double dt = time_rounding(segment_end_time(tr, i));
+    if (std::fmax(std::fabs(s.a), std::fabs(e.a)) > q.amax * (1 + kLimitRel) + q.jmax * dt) {
       std::snprintf(buf, sizeof buf, "segment %d: |a| = %.17g > amax = %.17g", i,
                     std::fmax(std::fabs(s.a), std::fabs(e.a)), q.amax);
       return buf;
@@ -134,7 +164,7 @@ inline std::string limit_violation(const DofTrajectory<double>& tr, const DofPro
       const double tau = -s.a / s.j;  // where the acceleration passes 0
       if (tau > 0 && tau < d) vpeak = std::fmax(vpeak, std::fabs(s.at(s.t0 + tau).v));
     }
-    if (vpeak > q.vmax * (1 + kLimitRel)) {
+    if (vpeak > q.vmax * (1 + kLimitRel) + q.amax * dt) {
       std::snprintf(buf, sizeof buf, "segment %d: |v| = %.17g > vmax = %.17g", i, vpeak, q.vmax);
       return buf;
     }
@@ -142,4 +172,4 @@ inline std::string limit_violation(const DofTrajectory<double>& tr, const DofPro
   return "";
 }
 
-}  // namespace otg::test
+}  // namespace otg::verify::trajectory

@@ -1,0 +1,64 @@
+// Locating a decision boundary of a tree on a segment of problems (the boundary checks of eq. 31,
+// type2_boundary_checks.hpp and type4_step2_checks.hpp): leaf_at(s) is the leaf a tree reaches
+// for the problem at parameter s in [0, 1] (-1 when an edge action fails). Bisection keeps the
+// leaf of s = 0 on the low side until the two sides are 4 ulps of the parameter apart.
+#pragma once
+
+#include <cmath>
+#include <limits>
+#include <optional>
+
+namespace otg::verify {
+
+struct LocatedBoundary {
+  double lo = 0, hi = 1;        // parameters on the two sides
+  int leaf_lo = -1, leaf_hi = -1;  // the leaves there (different)
+};
+
+// The boundary between the leaves of the ends, or nothing when the ends reach the same leaf, an
+// action fails, or the bisection ends on one leaf (several boundaries on the segment).
+template <class LeafAt>
+std::optional<LocatedBoundary> locate_boundary(const LeafAt& leaf_at) {
+  const int la = leaf_at(0.0), lb = leaf_at(1.0);
+  if (la < 0 || lb < 0 || la == lb) return std::nullopt;
+  double lo = 0, hi = 1;
+  for (int i = 0; i < 200 && hi - lo > 4 * std::numeric_limits<double>::epsilon(); ++i) {
+    const double mid = (lo + hi) / 2;
+    if (leaf_at(mid) == la) lo = mid;
+    else hi = mid;
+  }
+  LocatedBoundary b{lo, hi, leaf_at(lo), leaf_at(hi)};
+  if (b.leaf_lo < 0 || b.leaf_hi < 0 || b.leaf_lo == b.leaf_hi) return std::nullopt;
+  return b;
+}
+
+// The problems and durations on the two sides of a located boundary of the segment bc (members
+// a, b: the end problems, ta, tb: their durations), lerp(a, b, s) the problem at parameter s.
+template <class Draw>
+struct BoundarySides {
+  Draw lo, hi;
+  double t_lo, t_hi;
+};
+
+template <class Case, class Lerp>
+auto boundary_sides(const Case& bc, const LocatedBoundary& b, const Lerp& lerp) {
+  using Draw = decltype(lerp(bc.a, bc.b, 0.0));
+  return BoundarySides<Draw>{lerp(bc.a, bc.b, b.lo), lerp(bc.a, bc.b, b.hi), bc.ta + b.lo * (bc.tb - bc.ta),
+                             bc.ta + b.hi * (bc.tb - bc.ta)};
+}
+
+// The first of 17 equally spaced times in [0, t] at which the trajectories x and y (at(t): p, v,
+// a) differ beyond the tolerances of position, velocity and acceleration, or nothing.
+template <class Traj>
+std::optional<double> first_difference(const Traj& x, const Traj& y, double t, double ptol, double vtol,
+                                       double atol) {
+  for (int k = 0; k <= 16; ++k) {
+    const double tk = t * k / 16;
+    const auto sx = x.at(tk), sy = y.at(tk);
+    if (!(std::fabs(sx.p - sy.p) <= ptol) || !(std::fabs(sx.v - sy.v) <= vtol) || !(std::fabs(sx.a - sy.a) <= atol))
+      return tk;
+  }
+  return std::nullopt;
+}
+
+}  // namespace otg::verify

@@ -1,0 +1,401 @@
+// The Type IV Step 2 checks (paper Sec. V-B, VI-B; issue "Type IV Step 2"), shared by the
+// property tests (tests/verify) and `otg verify --family type4`. Each takes one random case and
+// returns a failure message, or nothing when the check passes. The independent reference is the
+// fixed-duration oracle Type4Reach (type4_reach.hpp): for a duration t it gives the final
+// positions [pmin(t), pmax(t)] reachable with (vt, 0) within the limits, i.e. whether t is
+// feasible, without the trees or the minimum-time oracle.
+//
+//  check_step2_outside  for a duration t >= t_min outside the DOF's inoperative interval (t_min,
+//                       t_begin, t_end, beyond them, and t_begin + u * time precision: what
+//                       synchronize() still takes as t_begin; verify/step2_times.hpp), tree 2
+//                       (with the calculator's retry at t_min/t_begin, type4::step2_synced) gives
+//                       a trajectory that reaches the target exactly at t within the limits
+//                       (check_trajectory), and the oracle reaches pt at t;
+//  check_step2_inside   strictly inside the interval tree 2 reports that no profile exists (the
+//                       holes, eq. 28-30), and the oracle agrees; a profile returned there must be
+//                       a valid trajectory for a duration the oracle does not rule out;
+//  check_step2_at       (both above, and steering) any duration t: where the oracle reaches pt
+//                       with a margin, tree 2 must find a profile, and every profile found must
+//                       be a valid trajectory;
+//  check_boundary       on every decision boundary of tree 2 (located by bisection on a random
+//                       segment of problems and durations, leaf_bisection.hpp) both sides give the
+//                       same trajectory (eq. 31);
+//  check_sync           N DOFs (2 to 6) through otg::calculate: t_sync is the smallest time >= every
+//                       t_min in no DOF's inoperative interval (Sec. V-A.3, Fig. 7), every DOF
+//                       reaches its target exactly at t_sync within its limits, and at every
+//                       earlier candidate (a t_min or t_end) some DOF is infeasible by the oracle.
+//
+// Tolerances (check_trajectory): the end state within max(1e-8, 2 s) of the target position
+// (s = position_slack: 1000 eps of the problem's position scale, the runtime's eps_p with the
+// motion's duration, which Step 2 accepts twice: a state off a surface by eps_p, and its own
+// result), max(1e-8, velocity_slack) of its velocity and max(1e-10, 2 * 1000 eps amax (1 + t))
+// of acceleration 0 (the acceptance of step2_solvers.hpp `finish` on the solver's own end state,
+// and as much again for the trajectory's evaluation of the same phases); the absolute parts are the
+// issue's 1e-8 / 1e-10 for inputs of the magnitude of the reference files, the relative parts
+// the same contract for the scaled units of the inputs (type4_inputs.hpp). The limits hold to
+// 1e-12 relative (type4_trajectory_checks.hpp). The oracle's verdict needs a margin: a duration
+// at the boundary of the feasible set (t_min, t_begin, t_end) reaches pt only to rounding, so t
+// counts as feasible when pt lies inside [pmin + s, pmax - s] and as infeasible when it lies
+// outside [pmin - s, pmax + s]; between, both answers are right (the precision contract).
+// A profile that passes check_trajectory proves its duration feasible by itself (it ends within
+// the end tolerance of pt); where the oracle disagrees beyond that tolerance (no member of that
+// duration, or pt outside [pmin, pmax] by more than the end tolerance) the oracle missed it: such
+// cases are counted (Step2Stats::oracle_disagrees, with examples), not failed.
+// Failures are tagged like Step 1's: [incomplete] (no profile where one exists), [wrong] (a
+// profile that misses the target or a limit, or a time the oracle contradicts).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <otg/calculator.hpp>
+#include <otg/type4/steps.hpp>
+#include <otg/verify/leaf_bisection.hpp>
+#include <otg/verify/random_gen.hpp>
+#include <otg/verify/step2_times.hpp>
+#include <otg/verify/type4_checks.hpp>
+#include <otg/verify/type4_reach.hpp>
+#include <otg/verify/type4_trajectory_checks.hpp>
+
+namespace otg::verify::type4 {
+
+// The oracle's verdict on a duration t: feasible (pt inside the reachable positions by the
+// margin), infeasible (outside by the margin), or either (within the margin of a boundary).
+enum class Verdict { feasible, infeasible, either };
+
+struct ReachAt {
+  Verdict verdict = Verdict::infeasible;
+  double pmin = 0, pmax = 0;
+  bool ok = false;  // some trajectory of duration t ends at (vt, 0)
+};
+
+inline ReachAt reach_at(const Draw& d, double t) {
+  const Type4Reach<LD> reach(oracle_problem<LD>(d));
+  const Reach<LD> r = reach.at(LD(t));
+  ReachAt x;
+  x.ok = r.ok;
+  if (!r.ok) {
+    // no member of this duration at all: infeasible, unless one exists within the time tolerance
+    // (at a boundary of the feasible set the members are valid only to rounding)
+    const LD dt(time_tol(t));
+    if (reach.at(LD(t) - dt).ok || reach.at(LD(t) + dt).ok) x.verdict = Verdict::either;
+    return x;
+  }
+  x.pmin = static_cast<double>(r.pmin);
+  x.pmax = static_cast<double>(r.pmax);
+  const LD m(position_slack(d, t)), pt(d.pt);
+  if (r.pmin + m <= pt && pt <= r.pmax - m) x.verdict = Verdict::feasible;
+  else if (pt < r.pmin - m || pt > r.pmax + m) x.verdict = Verdict::infeasible;
+  else x.verdict = Verdict::either;
+  return x;
+}
+
+inline std::string describe(const ReachAt& r) {
+  if (!r.ok) return "the oracle has no trajectory of this duration";
+  return message("the oracle reaches [", r.pmin, ", ", r.pmax, "]");
+}
+
+// The end-state tolerances of one DOF for a trajectory of duration t (see above).
+inline trajectory::EndTol end_tol(const Draw& d, double t) {
+  constexpr double eps = std::numeric_limits<double>::epsilon();
+  return {std::fmax(1e-8, 2 * position_slack(d, t)), std::fmax(1e-8, velocity_slack(d)),
+          std::fmax(1e-10, 2 * 1000 * eps * d.amax * (1 + t)), true};
+}
+
+// One DOF's Step 2 trajectory for duration t: it lasts t, starts at the initial state, joins,
+// reaches the target and keeps the limits from the end of the brake on. "" or the violation.
+inline std::string check_trajectory(const Draw& d, const DofTrajectory<double>& tr, double t) {
+  const auto q = problem(d);
+  if (!(std::fabs(tr.duration - t) <= time_tol(t))) return message("lasts ", tr.duration, ", not ", t);
+  if (auto m = trajectory::reaches_target(tr, q, nullptr, end_tol(d, t)); !m.empty()) return m;
+  return trajectory::limit_violation(tr, q, trajectory::first_checked_segment(tr, q));
+}
+
+struct Step2Stats {
+  std::uint64_t solved = 0;      // durations at which tree 2 gave a profile
+  std::uint64_t none = 0;        // durations at which it reported none
+  std::uint64_t either = 0;      // none, within the oracle's margin of a boundary
+  std::uint64_t retried = 0;     // profiles found by the retry at t_min / t_begin (step2_synced)
+  std::uint64_t oracle_disagrees = 0;  // valid profiles for durations the oracle rules out (above)
+  std::vector<std::string> oracle_examples;  // the first 10 of them
+};
+
+// A valid trajectory for a duration the oracle rules out beyond the end tolerance (see above).
+inline void note_oracle_disagreement(const Draw& d, double t, const ReachAt& o, std::uint64_t& count,
+                                     std::vector<std::string>& examples) {
+  const double m = end_tol(d, t).p;
+  if (o.ok && o.pmin - m <= d.pt && d.pt <= o.pmax + m) return;
+  if (o.verdict == Verdict::either) return;
+  ++count;
+  if (examples.size() < 10) examples.push_back(message(to_json(d), " at t = ", t, ": ", describe(o)));
+}
+
+// Tree 2 at duration t (with the retry of the calculator at t_min / t_begin when r is given).
+// `expect_none`: t lies strictly inside the interval of the DOF's Step 1 (check_step2_inside).
+template <class Trees, class P, class R>
+Failure check_step2_with(const Trees& trees, const Draw& d, double t, const R* r, bool expect_none, P& pr,
+                         Step2Stats& stats) {
+  const auto q = problem(d);
+  DofTrajectory<double> tr;
+  gen::type4::Profile prof{};
+  Status s;
+  if (r) {
+    s = otg::type4::step2_synced(trees, q, t, r->t_min, r->has_interval ? r->t_begin : 0.0,
+                                 otg::time_precision(q), tr, prof, pr.t2);
+    if (s == Status::ok) {
+      DofTrajectory<double> plain;
+      gen::type4::Profile p2{};
+      const NoProbe n;
+      stats.retried += otg::type4::step2(trees, q, t, plain, p2, n) != Status::ok;
+    }
+  } else {
+    s = otg::type4::step2(trees, q, t, tr, prof, pr.t2);
+  }
+  const ReachAt o = reach_at(d, t);
+  if (s == Status::ok) {
+    ++stats.solved;
+    if (auto m = check_trajectory(d, tr, t); !m.empty())
+      return message("[wrong] step 2 at t = ", t, " (", gen::type4::profile_name(prof), "): ", m);
+    note_oracle_disagreement(d, t, o, stats.oracle_disagrees, stats.oracle_examples);
+    return {};
+  }
+  ++stats.none;
+  if (s != Status::no_solution)
+    return message("[incomplete] step 2 at t = ", t, " returned ", status_name(s));
+  if (o.verdict == Verdict::feasible)
+    return message(expect_none ? "[wrong] " : "[incomplete] ", "step 2 at t = ", t, " found no profile, but ",
+                   describe(o), " (target ", d.pt, ")",
+                   expect_none ? message(" inside the trees' interval (", r->t_begin, ", ", r->t_end, ")") : "");
+  stats.either += o.verdict == Verdict::either;
+  return {};
+}
+
+template <class Trees, class P>
+Failure check_step2_at(const Trees& trees, const Draw& d, double t, P& pr, Step2Stats& stats) {
+  return check_step2_with(trees, d, t, static_cast<const otg::type4::DofStep1<double>*>(nullptr), false, pr, stats);
+}
+
+// Durations outside the interval (step2_times.hpp: which in [0, kStep2Times), u in [0, 1)).
+template <class Trees, class P>
+Failure check_step2_outside(const Trees& trees, const Draw& d, int which, double u, P& pr, Step2Stats& stats,
+                            bool& applicable) {
+  const auto q = problem(d);
+  const NoProbe n;
+  const auto r = otg::type4::step1(trees, q, n, n, n);
+  // without a Step 1 result there is no duration to check (step1_oracle reports it)
+  applicable = r.status == Status::ok;
+  if (!applicable) return {};
+  const double t = step2_time(r, which, u, otg::time_precision(q));
+  if (auto f = check_step2_with(trees, d, t, &r, false, pr, stats)) return f;
+  return {};
+}
+
+// Strictly inside the interval; discarded ("applicable" false) without an interval longer than
+// 1e-6 (1 + t_end).
+template <class Trees, class P>
+Failure check_step2_inside(const Trees& trees, const Draw& d, double u, P& pr, Step2Stats& stats,
+                           bool& applicable) {
+  const auto q = problem(d);
+  const NoProbe n;
+  const auto r = otg::type4::step1(trees, q, n, n, n);
+  applicable = r.status == Status::ok && r.has_interval && r.t_end - r.t_begin > 1e-6 * (1 + r.t_end);
+  if (!applicable) return {};
+  const double t = r.t_begin + (0.001 + 0.998 * u) * (r.t_end - r.t_begin);
+  return check_step2_with(trees, d, t, &r, true, pr, stats);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Boundary agreement (eq. 31).
+
+struct BoundaryCase {
+  Draw a, b;      // segment ends
+  double ta, tb;  // durations at the ends
+};
+
+inline Draw lerp(const Draw& a, const Draw& b, double s) {
+  auto m = [s](double x, double y) { return x + s * (y - x); };
+  Draw d = a;
+  d.p = m(a.p, b.p); d.v = m(a.v, b.v); d.a = m(a.a, b.a); d.pt = m(a.pt, b.pt); d.vt = m(a.vt, b.vt);
+  d.vmax = m(a.vmax, b.vmax); d.amax = m(a.amax, b.amax); d.jmax = m(a.jmax, b.jmax);
+  return d;
+}
+
+// A segment from a random problem at a duration outside its interval to a perturbation of both
+// (rel: the relative size of the move).
+template <class Trees>
+BoundaryCase boundary_case(const Trees& trees, const Draw& d, int which, double u, double rel) {
+  BoundaryCase c{d, d, 0, 0};
+  const NoProbe n;
+  const auto r = otg::type4::step1(trees, problem(d), n, n, n);
+  c.ta = r.status == Status::ok ? step2_time(r, which, u) : 1.0;
+  c.b.v = d.v + rel * (d.vmax + std::fabs(d.v)) * (u - 0.5);
+  c.b.a = d.a + rel * d.amax * (0.7 - u);
+  c.b.vt = std::clamp(d.vt + rel * d.vmax * (0.5 - u), -d.vmax, d.vmax);
+  c.b.pt = d.pt + rel * (1 + std::fabs(d.pt - d.p)) * (u - 0.3);
+  c.tb = c.ta * (1 + rel * (u - 0.5));
+  return c;
+}
+
+template <class Trees>
+int tree2_leaf(const Trees& trees, const Draw& d, double t) {
+  auto c = otg::type4::Context<double>::from(problem(d), t);
+  const NoProbe n;
+  return trees.t2.evaluate(c, n).node;
+}
+
+// Tolerances of the comparison: the two sides differ in their inputs by a few ulps of the
+// segment. Where a decision of tree 2 separates two families their common member is a profile
+// in which a phase of one of them vanishes; its phase times are roots of the profile equations,
+// at worst double roots, which move by ~sqrt(eps) relative (1.5e-8) under an ulp of the input:
+// positions within 1e-7 (1 + |p| + |pt| + vmax t) (the positions along the way), velocities within 1e-7 (1 + vmax + |v|) and
+// accelerations within 1e-7 (amax + jmax t) (a phase time off by dt changes an acceleration by
+// jmax dt). A cruise velocity is fixed only up to the position precision over the time it
+// lasts (at most t): velocities also within 2 s / t.
+template <class Trees, class P>
+Failure check_boundary(const Trees& trees, const BoundaryCase& bc, P& pr, bool& applicable) {
+  applicable = false;
+  const auto located = locate_boundary([&](double s) {
+    return tree2_leaf(trees, lerp(bc.a, bc.b, s), bc.ta + s * (bc.tb - bc.ta));
+  });
+  if (!located) return {};
+  const auto [dl, dh, tl, th] = boundary_sides(bc, *located, lerp);
+  DofTrajectory<double> ra, rb;
+  gen::type4::Profile pa{}, pb{};
+  // both sides must be feasible durations (the segment may leave the feasible set)
+  if (otg::type4::step2(trees, problem(dl), tl, ra, pa, pr.t2) != Status::ok) return {};
+  if (otg::type4::step2(trees, problem(dh), th, rb, pb, pr.t2) != Status::ok) return {};
+  applicable = true;
+  const double ptol = 1e-7 * (1 + std::fabs(dl.p) + std::fabs(dl.pt) + dl.vmax * tl);
+  const double vtol = 1e-7 * (1 + dl.vmax + std::fabs(dl.v)) + 2 * position_slack(dl, tl) / tl;
+  const double atol = 1e-7 * (dl.amax + dl.jmax * tl);
+  if (const auto t = first_difference(ra, rb, tl, ptol, vtol, atol)) {
+    const auto sa = ra.at(*t), sb = rb.at(*t);
+    return message("[wrong] boundary ", trees.t2.nodes[located->leaf_lo].id, " | ",
+                   trees.t2.nodes[located->leaf_hi].id, " (", gen::type4::profile_name(pa), " | ",
+                   gen::type4::profile_name(pb), ") at t_sync ", tl, ": at t = ", *t, " positions ", sa.p, " / ", sb.p,
+                   ", velocities ", sa.v, " / ", sb.v, ", accelerations ", sa.a, " / ", sb.a, "; problem ", to_json(dl));
+  }
+  return {};
+}
+
+// ---------------------------------------------------------------------------------------------
+// Synchronization of several DOFs through otg::calculate.
+
+struct SyncCase {
+  std::vector<Draw> dofs;
+};
+
+struct SyncStats {
+  std::uint64_t after_interval = 0;  // t_sync at the end of some DOF's interval (Fig. 7)
+  std::uint64_t earlier_checked = 0;  // earlier candidates ruled out by the oracle
+  std::uint64_t oracle_disagrees = 0;  // as in Step2Stats
+  std::vector<std::string> oracle_examples;
+};
+
+// Durations scaled by tau (positions kept): every time of the problem is multiplied by tau.
+inline Draw scale_time(const Draw& d0, double tau) {
+  Draw d = d0;
+  d.v /= tau; d.vt /= tau; d.vmax /= tau;
+  d.a /= tau * tau; d.amax /= tau * tau;
+  d.jmax /= tau * tau * tau;
+  d.vt = std::clamp(d.vt, -d.vmax, d.vmax);
+  d.scaled = true;
+  return detail::in_range(d) ? d : d0;
+}
+
+// 2 to 6 DOFs drawn by problems(); in 60% of the cases, when some DOF i has an inoperative
+// interval, the next DOF's times are scaled so that its t_min falls at t_begin + w (t_end -
+// t_begin) of DOF i, w uniform in [0, 1.2]: t_sync then mostly lies at t_end of DOF i (after the
+// interval, Fig. 7) or just beyond it.
+inline rc::Gen<SyncCase> sync_cases() {
+  return rc::gen::exec([] {
+    SyncCase c;
+    const int n = *uniform_int(2, 7);
+    for (int k = 0; k < n; ++k) c.dofs.push_back(*problems());
+    if (*uniform_int(0, 100) < 60) {
+      const NoProbe none;
+      for (int i = 0; i < n; ++i) {
+        const auto r = otg::type4::step1(problem(c.dofs[static_cast<std::size_t>(i)]), none, none, none);
+        if (r.status != Status::ok || !r.has_interval) continue;
+        Draw& next = c.dofs[static_cast<std::size_t>((i + 1) % n)];
+        const auto rn = otg::type4::step1(problem(next), none, none, none);
+        const double target = r.t_begin + 1.2 * *unit() * (r.t_end - r.t_begin);
+        if (rn.status == Status::ok && rn.t_min > 0) next = scale_time(next, target / rn.t_min);
+        break;
+      }
+    }
+    return c;
+  });
+}
+
+inline Input<0> sync_input(const SyncCase& c) {
+  Input<0> in(c.dofs.size());
+  for (std::size_t k = 0; k < c.dofs.size(); ++k) {
+    const Draw& d = c.dofs[k];
+    in.current_position[k] = d.p; in.current_velocity[k] = d.v; in.current_acceleration[k] = d.a;
+    in.target_position[k] = d.pt; in.target_velocity[k] = d.vt;
+    in.max_velocity[k] = d.vmax; in.max_acceleration[k] = d.amax; in.max_jerk[k] = d.jmax;
+  }
+  return in;
+}
+
+inline Failure check_sync(const SyncCase& c, SyncStats& stats, bool& applicable) {
+  const std::size_t n = c.dofs.size();
+  const Input<0> in = sync_input(c);
+  Trajectory<0> tr(n);
+  Diagnostic diag;
+  const Result res = calculate(in, tr, diag);
+  // a DOF without a Step 1 result is step1_oracle's failure (reported there)
+  // (and t_sync beyond otg::kMaxDuration is an input error by the API's contract)
+  applicable = !(res == Result::error_no_solution && std::string(diag.field) == "step1") &&
+               !(diag.code == ErrorCode::out_of_range && std::string(diag.field) == "duration");
+  if (!applicable) return {};
+  if (res != Result::finished)
+    return message("[incomplete] calculate() returned an error at DOF ", diag.dof, " (", diag.field, ") at t_sync ",
+                   tr.duration);
+  const double ts = tr.duration;
+  double t_lo = 0;
+  for (std::size_t k = 0; k < n; ++k) t_lo = std::fmax(t_lo, tr.timing[k].t_min);
+  const double tol = time_tol(ts);
+  if (ts < t_lo - tol) return message("[wrong] t_sync ", ts, " before the largest t_min ", t_lo);
+  // the candidates: the largest t_min and every t_end after it; t_sync is the first that lies in
+  // no interval (a time within a DOF's time precision of its t_begin counts as t_begin)
+  std::vector<double> cand{t_lo};
+  bool at_end = false;
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto& tk = tr.timing[k];
+    if (!tk.has_interval) continue;
+    if (tk.t_begin + tk.t_precision + tol < ts && ts < tk.t_end - tol)
+      return message("[wrong] t_sync ", ts, " inside the interval (", tk.t_begin, ", ", tk.t_end, ") of DOF ", k);
+    if (tk.t_end > t_lo) cand.push_back(tk.t_end);
+    at_end = at_end || std::fabs(ts - tk.t_end) <= tol;
+  }
+  bool is_candidate = false;
+  for (double x : cand) is_candidate = is_candidate || std::fabs(ts - x) <= tol;
+  if (!is_candidate) return message("[wrong] t_sync ", ts, " is neither the largest t_min nor a t_end");
+  stats.after_interval += at_end && std::fabs(ts - t_lo) > tol;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (auto m = check_trajectory(c.dofs[k], tr.dof[k], ts); !m.empty())
+      return message("[wrong] DOF ", k, " (", tr.profile[k], ") at t_sync ", ts, ": ", m);
+    note_oracle_disagreement(c.dofs[k], ts, reach_at(c.dofs[k], ts), stats.oracle_disagrees, stats.oracle_examples);
+  }
+  // minimality, by the oracle: at every earlier candidate some DOF cannot reach its target
+  for (double x : cand) {
+    if (!(x < ts - tol)) continue;
+    bool ruled_out = false, either = false;
+    for (std::size_t k = 0; k < n && !ruled_out; ++k) {
+      const Verdict v = reach_at(c.dofs[k], x).verdict;
+      ruled_out = v == Verdict::infeasible;
+      either = either || v == Verdict::either;
+    }
+    if (ruled_out) { ++stats.earlier_checked; continue; }
+    if (!either) return message("[wrong] t_sync ", ts, " is not the smallest: every DOF reaches its target at ", x);
+  }
+  return {};
+}
+
+}  // namespace otg::verify::type4
