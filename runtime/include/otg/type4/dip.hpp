@@ -42,6 +42,33 @@ void dip_integrate(Dip<S>& d, const S& v, const S& a, const S& jmax) {
   d.dist = p;
 }
 
+// The phases of a dip whose peaks x1, x2 (and holds) and dip acceleration ad are set: their
+// times, validity (no negative phase, peaks within amax, velocities within +-vmax where the
+// acceleration dips below 0) and the position change.
+template <class S>
+void dip_phases(Dip<S>& d, const S& v, const S& a, const S& amax, const S& jmax, const S& tol, const S& vmax) {
+  const S& ad = d.ad;
+  d.t1 = (d.x1 - a) / jmax;
+  d.t2 = (d.x1 - ad) / jmax;
+  d.t3 = (d.x2 - ad) / jmax;
+  d.t4 = d.x2 / jmax;
+  const S ttol = tol / jmax;
+  d.ok = !(d.t1 < S(-1) * ttol) && !(d.t2 < S(-1) * ttol) && !(d.t3 < S(-1) * ttol) &&
+         !(d.h1 < S(-1) * ttol) && !(d.h2 < S(-1) * ttol) && !(d.x1 > amax + tol) &&
+         !(d.x2 > amax + tol) && !(ad < S(-1) * amax);
+  if (d.t1 < S(0)) d.t1 = S(0);
+  if (d.t2 < S(0)) d.t2 = S(0);
+  if (d.t3 < S(0)) d.t3 = S(0);
+  if (d.h1 < S(0)) d.h1 = S(0);
+  if (d.h2 < S(0)) d.h2 = S(0);
+  dip_integrate(d, v, a, jmax);
+  if (ad < S(0) && d.ok) {  // the velocity peaks where a passes 0 and is lowest where it returns
+    const S v_peak = v + (d.x1 * d.x1 - a * a) / (S(2) * jmax) + d.x1 * d.h1 + d.x1 * d.x1 / (S(2) * jmax);
+    const S v_low = v_peak - ad * ad / jmax;
+    d.ok = !(v_peak > vmax + tol) && !(v_low < S(-1) * vmax - tol);
+  }
+}
+
 // The dip profile with dip acceleration ad (frame: both halves up).
 template <class S>
 Dip<S> dip(const S& v, const S& a, const S& vt, const S& t, const S& amax, const S& jmax,
@@ -74,25 +101,34 @@ Dip<S> dip(const S& v, const S& a, const S& vt, const S& t, const S& amax, const
     if (shape == DipShape::trap_tri) { d.x1 = amax; d.x2 = x; d.h1 = hold; }
     else { d.x1 = x; d.x2 = amax; d.h2 = hold; }
   }
-  d.t1 = (d.x1 - a) / jmax;
-  d.t2 = (d.x1 - ad) / jmax;
-  d.t3 = (d.x2 - ad) / jmax;
-  d.t4 = d.x2 / jmax;
-  const S ttol = tol / jmax;
-  d.ok = !(d.t1 < S(-1) * ttol) && !(d.t2 < S(-1) * ttol) && !(d.t3 < S(-1) * ttol) &&
-         !(d.h1 < S(-1) * ttol) && !(d.h2 < S(-1) * ttol) && !(d.x1 > amax + tol) &&
-         !(d.x2 > amax + tol) && !(ad < S(-1) * amax);
-  if (d.t1 < S(0)) d.t1 = S(0);
-  if (d.t2 < S(0)) d.t2 = S(0);
-  if (d.t3 < S(0)) d.t3 = S(0);
-  if (d.h1 < S(0)) d.h1 = S(0);
-  if (d.h2 < S(0)) d.h2 = S(0);
-  dip_integrate(d, v, a, jmax);
-  if (ad < S(0) && d.ok) {  // the velocity peaks where a passes 0 and is lowest where it returns
-    const S v_peak = v + (d.x1 * d.x1 - a * a) / (S(2) * jmax) + d.x1 * d.h1 + d.x1 * d.x1 / (S(2) * jmax);
-    const S v_low = v_peak - ad * ad / jmax;
-    d.ok = !(v_peak > vmax + tol) && !(v_low < S(-1) * vmax - tol);
+  dip_phases(d, v, a, amax, jmax, tol, vmax);
+  return d;
+}
+
+// The Tri-Tri dip next to a branch point of its square root, where x1 = x2 and the hi and lo
+// branches meet: in a_d the position has an infinite slope there (a root a few ulps of a_d from the
+// branch point misses the target by more than the position precision), so it is parametrized by
+// the split r = x1 - x2 instead (r > 0: the hi branch, r < 0: lo). With 2Q - S^2 = ad^2 + b ad + c
+// (dip_ranges) = r^2, a_d = (-b + side sqrt(b^2 - 4 (c - r^2))) / 2, side +1 at the larger branch
+// point, -1 at the smaller; then x1,2 = (S +- r) / 2 with S = (j t + a + 2 a_d) / 2. Smooth in r.
+template <class S>
+Dip<S> dip_split(const S& v, const S& a, const S& vt, const S& t, const S& amax, const S& jmax,
+                 const S& r, int side, const S& tol, const S& vmax) {
+  using std::sqrt;
+  Dip<S> d;
+  const S b = S(-1) * (jmax * t + a);
+  const S c = S(2) * jmax * (vt - v) + a * a - (jmax * t + a) * (jmax * t + a) / S(4);
+  S disc = b * b - S(4) * (c - r * r);
+  if (disc < S(0)) {
+    if (disc < S(-1) * tol) return d;
+    disc = S(0);
   }
+  d.ad = (S(-1) * b + S(side) * sqrt(disc)) / S(2);
+  const S sum = (jmax * t + a + S(2) * d.ad) / S(2);
+  d.x1 = (sum + r) / S(2);
+  d.x2 = (sum - r) / S(2);
+  if (d.ad < S(-1) * amax || d.ad > amax) return d;
+  dip_phases(d, v, a, amax, jmax, tol, vmax);
   return d;
 }
 

@@ -97,12 +97,16 @@ T scale_p(const Context<T>& c) {
   return abs(c.p) + abs(c.pt) + (abs(c.v) + abs(c.vt) + c.vmax) * (c.t + c.amax / c.jmax);
 }
 
-// Apply phases (own-frame jerks) and check the precision contract at the end.
+// Apply phases (own-frame jerks) and check the precision contract at the end. The velocity is
+// accepted within the halves' velocity precision c.vtol as well: a half whose velocity change
+// lies below it vanishes (half.hpp), which leaves up to vtol (the problem's eps_v, from the state
+// before a brake) of the velocity undone, more than precision(v_scale) of the braked state.
 template <class T>
 bool finish(Context<T>& c, const T& p_scale, const T& v_scale) {
   using std::abs;
   const T p_prec = 2 * c.eps_p > num::precision(p_scale) ? T(2 * c.eps_p) : num::precision(p_scale);
-  return abs(c.p - c.pt) <= p_prec && abs(c.v - c.vt) <= num::precision(v_scale) &&
+  const T v_prec = c.vtol > num::precision(v_scale) ? c.vtol : num::precision(v_scale);
+  return abs(c.p - c.pt) <= p_prec && abs(c.v - c.vt) <= v_prec &&
          abs(c.a) <= num::precision(T(c.amax * (1 + c.t))) && abs(c.t) <= num::loose_tol(T(1 + c.elapsed));
 }
 
@@ -177,8 +181,21 @@ bool solve_cruise_family(Context<T>& c, const Shape& sh) {
     for (int i = 0; i < n; ++i) {
       r[i] = onto_time(time, r[i], t, pieces[k][0], pieces[k][1]);
       const Half<T> h1 = half(f.v, f.a, r[i], f.amax, f.jmax, f.vtol);
-      const Half<T> h2 = half(r[i], T(0), f.vt, f.amax, f.jmax, f.vtol);
+      Half<T> h2 = half(r[i], T(0), f.vt, f.amax, f.jmax, f.vtol);
       T tc = t - h1.duration() - h2.duration();
+      if (tc < T(0) && !h2.trap) {
+        // half 2 next to vanishing (vj within ~1e-11 of vt): its time 2 sqrt(|vj - vt| / jmax)
+        // moves by more than |tc| per ulp of vj, so onto_time cannot reach T = t. Its peak then
+        // follows from the time left, x2 = jmax (t - T1) / 2 (tc = 0), as in Step 1's
+        // z-parametrization (pair.hpp): taken when its velocity change x2^2 / jmax is vj - vt
+        // within the halves' velocity precision
+        const T x2 = f.jmax * (t - h1.duration()) / 2;
+        const Half<T> g2 = half_peak(s2f, r[i], T(0), x2, f.amax, f.jmax);
+        if (x2 >= T(0) && !g2.trap && abs(r[i] + T(s2f) * x2 * x2 / f.jmax - f.vt) <= f.vtol) {
+          h2 = g2;
+          tc = T(0);
+        }
+      }
       if (!num::clamp_nonnegative(tc, num::loose_tol(T(1 + t)))) continue;
       const Context<T> start = c;
       const int segs = c.sink ? c.sink->count : 0;
@@ -328,6 +345,42 @@ bool solve_dip(Context<T>& c, const Shape& sh) {
         prev_x = xi;
         prev_f = fi;
       }
+    }
+  }
+  if (sh.trap1 || sh.trap2) return false;
+  // Tri-Tri next to a branch point of its square root (x1 = x2): in the split r = x1 - x2
+  // (dip_split), on a grid of [-R, R], R the split 1% of 2 amax into the real range of a_d
+  const T b = -(J * t + a), cq = 2 * J * (vt - v) + a * a - (J * t + a) * (J * t + a) / 4;
+  const T disc0 = b * b - 4 * cq;
+  if (!(disc0 > T(0))) return false;
+  using std::sqrt;
+  for (int side : {1, -1}) {
+    const T ad_e = (-b + T(side) * sqrt(disc0)) / 2;
+    if (!(ad_e > -A && ad_e < A)) continue;
+    const T ad_r = ad_e + T(side) * T(0.02) * A;
+    const T r2 = ad_r * ad_r + b * ad_r + cq;
+    if (!(r2 > T(0))) continue;
+    const T R = sqrt(r2);
+    auto g = [&](const auto& r) {
+      using S = std::decay_t<decltype(r)>;
+      const Dip<S> x = dip_split(S(v), S(a), S(vt), S(t), S(A), S(J), r, side, S(tol), S(c.vmax));
+      return x.ok ? S(x.dist - S(d)) : S(std::numeric_limits<T>::quiet_NaN());
+    };
+    constexpr double kSplitGrid[] = {-1, -0.5, -0.1, -0.01, -1e-3, -1e-4, -1e-6, -1e-9, 0,
+                                     1e-9, 1e-6, 1e-4, 1e-3, 0.01, 0.1, 0.5, 1};
+    T prev_r = R * T(kSplitGrid[0]), prev_g = g(prev_r);
+    for (std::size_t i = 1; i < sizeof(kSplitGrid) / sizeof(kSplitGrid[0]); ++i) {
+      const T ri = R * T(kSplitGrid[i]), gi = g(ri);
+      if (num::is_finite(prev_g) && num::is_finite(gi) && ((prev_g < T(0)) != (gi < T(0)) || gi == T(0))) {
+        T root;
+        auto gd = [&g](const Dual<T>& z) { return g(z); };
+        if (find_root(gd, prev_r, ri, c.eps_p, root)) {
+          const Dip<T> x = dip_split(v, a, vt, t, A, J, root, side, tol, c.vmax);
+          if (x.ok && abs(x.dist - d) <= 2 * c.eps_p && apply(x)) return true;
+        }
+      }
+      prev_r = ri;
+      prev_g = gi;
     }
   }
   return false;

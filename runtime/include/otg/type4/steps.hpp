@@ -177,7 +177,9 @@ Status step2(const Trees& trees, const DofProblem<T>& q, const T& t_sync, DofTra
 // without an interval) and whose time precision is t_precision (otg::time_precision). t_sync a
 // few ulps past a t_min or t_begin that opens a hole (two DOFs on their switching surfaces,
 // online): solve at that instant and stretch the last phase to t_sync; the end moves by at most
-// speed * t_precision, i.e. the position precision. This is what otg::calculate runs per DOF.
+// speed * t_precision, i.e. the position precision. Where the feasible set is one point there
+// (an isolated t_min: t_begin = t_min), rounding may put it a few ulps before the computed time:
+// the instant tol(anchor) (256 ulps) earlier is tried too. This is what otg::calculate runs.
 template <class Trees, class T, class Probe>
 Status step2_synced(const Trees& trees, const DofProblem<T>& q, const T& t_sync, const T& t_min,
                     const T& t_begin, const T& t_precision, DofTrajectory<T>& traj, Profile& profile,
@@ -185,9 +187,12 @@ Status step2_synced(const Trees& trees, const DofProblem<T>& q, const T& t_sync,
   Status s = step2(trees, q, t_sync, traj, profile, probe);
   const T slack = t_precision + num::tol(t_sync);
   for (const T& anchor : {t_begin, t_min}) {
-    if (s == Status::ok || !(anchor > T(0)) || !(t_sync - anchor <= slack) || t_sync < anchor) continue;
-    s = step2(trees, q, anchor, traj, profile, probe);
-    if (s == Status::ok) traj.duration = t_sync;
+    if (!(anchor > T(0)) || t_sync < anchor) continue;
+    for (const T& at : {anchor, T(anchor - num::tol(anchor))}) {
+      if (s == Status::ok || !(t_sync - at <= slack + num::tol(anchor)) || !(at > T(0))) continue;
+      s = step2(trees, q, at, traj, profile, probe);
+      if (s == Status::ok) traj.duration = t_sync;
+    }
   }
   return s;
 }
