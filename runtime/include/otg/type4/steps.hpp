@@ -162,15 +162,41 @@ Status step2(const Trees& trees, const DofProblem<T>& q, const T& t_sync, DofTra
   c.sink = &traj;
   const auto leaf = trees.t2.evaluate(c, probe);
   if (!leaf.ok()) return Status::action_failed;
+  // A solver accepts phases that end off t_sync by up to loose_tol (states fed back online lie
+  // on the surfaces only up to rounding); the trajectory then ends at t_sync by stretching the
+  // last phase, which moves the end acceleration by jmax |c.t|. A profile for which that exceeds
+  // the acceleration precision is kept only as a fallback while the leaf's later candidates are
+  // tried (one may end exactly: e.g. at a t_min of a ramp, the cruise family at its end vj = o
+  // takes 1.3e-10 s too long, the ramp itself none).
+  const Context<T> start = c;
+  const int segs = traj.count;
+  const T a_prec = num::precision(T(q.amax * (1 + t_sync)));
+  DofTrajectory<T> fallback;
+  Profile fallback_profile = Profile::None;
   for (int k = 0; k < leaf.count; ++k) {
-    if (solve_profile(leaf.profiles[k], c)) {
-      profile = c.sign < T(0) ? mirror(leaf.profiles[k]) : leaf.profiles[k];
+    if (!solve_profile(leaf.profiles[k], c)) continue;
+    const Profile own = c.sign < T(0) ? mirror(leaf.profiles[k]) : leaf.profiles[k];
+    using std::abs;
+    const bool exact = q.jmax * abs(c.t) <= a_prec;
+    if (exact || (fallback_profile == Profile::None && k + 1 == leaf.count)) {
+      profile = own;
       traj.duration = t_sync;
       traj.end = {q.pt, q.vt, T(0)};
       return Status::ok;
     }
+    if (fallback_profile == Profile::None) {  // the first of the inexact ones
+      fallback = traj;
+      fallback_profile = own;
+    }
+    c = start;
+    traj.count = segs;
   }
-  return Status::no_solution;
+  if (fallback_profile == Profile::None) return Status::no_solution;
+  traj = fallback;
+  profile = fallback_profile;
+  traj.duration = t_sync;
+  traj.end = {q.pt, q.vt, T(0)};
+  return Status::ok;
 }
 
 // Step 2 at the synchronization time t_sync of a DOF whose Step 1 gave t_min and t_begin (0
@@ -179,7 +205,10 @@ Status step2(const Trees& trees, const DofProblem<T>& q, const T& t_sync, DofTra
 // online): solve at that instant and stretch the last phase to t_sync; the end moves by at most
 // speed * t_precision, i.e. the position precision. Where the feasible set is one point there
 // (an isolated t_min: t_begin = t_min), rounding may put it a few ulps before the computed time:
-// the instant tol(anchor) (256 ulps) earlier is tried too. This is what otg::calculate runs.
+// the instant tol(anchor) (256 ulps) earlier is tried too. Last, where Step 1's t_min (or t_end)
+// lies a rounding before the exact one (the target a little beyond the positions reachable at
+// t_sync), the instants tol(t_sync) and t_precision later: the last phase is then shortened to
+// t_sync, which moves the end by the same bound. This is what otg::calculate runs.
 template <class Trees, class T, class Probe>
 Status step2_synced(const Trees& trees, const DofProblem<T>& q, const T& t_sync, const T& t_min,
                     const T& t_begin, const T& t_precision, DofTrajectory<T>& traj, Profile& profile,
@@ -193,6 +222,11 @@ Status step2_synced(const Trees& trees, const DofProblem<T>& q, const T& t_sync,
       s = step2(trees, q, at, traj, profile, probe);
       if (s == Status::ok) traj.duration = t_sync;
     }
+  }
+  for (const T& later : {num::tol(t_sync), t_precision}) {
+    if (s == Status::ok || !(later > T(0))) continue;
+    s = step2(trees, q, T(t_sync + later), traj, profile, probe);
+    if (s == Status::ok) traj.duration = t_sync;
   }
   return s;
 }
