@@ -42,12 +42,12 @@ set(OTG_TYPE4_STEP2_SAMPLES 2000 CACHE STRING "random cases per Type IV Step 2 p
 add_executable(otg_type4_step2_properties type4_step2_properties_test.cpp)
 target_link_libraries(otg_type4_step2_properties PRIVATE otg::verify rapidcheck_gtest GTest::gtest_main)
 target_compile_options(otg_type4_step2_properties PRIVATE -Wall -Wextra)
-# (a), (b), (e) run in CI; (c) and (d) fail today on ~1e-3 of the cases (issue 4 open; this seed:
-# (c) a Tri/Trap boundary 2.110 | 2.111 whose sides differ by 1.4e-5 in acceleration, (d) tree 2
-# without a profile at a feasible t_sync; trees/type4/README.md "Known limits"): the full set runs
-# as type4_step2_properties_all (`ctest -R type4_step2_properties_all -C all`, or the binary).
+# (a), (b), (d), (e) run in CI; (c) fails today on this seed (issue 4 open: case 1634, a Trap/Tri
+# boundary 2.111 | 2.110 of a state within 3e-14 of the acceleration limit whose sides differ by
+# 1.9e-3 amax in acceleration; trees/type4/README.md "Known limits"): the full set runs as
+# type4_step2_properties_all (`ctest -R type4_step2_properties_all -C all`, or the binary).
 add_test(NAME type4_step2_properties COMMAND otg_type4_step2_properties
-         --gtest_filter=-Type4Step2.BoundariesAgree:Type4Step2.SynchronizedDofsReachTheirTargets)
+         --gtest_filter=-Type4Step2.BoundariesAgree)
 add_test(NAME type4_step2_properties_all COMMAND otg_type4_step2_properties)
 set_tests_properties(type4_step2_properties type4_step2_properties_all PROPERTIES
   ENVIRONMENT "RC_PARAMS=max_success=${OTG_TYPE4_STEP2_SAMPLES} seed=20261217 max_size=100"

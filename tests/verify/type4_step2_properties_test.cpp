@@ -11,6 +11,7 @@
 // The checks and their tolerances are in verify/include/otg/verify/type4_step2_checks.hpp.
 // Sample count and seed: RC_PARAMS (CTest sets a fixed seed and OTG_TYPE4_STEP2_SAMPLES).
 #include <cstdio>
+#include <string>
 
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
@@ -66,6 +67,29 @@ TEST(Type4Step2, SynchronizedDofsReachTheirTargets) {
     RC_PRE(applicable);
     if (f) RC_FAIL(*f);
   }));
+}
+
+// The measure-zero edge 2.103 -> 2.112 (o = v_trap1 = v_trap2, a state on the acceleration limit):
+// problems constructed on it (type4_step2_checks.hpp, threshold_problem) take it, and Step 2 is
+// right there at every duration kind.
+TEST(Type4Step2, ThresholdProblemsTakeTheMeasureZeroEdge) {
+  using Tree = otg::gen::type4::Tree2;
+  int edge = -1;
+  for (int k = 0; k < Tree::edge_count; ++k)
+    if (std::string(Tree::nodes[Tree::edges[k].from].id) == "2.103" && std::string(Tree::nodes[Tree::edges[k].to].id) == "2.112")
+      edge = k;
+  ASSERT_GE(edge, 0);
+  const auto before = probes.t2.edges[static_cast<std::size_t>(edge)];
+  for (int i = 0; i < 40; ++i) {
+    const double u[5] = {0.1 + 0.02 * i, 0.9 - 0.02 * i, 0.013 * i, 0.5 + 0.01 * i, 0.025 * i};
+    const t4::Draw d = t4::threshold_problem(u, i % 2 ? 1.0 : -1.0);
+    for (int which = 0; which < otg::verify::kStep2Times; ++which) {
+      bool applicable = true;
+      const auto f = t4::check_step2_outside(trees, d, which, 0.37, probes, stats, applicable);
+      EXPECT_FALSE(f.has_value()) << t4::to_json(d) << " which " << which << ": " << f.value_or("");
+    }
+  }
+  EXPECT_GT(probes.t2.edges[static_cast<std::size_t>(edge)], before);
 }
 
 // Runs after the properties above (same binary, declaration order): the counts of all of them.

@@ -50,4 +50,14 @@ std::vector<Outcome> steer_type2(type2::Probes& probes, std::uint64_t seed,
 std::vector<Outcome> steer_type4(type4::Probes& probes, std::uint64_t seed, std::uint64_t budget_per_edge,
                                  const std::function<std::optional<std::string>(const type4::Draw&)>& check);
 
+// Steers every unhit edge of tree 2 (Type IV Step 2, counted in `probes.t2`). A case is a problem
+// and a duration: the problems of type4::problems() perturbed as above, and the problems
+// constructed on tree 2's measure-zero thresholds (type4_step2_checks.hpp, threshold_problem: a
+// state on the acceleration limit whose Tri/Trap thresholds of both halves coincide with o,
+// which 2.103 -> 2.112 needs), each at a duration of step2_times.hpp. `check(draw, which, u)`
+// runs step2_outside on a case that takes the edge.
+std::vector<Outcome> steer_tree2(
+    type4::Probes& probes, std::uint64_t seed, std::uint64_t budget_per_edge,
+    const std::function<std::optional<std::string>(const type4::Draw&, int, double)>& check);
+
 }  // namespace otg::verify::steering

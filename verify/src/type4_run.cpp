@@ -207,6 +207,13 @@ nlohmann::json run(const RunOptions& o) {
       bool applicable = true;
       return t4::check_step1(d, probes, stats, applicable);
     });
+  if (o.shards == 1) {
+    auto more = steering::steer_tree2(probes, o.seed, 100000, [&](const t4::Draw& d, int which, double u) {
+      bool applicable = true;
+      return t4::check_step2_outside(otg::type4::GeneratedTrees{}, d, which, u, probes, s2stats, applicable);
+    });
+    steered.insert(steered.end(), more.begin(), more.end());
+  }
   nlohmann::json steering_json = nlohmann::json::array();
   std::uint64_t steering_failures = 0;
   for (const auto& s : steered) {

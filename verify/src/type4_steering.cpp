@@ -5,6 +5,8 @@
 
 #include "steering.hpp"
 
+#include <otg/verify/type4_step2_checks.hpp>
+
 namespace otg::verify::steering {
 
 namespace {
@@ -109,6 +111,47 @@ void steer_tree(Probe& counted, std::uint64_t seed, std::uint64_t budget, Check&
 }
 
 }  // namespace
+
+std::vector<Outcome> steer_tree2(
+    type4::Probes& probes, std::uint64_t seed, std::uint64_t budget_per_edge,
+    const std::function<std::optional<std::string>(const type4::Draw&, int, double)>& check) {
+  using Tree = gen::type4::Tree2;
+  std::vector<Outcome> out;
+  std::mt19937_64 rng(seed * 1000003 + 5);
+  std::uniform_real_distribution<double> u01(0, 1);
+  rc::Random random(seed * 7919 + 5);
+  for (int k = 0; k < Tree::edge_count; ++k) {
+    if (probes.t2.edges[static_cast<std::size_t>(k)] != 0) continue;
+    Outcome o;
+    o.tree = Tree::name;
+    o.edge = std::string(Tree::nodes[Tree::edges[k].from].id) + " -> " + Tree::nodes[Tree::edges[k].to].id +
+             (Tree::edges[k].branch ? " (then)" : " (else)");
+    while (!o.hit && o.attempts < budget_per_edge) {
+      ++o.attempts;
+      t4::Draw d;
+      if (o.attempts % 2 == 0) {
+        const double u[5] = {u01(rng), u01(rng), u01(rng), u01(rng), u01(rng)};
+        d = t4::threshold_problem(u, u01(rng) < 0.5 ? 1.0 : -1.0);
+      } else {
+        d = perturb(t4::problems()(random.split(), rc::kNominalSize).value(), rng);
+        if (!t4::detail::in_range(d)) continue;
+      }
+      const int which = static_cast<int>(u01(rng) * kStep2Times);
+      const double u = u01(rng);
+      const NoProbe none;
+      const auto r = otg::type4::step1(t4::problem(d), none, none, none);
+      if (r.status != Status::ok) continue;
+      auto c = otg::type4::Context<double>::from(t4::problem(d), step2_time(r, which, u, otg::time_precision(t4::problem(d))));
+      Trace tr;
+      (void)Tree::evaluate(c, tr);
+      if (!tr.edges.test(static_cast<std::size_t>(k))) continue;
+      o.hit = true;
+      if (const auto f = check(d, which, u)) o.failure = *f;
+    }
+    out.push_back(o);
+  }
+  return out;
+}
 
 std::vector<Outcome> steer_type4(type4::Probes& probes, std::uint64_t seed, std::uint64_t budget_per_edge,
                                  const std::function<std::optional<std::string>(const type4::Draw&)>& check) {

@@ -208,6 +208,25 @@ Failure check_step2_inside(const Trees& trees, const Draw& d, double u, P& pr, S
   return check_step2_with(trees, d, t, &r, true, pr, stats);
 }
 
+// A problem on a measure-zero threshold of tree 2: the state on the acceleration limit (a = s A)
+// with v = vt + s A^2 / (2 J), so that o = v_trap1 = v_trap2 (the junction at which both halves
+// become trapezoids is the lowest one, 2.103 -> 2.112), from the unit draws u[0..4] (limits in
+// [0.5, 5], vt within the velocity range, pt from the brake's end by up to 20 units of length).
+inline Draw threshold_problem(const double (&u)[5], double s) {
+  Draw d{};
+  d.amax = 0.5 + 4.5 * u[0];
+  d.jmax = 0.5 + 4.5 * u[1];
+  const double rise = d.amax * d.amax / (2 * d.jmax);
+  d.vmax = 2 * rise + 0.5 + 4.5 * u[2];
+  d.vt = s * (u[3] - 0.5) * (d.vmax - 2 * rise);
+  d.a = s * d.amax;
+  d.v = d.vt + s * rise;
+  d.p = 0;
+  d.pt = 40 * u[4] - 20;
+  d.state = 4;
+  return d;
+}
+
 // ---------------------------------------------------------------------------------------------
 // Boundary agreement (eq. 31).
 
@@ -254,7 +273,9 @@ int tree2_leaf(const Trees& trees, const Draw& d, double t) {
 // positions within 1e-7 (1 + |p| + |pt| + vmax t) (the positions along the way), velocities within 1e-7 (1 + vmax + |v|) and
 // accelerations within 1e-7 (amax + jmax t) (a phase time off by dt changes an acceleration by
 // jmax dt). A cruise velocity is fixed only up to the position precision over the time it
-// lasts (at most t): velocities also within 2 s / t.
+// lasts (at most t): velocities also within 2 s / t. A dropped triangle of the halves' velocity
+// precision adds to velocity and acceleration (below), and the tolerances are at least twice what
+// the trajectory of the low side moves by when its target moves by -+2 s (below).
 template <class Trees, class P>
 Failure check_boundary(const Trees& trees, const BoundaryCase& bc, P& pr, bool& applicable) {
   applicable = false;
@@ -269,9 +290,35 @@ Failure check_boundary(const Trees& trees, const BoundaryCase& bc, P& pr, bool& 
   if (otg::type4::step2(trees, problem(dl), tl, ra, pa, pr.t2) != Status::ok) return {};
   if (otg::type4::step2(trees, problem(dh), th, rb, pb, pr.t2) != Status::ok) return {};
   applicable = true;
-  const double ptol = 1e-7 * (1 + std::fabs(dl.p) + std::fabs(dl.pt) + dl.vmax * tl);
-  const double vtol = 1e-7 * (1 + dl.vmax + std::fabs(dl.v)) + 2 * position_slack(dl, tl) / tl;
-  const double atol = 1e-7 * (dl.amax + dl.jmax * tl);
+  double ptol = 1e-7 * (1 + std::fabs(dl.p) + std::fabs(dl.pt) + dl.vmax * tl);
+  double vtol = 1e-7 * (1 + dl.vmax + std::fabs(dl.v)) + 2 * position_slack(dl, tl) / tl;
+  // (a half whose velocity change lies within the halves' velocity precision vtol vanishes,
+  // half.hpp: on one side of a decision a triangle of peak sqrt(jmax vtol) may be dropped that the
+  // other side keeps, e.g. where half 2 changes its sign at vj = vt)
+  const double vtol_half = otg::type4::Context<double>::from(problem(dl)).vtol;
+  double atol = 1e-7 * (dl.amax + dl.jmax * tl) + 2 * std::sqrt(dl.jmax * vtol_half);
+  vtol += 2 * vtol_half;
+  // ... and the precision band of the trajectory itself: how far it moves when the target moves
+  // by the position precision (2 s, Step 2's acceptance). The runtime's precision is relative to
+  // the problem's whole velocity range (eps_p has vmax (2 vmax / amax) in it), so for a motion far
+  // shorter than that range the profile's parameters are fixed only to eps_p / distance, and the
+  // two sides of a decision may differ by that much (e.g. 3.5e-6 amax in acceleration for a 1.6e-4
+  // motion with vmax = 37, eps_p = 1.6e-10).
+  for (double sg : {-1.0, 1.0}) {
+    Draw moved = dl;
+    moved.pt = dl.pt + sg * 2 * position_slack(dl, tl);
+    DofTrajectory<double> rm;
+    gen::type4::Profile pm{};
+    const NoProbe none;
+    if (otg::type4::step2(trees, problem(moved), tl, rm, pm, none) != Status::ok) continue;
+    for (int k = 0; k <= 16; ++k) {
+      const double tk = tl * k / 16;
+      const auto x = ra.at(tk), y = rm.at(tk);
+      ptol = std::fmax(ptol, 2 * std::fabs(x.p - y.p));
+      vtol = std::fmax(vtol, 2 * std::fabs(x.v - y.v));
+      atol = std::fmax(atol, 2 * std::fabs(x.a - y.a));
+    }
+  }
   if (const auto t = first_difference(ra, rb, tl, ptol, vtol, atol)) {
     const auto sa = ra.at(*t), sb = rb.at(*t);
     return message("[wrong] boundary ", trees.t2.nodes[located->leaf_lo].id, " | ",
