@@ -180,19 +180,28 @@ bool solve_cruise_family(Context<T>& c, const Shape& sh) {
     const int n = crossings_with(x, pieces[k][0], pieces[k][1], f.d, f.eps_p, kMonotone, r);
     for (int i = 0; i < n; ++i) {
       r[i] = onto_time(time, r[i], t, pieces[k][0], pieces[k][1]);
-      const Half<T> h1 = half(f.v, f.a, r[i], f.amax, f.jmax, f.vtol);
+      Half<T> h1 = half(f.v, f.a, r[i], f.amax, f.jmax, f.vtol);
       Half<T> h2 = half(r[i], T(0), f.vt, f.amax, f.jmax, f.vtol);
       T tc = t - h1.duration() - h2.duration();
+      // A half next to vanishing (vj within ~1e-11 of vt, or of o): its time ~ 2 sqrt(|dv| /
+      // jmax) moves by more than |tc| per ulp of vj, so onto_time cannot reach T = t. Its peak then
+      // follows from the time left (tc = 0), as in Step 1's z-parametrization (pair.hpp): half 2,
+      // x2 = jmax (t - T1) / 2; half 1 (up, from a'), x1 = (jmax (t - T2) + a') / 2. Taken when the
+      // half's velocity change is the one to vj within the halves' velocity precision.
       if (tc < T(0) && !h2.trap) {
-        // half 2 next to vanishing (vj within ~1e-11 of vt): its time 2 sqrt(|vj - vt| / jmax)
-        // moves by more than |tc| per ulp of vj, so onto_time cannot reach T = t. Its peak then
-        // follows from the time left, x2 = jmax (t - T1) / 2 (tc = 0), as in Step 1's
-        // z-parametrization (pair.hpp): taken when its velocity change x2^2 / jmax is vj - vt
-        // within the halves' velocity precision
         const T x2 = f.jmax * (t - h1.duration()) / 2;
         const Half<T> g2 = half_peak(s2f, r[i], T(0), x2, f.amax, f.jmax);
         if (x2 >= T(0) && !g2.trap && abs(r[i] + T(s2f) * x2 * x2 / f.jmax - f.vt) <= f.vtol) {
           h2 = g2;
+          tc = T(0);
+        }
+      }
+      if (tc < T(0) && !h1.trap && h1.sign > 0) {
+        const T x1 = (f.jmax * (t - h2.duration()) + f.a) / 2;
+        const Half<T> g1 = half_peak(1, f.v, f.a, x1, f.amax, f.jmax);
+        if (x1 >= f.a && x1 >= T(0) && !g1.trap &&
+            abs(f.v + (x1 * x1 - f.a * f.a / 2) / f.jmax - r[i]) <= f.vtol) {
+          h1 = g1;
           tc = T(0);
         }
       }

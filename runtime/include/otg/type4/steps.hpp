@@ -152,6 +152,52 @@ DofStep1<T> step1(const DofProblem<T>& q) {
   return step1(q, n, n, n);
 }
 
+// A trajectory solved for the duration `at` made to end at t_sync instead, by a cruise (a = 0,
+// j = 0) lengthened (or shortened) by the shift t_sync - at, the segments after it moving along:
+// its last cruise, or, to lengthen a profile without one, a cruise inserted where its
+// acceleration passes 0 (between the halves, or at its end: |a| within rounding of 0). The
+// end then stays at rest in acceleration and moves by the cruise velocity times the shift only
+// (within the position precision where the shift is within the time precision). Otherwise (no
+// such point, a cruise shorter than the shortening, or no room for a segment) the last phase is
+// stretched, which moves the end acceleration by jmax |t_sync - at|.
+template <class T>
+void retime(DofTrajectory<T>& traj, const T& at, const T& t_sync, const T& amax) {
+  using std::abs;
+  const T shift = t_sync - at;
+  traj.duration = t_sync;
+  if (shift == T(0)) return;
+  auto move_after = [&](int i, const T& v) {
+    for (int k = i; k < traj.count; ++k) {
+      Segment<T>& n = traj.segments[static_cast<std::size_t>(k)];
+      n.t0 += shift;
+      n.p += v * shift;
+    }
+  };
+  for (int i = traj.count - 1; i >= 0; --i) {
+    const Segment<T>& s = traj.segments[static_cast<std::size_t>(i)];
+    if (s.a != T(0) || s.j != T(0)) continue;
+    const T end = i + 1 < traj.count ? traj.segments[static_cast<std::size_t>(i + 1)].t0 : at;
+    if (end - s.t0 + shift >= T(0)) move_after(i + 1, s.v);
+    return;
+  }
+  if (shift < T(0) || traj.count >= kMaxSegments || traj.count == 0) return;
+  for (int i = traj.count; i >= 1; --i) {
+    // the start of segment i, or (i = count) the end of the last one at `at`
+    const MotionState<T> x = i < traj.count ? MotionState<T>{traj.segments[static_cast<std::size_t>(i)].p,
+                                                             traj.segments[static_cast<std::size_t>(i)].v,
+                                                             traj.segments[static_cast<std::size_t>(i)].a}
+                                            : traj.segments[static_cast<std::size_t>(i - 1)].at(at);
+    if (!(abs(x.a) <= num::tol(amax))) continue;
+    const T t0 = i < traj.count ? traj.segments[static_cast<std::size_t>(i)].t0 : at;
+    for (int k = traj.count; k > i; --k)
+      traj.segments[static_cast<std::size_t>(k)] = traj.segments[static_cast<std::size_t>(k - 1)];
+    ++traj.count;
+    traj.segments[static_cast<std::size_t>(i)] = Segment<T>{t0, x.p, x.v, T(0), T(0)};
+    move_after(i + 1, x.v);
+    return;
+  }
+}
+
 // Step 2 of one DOF: the profile reaching (pt, vt, 0) exactly at t_sync, written to `traj`. The
 // leaf's candidates are tried in order; the first that has a solution is taken.
 template <class Trees, class T, class Probe>
@@ -163,16 +209,18 @@ Status step2(const Trees& trees, const DofProblem<T>& q, const T& t_sync, DofTra
   const auto leaf = trees.t2.evaluate(c, probe);
   if (!leaf.ok()) return Status::action_failed;
   // A solver accepts phases that end off t_sync by up to loose_tol (states fed back online lie
-  // on the surfaces only up to rounding); the trajectory then ends at t_sync by stretching the
-  // last phase, which moves the end acceleration by jmax |c.t|. A profile for which that exceeds
-  // the acceleration precision is kept only as a fallback while the leaf's later candidates are
-  // tried (one may end exactly: e.g. at a t_min of a ramp, the cruise family at its end vj = o
+  // on the surfaces only up to rounding); the trajectory is then retimed to t_sync (its last
+  // cruise absorbs the difference c.t; without one the last phase is stretched, which moves the
+  // end acceleration by jmax |c.t|). A profile whose phases end off t_sync by more than the
+  // acceleration precision allows is kept only as a fallback while the leaf's later candidates
+  // are tried (one may end exactly: e.g. at a t_min of a ramp, the cruise family at its end vj = o
   // takes 1.3e-10 s too long, the ramp itself none).
   const Context<T> start = c;
   const int segs = traj.count;
   const T a_prec = num::precision(T(q.amax * (1 + t_sync)));
   DofTrajectory<T> fallback;
   Profile fallback_profile = Profile::None;
+  T fallback_left{};
   for (int k = 0; k < leaf.count; ++k) {
     if (!solve_profile(leaf.profiles[k], c)) continue;
     const Profile own = c.sign < T(0) ? mirror(leaf.profiles[k]) : leaf.profiles[k];
@@ -180,13 +228,14 @@ Status step2(const Trees& trees, const DofProblem<T>& q, const T& t_sync, DofTra
     const bool exact = q.jmax * abs(c.t) <= a_prec;
     if (exact || (fallback_profile == Profile::None && k + 1 == leaf.count)) {
       profile = own;
-      traj.duration = t_sync;
+      retime(traj, T(t_sync - c.t), t_sync, q.amax);
       traj.end = {q.pt, q.vt, T(0)};
       return Status::ok;
     }
     if (fallback_profile == Profile::None) {  // the first of the inexact ones
       fallback = traj;
       fallback_profile = own;
+      fallback_left = c.t;
     }
     c = start;
     traj.count = segs;
@@ -194,7 +243,7 @@ Status step2(const Trees& trees, const DofProblem<T>& q, const T& t_sync, DofTra
   if (fallback_profile == Profile::None) return Status::no_solution;
   traj = fallback;
   profile = fallback_profile;
-  traj.duration = t_sync;
+  retime(traj, T(t_sync - fallback_left), t_sync, q.amax);
   traj.end = {q.pt, q.vt, T(0)};
   return Status::ok;
 }
@@ -202,13 +251,13 @@ Status step2(const Trees& trees, const DofProblem<T>& q, const T& t_sync, DofTra
 // Step 2 at the synchronization time t_sync of a DOF whose Step 1 gave t_min and t_begin (0
 // without an interval) and whose time precision is t_precision (otg::time_precision). t_sync a
 // few ulps past a t_min or t_begin that opens a hole (two DOFs on their switching surfaces,
-// online): solve at that instant and stretch the last phase to t_sync; the end moves by at most
-// speed * t_precision, i.e. the position precision. Where the feasible set is one point there
+// online): solve at that instant and retime it to t_sync (its last cruise absorbs the shift);
+// the end moves by at most speed * t_precision, i.e. the position precision. Where the feasible set is one point there
 // (an isolated t_min: t_begin = t_min), rounding may put it a few ulps before the computed time:
 // the instant tol(anchor) (256 ulps) earlier is tried too. Last, where Step 1's t_min (or t_end)
 // lies a rounding before the exact one (the target a little beyond the positions reachable at
-// t_sync), the instants tol(t_sync) and t_precision later: the last phase is then shortened to
-// t_sync, which moves the end by the same bound. This is what otg::calculate runs.
+// t_sync), the instants tol(t_sync) and t_precision later, retimed the same way. This is what
+// otg::calculate runs.
 template <class Trees, class T, class Probe>
 Status step2_synced(const Trees& trees, const DofProblem<T>& q, const T& t_sync, const T& t_min,
                     const T& t_begin, const T& t_precision, DofTrajectory<T>& traj, Profile& profile,
@@ -220,13 +269,14 @@ Status step2_synced(const Trees& trees, const DofProblem<T>& q, const T& t_sync,
     for (const T& at : {anchor, T(anchor - num::tol(anchor))}) {
       if (s == Status::ok || !(t_sync - at <= slack + num::tol(anchor)) || !(at > T(0))) continue;
       s = step2(trees, q, at, traj, profile, probe);
-      if (s == Status::ok) traj.duration = t_sync;
+      if (s == Status::ok) retime(traj, at, t_sync, q.amax);
     }
   }
   for (const T& later : {num::tol(t_sync), t_precision}) {
     if (s == Status::ok || !(later > T(0))) continue;
-    s = step2(trees, q, T(t_sync + later), traj, profile, probe);
-    if (s == Status::ok) traj.duration = t_sync;
+    const T at = t_sync + later;
+    s = step2(trees, q, at, traj, profile, probe);
+    if (s == Status::ok) retime(traj, at, t_sync, q.amax);
   }
   return s;
 }

@@ -144,7 +144,7 @@ Failure check_step2_with(const Trees& trees, const Draw& d, double t, const R* r
   gen::type4::Profile prof{};
   Status s;
   if (r) {
-    s = otg::type4::step2_synced(trees, q, t, r->t_min, r->has_interval ? r->t_begin : 0.0,
+    s = otg::type4::step2_synced(trees, q, t, r->t_min, r->t_begin,
                                  otg::time_precision(q), tr, prof, pr.t2);
     if (s == Status::ok) {
       DofTrajectory<double> plain;
