@@ -157,9 +157,10 @@ DofStep1<T> step1(const DofProblem<T>& q) {
 // its last cruise, or, to lengthen a profile without one, a cruise inserted where its
 // acceleration passes 0 (between the halves, or at its end: |a| within rounding of 0). The
 // end then stays at rest in acceleration and moves by the cruise velocity times the shift only
-// (within the position precision where the shift is within the time precision). Otherwise (no
-// such point, a cruise shorter than the shortening, or no room for a segment) the last phase is
-// stretched, which moves the end acceleration by jmax |t_sync - at|.
+// (within the position precision where the shift is within the time precision). Without a
+// cruise that can take the shift (or a point to insert one), its last hold at +-amax takes it
+// (below). Otherwise the last phase is stretched, which moves the end acceleration by
+// jmax |t_sync - at|.
 template <class T>
 void retime(DofTrajectory<T>& traj, const T& at, const T& t_sync, const T& amax) {
   using std::abs;
@@ -173,14 +174,42 @@ void retime(DofTrajectory<T>& traj, const T& at, const T& t_sync, const T& amax)
       n.p += v * shift;
     }
   };
+  auto end_of = [&](int i) { return i + 1 < traj.count ? traj.segments[static_cast<std::size_t>(i + 1)].t0 : at; };
   for (int i = traj.count - 1; i >= 0; --i) {
     const Segment<T>& s = traj.segments[static_cast<std::size_t>(i)];
     if (s.a != T(0) || s.j != T(0)) continue;
-    const T end = i + 1 < traj.count ? traj.segments[static_cast<std::size_t>(i + 1)].t0 : at;
-    if (end - s.t0 + shift >= T(0)) move_after(i + 1, s.v);
+    if (end_of(i) - s.t0 + shift >= T(0)) {
+      move_after(i + 1, s.v);
+      return;
+    }
+    break;
+  }
+  // a profile without a cruise that can take the shift: its last hold at +-amax long enough,
+  // which ends earlier or later by the shift at a velocity changed by a * shift (|a| |shift|,
+  // within the velocity precision where the shift is the rounding of the phase times); the later
+  // segments follow
+  auto along_hold = [&]() {
+    for (int i = traj.count - 1; i >= 0; --i) {
+      const Segment<T>& s = traj.segments[static_cast<std::size_t>(i)];
+      const T d = end_of(i) - s.t0;
+      if (s.j != T(0) || s.a == T(0) || !(d + shift >= T(0))) continue;
+      const MotionState<T> old_end = s.at(end_of(i)), new_end = s.at(T(end_of(i) + shift));
+      const T dv = new_end.v - old_end.v, dp = new_end.p - old_end.p;
+      const T t_next = end_of(i);
+      for (int k = i + 1; k < traj.count; ++k) {
+        Segment<T>& n = traj.segments[static_cast<std::size_t>(k)];
+        n.p += dp + dv * (n.t0 - t_next);
+        n.v += dv;
+        n.t0 += shift;
+      }
+      return true;
+    }
+    return false;
+  };
+  if (shift < T(0) || traj.count >= kMaxSegments || traj.count == 0) {
+    along_hold();
     return;
   }
-  if (shift < T(0) || traj.count >= kMaxSegments || traj.count == 0) return;
   for (int i = traj.count; i >= 1; --i) {
     // the start of segment i, or (i = count) the end of the last one at `at`
     const MotionState<T> x = i < traj.count ? MotionState<T>{traj.segments[static_cast<std::size_t>(i)].p,
@@ -196,6 +225,7 @@ void retime(DofTrajectory<T>& traj, const T& at, const T& t_sync, const T& amax)
     move_after(i + 1, x.v);
     return;
   }
+  along_hold();
 }
 
 // Step 2 of one DOF: the profile reaching (pt, vt, 0) exactly at t_sync, written to `traj`. The
