@@ -162,6 +162,20 @@ TEST(CliVerifyType4, DISABLED_ShortRunPassesAndHitsEveryEdge) {
   EXPECT_EQ(r.status, 0) << r.err;
 }
 
+// A short run's document carries every Type IV check and the Step 2 figures (whatever its exit
+// status: so few cases leave edges unhit).
+TEST(CliVerifyType4, ShortRunDocument) {
+  const std::string out = temp_path("verify-type4-short.json");
+  run_otg({"verify", "--family", "type4", "--samples", "300", "--seed", "3", "--quiet", "--output", out});
+  const auto doc = read_json(out);
+  ASSERT_EQ(doc.at("checks").size(), 6u);
+  for (const char* k : {"profiles", "no_profile", "no_profile_at_a_boundary", "found_by_retry", "oracle_disagrees"})
+    EXPECT_TRUE(doc.at("step2").contains(k)) << k;
+  EXPECT_GT(doc.at("step2").at("profiles").get<int>(), 0);
+  EXPECT_EQ(doc.at("trees").size(), 4u);
+  EXPECT_TRUE(doc["checks"][5].contains("t_sync_after_interval"));
+}
+
 TEST(CliVerifyType4, ReplayAndUsage) {
   // the first row of shared/reference/ruckig-0.17.3-type4-k1.csv: t_min 4.1573116914687436, no interval
   const std::string row =

@@ -183,8 +183,8 @@ nlohmann::json run_checks(const RunOptions& o) {
   doc["trees"] = body["trees"];
   doc["steering"] = body["steering"];
   doc["steering_failures"] = body["steering_failures"];
-  // family-specific parts (type4: quality, skipped_checks)
-  for (const char* k : {"quality", "skipped_checks"})
+  // family-specific parts (type4: quality, step2, skipped_checks)
+  for (const char* k : {"quality", "step2", "skipped_checks"})
     if (body.contains(k)) doc[k] = body[k];
   return doc;
 }
