@@ -14,9 +14,6 @@
 //  check_step2_inside   strictly inside the interval tree 2 reports that no profile exists (the
 //                       holes, eq. 28-30), and the oracle agrees; a profile returned there must be
 //                       a valid trajectory for a duration the oracle does not rule out;
-//  check_step2_at       (both above, and steering) any duration t: where the oracle reaches pt
-//                       with a margin, tree 2 must find a profile, and every profile found must
-//                       be a valid trajectory;
 //  check_boundary       on every decision boundary of tree 2 (located by bisection on a random
 //                       segment of problems and durations, leaf_bisection.hpp) both sides give the
 //                       same trajectory (eq. 31);
@@ -134,26 +131,22 @@ inline void note_oracle_disagreement(const Draw& d, double t, const ReachAt& o, 
   if (examples.size() < 10) examples.push_back(message(to_json(d), " at t = ", t, ": ", describe(o)));
 }
 
-// Tree 2 at duration t (with the retry of the calculator at t_min / t_begin when r is given).
-// `expect_none`: t lies strictly inside the interval of the DOF's Step 1 (check_step2_inside).
+// Tree 2 at duration t, with the calculator's retries around the DOF's Step 1 times r
+// (type4::step2_synced): where the oracle reaches pt with a margin a profile must exist, and every
+// profile found must be a valid trajectory. `expect_none`: t lies strictly inside the interval
+// of r (check_step2_inside).
 template <class Trees, class P, class R>
-Failure check_step2_with(const Trees& trees, const Draw& d, double t, const R* r, bool expect_none, P& pr,
+Failure check_step2_with(const Trees& trees, const Draw& d, double t, const R& r, bool expect_none, P& pr,
                          Step2Stats& stats) {
   const auto q = problem(d);
   DofTrajectory<double> tr;
   gen::type4::Profile prof{};
-  Status s;
-  if (r) {
-    s = otg::type4::step2_synced(trees, q, t, r->t_min, r->t_begin,
-                                 otg::time_precision(q), tr, prof, pr.t2);
-    if (s == Status::ok) {
-      DofTrajectory<double> plain;
-      gen::type4::Profile p2{};
-      const NoProbe n;
-      stats.retried += otg::type4::step2(trees, q, t, plain, p2, n) != Status::ok;
-    }
-  } else {
-    s = otg::type4::step2(trees, q, t, tr, prof, pr.t2);
+  const Status s = otg::type4::step2_synced(trees, q, t, r.t_min, r.t_begin, otg::time_precision(q), tr, prof, pr.t2);
+  if (s == Status::ok) {
+    DofTrajectory<double> plain;
+    gen::type4::Profile p2{};
+    const NoProbe n;
+    stats.retried += otg::type4::step2(trees, q, t, plain, p2, n) != Status::ok;
   }
   const ReachAt o = reach_at(d, t);
   if (s == Status::ok) {
@@ -169,14 +162,9 @@ Failure check_step2_with(const Trees& trees, const Draw& d, double t, const R* r
   if (o.verdict == Verdict::feasible)
     return message(expect_none ? "[wrong] " : "[incomplete] ", "step 2 at t = ", t, " found no profile, but ",
                    describe(o), " (target ", d.pt, ")",
-                   expect_none ? message(" inside the trees' interval (", r->t_begin, ", ", r->t_end, ")") : "");
+                   expect_none ? message(" inside the trees' interval (", r.t_begin, ", ", r.t_end, ")") : "");
   stats.either += o.verdict == Verdict::either;
   return {};
-}
-
-template <class Trees, class P>
-Failure check_step2_at(const Trees& trees, const Draw& d, double t, P& pr, Step2Stats& stats) {
-  return check_step2_with(trees, d, t, static_cast<const otg::type4::DofStep1<double>*>(nullptr), false, pr, stats);
 }
 
 // Durations outside the interval (step2_times.hpp: which in [0, kStep2Times), u in [0, 1)).
@@ -189,9 +177,7 @@ Failure check_step2_outside(const Trees& trees, const Draw& d, int which, double
   // without a Step 1 result there is no duration to check (step1_oracle reports it)
   applicable = r.status == Status::ok;
   if (!applicable) return {};
-  const double t = step2_time(r, which, u, otg::time_precision(q));
-  if (auto f = check_step2_with(trees, d, t, &r, false, pr, stats)) return f;
-  return {};
+  return check_step2_with(trees, d, step2_time(r, which, u, otg::time_precision(q)), r, false, pr, stats);
 }
 
 // Strictly inside the interval; discarded ("applicable" false) without an interval longer than
@@ -205,7 +191,7 @@ Failure check_step2_inside(const Trees& trees, const Draw& d, double u, P& pr, S
   applicable = r.status == Status::ok && r.has_interval && r.t_end - r.t_begin > 1e-6 * (1 + r.t_end);
   if (!applicable) return {};
   const double t = r.t_begin + (0.001 + 0.998 * u) * (r.t_end - r.t_begin);
-  return check_step2_with(trees, d, t, &r, true, pr, stats);
+  return check_step2_with(trees, d, t, r, true, pr, stats);
 }
 
 // A problem on a measure-zero threshold of tree 2: the state on the acceleration limit (a = s A)
