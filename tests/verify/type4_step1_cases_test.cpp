@@ -67,42 +67,27 @@ TEST(Type4Step1Cases, EachPassesTheOracleCheck) {
             0u);
 }
 
+// Step 1 of case k: t_min and the interval (t_begin, t_end), each within time_tol.
+void expect_times(int k, double t_min, double t_begin, double t_end) {
+  const auto r = otg::type4::step1(t4::problem(kCases[k].d));
+  ASSERT_EQ(r.status, otg::Status::ok) << kCases[k].why;
+  EXPECT_NEAR(r.t_min, t_min, time_tol(t_min)) << kCases[k].why;
+  ASSERT_TRUE(r.has_interval) << kCases[k].why;
+  EXPECT_NEAR(r.t_begin, t_begin, time_tol(t_begin)) << kCases[k].why;
+  EXPECT_NEAR(r.t_end, t_end, time_tol(t_end)) << kCases[k].why;
+}
+
 TEST(Type4Step1Cases, KnownResults) {
-  {  // case 0
-    const auto r = otg::type4::step1(t4::problem(kCases[0].d));
-    ASSERT_EQ(r.status, otg::Status::ok);
-    EXPECT_NEAR(r.t_min, 27.245747470419449, time_tol(27.245747470419449));
-    ASSERT_TRUE(r.has_interval);
-    EXPECT_NEAR(r.t_begin, 27.245762531846623, time_tol(27.245762531846623));
-    EXPECT_NEAR(r.t_end, 136.68456705331471, time_tol(136.68456705331471));
-  }
-  {  // case 1: the tiny move, an isolated t_min
-    const auto r = otg::type4::step1(t4::problem(kCases[1].d));
-    ASSERT_EQ(r.status, otg::Status::ok);
-    EXPECT_NEAR(r.t_min, 9.0346374448379406e-06, time_tol(9.0346374448379406e-06));
-    ASSERT_TRUE(r.has_interval);
-    EXPECT_NEAR(r.t_begin, 9.0346374448379406e-06, time_tol(9.0346374448379406e-06));
-    EXPECT_NEAR(r.t_end, 5.5660068263445588, time_tol(5.5660068263445588));
-  }
-  {  // case 2, in closed form: t_min = 0 (at the target already). Ending at (0, 1) after T > 0
-     // needs an average velocity of 0, so v must go below 0 and back; with v >= -1 the fastest
-     // way is v: 1 -> -1 -> 1, two trapezoids of dv / amax + amax / jmax = 3 s, each of zero
-     // displacement (v antisymmetric about the middle of each): t_end = 6, and no T in (0, 6)
-    const auto r = otg::type4::step1(t4::problem(kCases[2].d));
-    ASSERT_EQ(r.status, otg::Status::ok);
-    EXPECT_NEAR(r.t_min, 0.0, time_tol(0));
-    ASSERT_TRUE(r.has_interval);
-    EXPECT_NEAR(r.t_begin, 0.0, time_tol(0));
-    EXPECT_NEAR(r.t_end, 6.0, time_tol(6));
-  }
-  {  // case 3: the three PosTriNegTri solutions
-    const auto r = otg::type4::step1(t4::problem(kCases[3].d));
-    ASSERT_EQ(r.status, otg::Status::ok);
-    EXPECT_NEAR(r.t_min, 2.1303669993121019, time_tol(2.1303669993121019));
-    ASSERT_TRUE(r.has_interval);
-    EXPECT_NEAR(r.t_begin, 2.4439692547304213, time_tol(2.4439692547304213));
-    EXPECT_NEAR(r.t_end, 3.0910817641394908, time_tol(3.0910817641394908));
-  }
+  expect_times(0, 27.245747470419449, 27.245762531846623, 136.68456705331471);
+  // case 1: the tiny move, an isolated t_min
+  expect_times(1, 9.0346374448379406e-06, 9.0346374448379406e-06, 5.5660068263445588);
+  // case 2, in closed form: t_min = 0 (at the target already). Ending at (0, 1) after T > 0
+  // needs an average velocity of 0, so v must go below 0 and back; with v >= -1 the fastest
+  // way is v: 1 -> -1 -> 1, two trapezoids of dv / amax + amax / jmax = 3 s, each of zero
+  // displacement (v antisymmetric about the middle of each): t_end = 6, and no T in (0, 6)
+  expect_times(2, 0.0, 0.0, 6.0);
+  // case 3: the three PosTriNegTri solutions
+  expect_times(3, 2.1303669993121019, 2.4439692547304213, 3.0910817641394908);
 }
 
 // The fixed-duration oracle (type4_reach.hpp) against closed forms.

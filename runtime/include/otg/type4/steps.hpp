@@ -4,6 +4,7 @@
 #pragma once
 
 #include <limits>
+#include <optional>
 
 #include <otg/generated/type4/trees.hpp>
 #include <otg/status.hpp>
@@ -248,7 +249,7 @@ Status step2(const Trees& trees, const DofProblem<T>& q, const T& t_sync, DofTra
   const Context<T> start = c;
   const int segs = traj.count;
   const T a_prec = num::precision(T(q.amax * (1 + t_sync)));
-  DofTrajectory<T> fallback;
+  std::optional<DofTrajectory<T>> fallback;  // (no storage touched unless one is kept)
   Profile fallback_profile = Profile::None;
   T fallback_left{};
   for (int k = 0; k < leaf.count; ++k) {
@@ -263,7 +264,7 @@ Status step2(const Trees& trees, const DofProblem<T>& q, const T& t_sync, DofTra
       return Status::ok;
     }
     if (fallback_profile == Profile::None) {  // the first of the inexact ones
-      fallback = traj;
+      fallback.emplace(traj);
       fallback_profile = own;
       fallback_left = c.t;
     }
@@ -271,7 +272,7 @@ Status step2(const Trees& trees, const DofProblem<T>& q, const T& t_sync, DofTra
     traj.count = segs;
   }
   if (fallback_profile == Profile::None) return Status::no_solution;
-  traj = fallback;
+  traj = *fallback;
   profile = fallback_profile;
   retime(traj, T(t_sync - fallback_left), t_sync, q.amax);
   traj.end = {q.pt, q.vt, T(0)};

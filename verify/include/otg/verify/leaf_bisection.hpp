@@ -8,6 +8,8 @@
 #include <limits>
 #include <optional>
 
+#include <otg/dof_trajectory.hpp>
+
 namespace otg::verify {
 
 struct LocatedBoundary {
@@ -45,6 +47,31 @@ auto boundary_sides(const Case& bc, const LocatedBoundary& b, const Lerp& lerp) 
   using Draw = decltype(lerp(bc.a, bc.b, 0.0));
   return BoundarySides<Draw>{lerp(bc.a, bc.b, b.lo), lerp(bc.a, bc.b, b.hi), bc.ta + b.lo * (bc.tb - bc.ta),
                              bc.ta + b.hi * (bc.tb - bc.ta)};
+}
+
+// A boundary of a tree on the segment bc, located and solved on both sides: leaf_at(problem, t)
+// is the leaf the tree reaches, solve(problem, t, trajectory, profile) the family's Step 2
+// (false: no profile; the segment may leave the feasible durations). Nothing when the segment
+// crosses no boundary or a side has no profile.
+template <class Draw, class Profile>
+struct SolvedBoundary {
+  LocatedBoundary where;
+  BoundarySides<Draw> sides;
+  DofTrajectory<double> lo, hi;
+  Profile profile_lo{}, profile_hi{};
+};
+
+template <class Profile, class Case, class LeafAt, class Lerp, class Solve>
+auto solve_boundary(const Case& bc, const LeafAt& leaf_at, const Lerp& lerp, const Solve& solve)
+    -> std::optional<SolvedBoundary<decltype(lerp(bc.a, bc.b, 0.0)), Profile>> {
+  const auto located = locate_boundary([&](double s) {
+    return leaf_at(lerp(bc.a, bc.b, s), bc.ta + s * (bc.tb - bc.ta));
+  });
+  if (!located) return std::nullopt;
+  SolvedBoundary<decltype(lerp(bc.a, bc.b, 0.0)), Profile> r{*located, boundary_sides(bc, *located, lerp), {}, {}};
+  if (!solve(r.sides.lo, r.sides.t_lo, r.lo, r.profile_lo) || !solve(r.sides.hi, r.sides.t_hi, r.hi, r.profile_hi))
+    return std::nullopt;
+  return r;
 }
 
 // The first of 17 equally spaced times in [0, t] at which the trajectories x and y (at(t): p, v,

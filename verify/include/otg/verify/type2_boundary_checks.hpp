@@ -68,24 +68,23 @@ inline BoundaryCase boundary_case(const Draw& d, int which, double u, double rel
 template <class Trees, class P>
 Failure check_boundary(const Trees& trees, const BoundaryCase& bc, P& pr, bool& applicable) {
   applicable = false;
-  const auto located = locate_boundary([&](double s) {
-    return tree2_leaf(trees, lerp(bc.a, bc.b, s), bc.ta + s * (bc.tb - bc.ta));
-  });
-  if (!located) return {};
-  const auto [dl, dh, tl, th] = boundary_sides(bc, *located, lerp);
-  DofTrajectory<double> ra, rb;
-  gen::type2::Profile pa{}, pb{};
-  // both sides must be feasible durations (the segment may leave the feasible set)
-  if (otg::type2::step2(trees, problem(dl), tl, ra, pa, pr.t2) != Status::ok) return {};
-  if (otg::type2::step2(trees, problem(dh), th, rb, pb, pr.t2) != Status::ok) return {};
+  const auto b = solve_boundary<gen::type2::Profile>(
+      bc, [&](const Draw& d, double t) { return tree2_leaf(trees, d, t); }, lerp,
+      [&](const Draw& d, double t, DofTrajectory<double>& tr, gen::type2::Profile& prof) {
+        return otg::type2::step2(trees, problem(d), t, tr, prof, pr.t2) == Status::ok;
+      });
+  if (!b) return {};
   applicable = true;
+  const Draw& dl = b->sides.lo;
+  const double tl = b->sides.t_lo;
+  const DofTrajectory<double>&ra = b->lo, &rb = b->hi;
   // (a cruise velocity is fixed only up to the position precision over the time it lasts, at
   // most t_sync: for very short motions the velocities may differ by ptol / t_sync)
   const double ptol = boundary_position_tol(dl), vtol = boundary_velocity_tol(dl) + ptol / tl;
   if (const auto t = first_difference(ra, rb, tl, ptol, vtol, std::numeric_limits<double>::infinity())) {
     const auto sa = ra.at(*t), sb = rb.at(*t);
-    return message("boundary ", trees.t2.nodes[located->leaf_lo].id, " | ", trees.t2.nodes[located->leaf_hi].id, " (",
-                   gen::type2::profile_name(pa), " | ", gen::type2::profile_name(pb), ") at t_sync ", tl, ": at t = ", *t,
+    return message("boundary ", trees.t2.nodes[b->where.leaf_lo].id, " | ", trees.t2.nodes[b->where.leaf_hi].id, " (",
+                   gen::type2::profile_name(b->profile_lo), " | ", gen::type2::profile_name(b->profile_hi), ") at t_sync ", tl, ": at t = ", *t,
                    " positions ", sa.p, " / ", sb.p, ", velocities ", sa.v, " / ", sb.v, "; problem ", to_json(dl));
   }
   return {};

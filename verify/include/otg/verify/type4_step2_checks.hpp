@@ -25,9 +25,8 @@
 // Tolerances (check_trajectory): the end state within max(1e-8, 2 s) of the target position
 // (s = position_slack: 1000 eps of the problem's position scale, the runtime's eps_p with the
 // motion's duration, which Step 2 accepts twice: a state off a surface by eps_p, and its own
-// result), max(1e-8, velocity_slack) of its velocity and max(1e-10, 2 * 1000 eps amax (1 + t))
-// of acceleration 0 (the acceptance of step2_solvers.hpp `finish` on the solver's own end state,
-// and as much again for the trajectory's evaluation of the same phases); the absolute parts are the
+// result), max(1e-8, velocity_slack) of its velocity and max(1e-10, 1000 eps amax (1 + t)) of
+// acceleration 0 (the acceptance of step2_solvers.hpp `finish`); the absolute parts are the
 // issue's 1e-8 / 1e-10 for inputs of the magnitude of the reference files, the relative parts
 // the same contract for the scaled units of the inputs (type4_inputs.hpp). The limits hold to
 // 1e-12 relative (type4_trajectory_checks.hpp). The oracle's verdict needs a margin: a duration
@@ -100,7 +99,7 @@ inline std::string describe(const ReachAt& r) {
 inline trajectory::EndTol end_tol(const Draw& d, double t) {
   constexpr double eps = std::numeric_limits<double>::epsilon();
   return {std::fmax(1e-8, 2 * position_slack(d, t)), std::fmax(1e-8, velocity_slack(d)),
-          std::fmax(1e-10, 2 * 1000 * eps * d.amax * (1 + t)), true};
+          std::fmax(1e-10, 1000 * eps * d.amax * (1 + t)), true};
 }
 
 // One DOF's Step 2 trajectory for duration t: it lasts t, starts at the initial state, joins,
@@ -265,17 +264,16 @@ int tree2_leaf(const Trees& trees, const Draw& d, double t) {
 template <class Trees, class P>
 Failure check_boundary(const Trees& trees, const BoundaryCase& bc, P& pr, bool& applicable) {
   applicable = false;
-  const auto located = locate_boundary([&](double s) {
-    return tree2_leaf(trees, lerp(bc.a, bc.b, s), bc.ta + s * (bc.tb - bc.ta));
-  });
-  if (!located) return {};
-  const auto [dl, dh, tl, th] = boundary_sides(bc, *located, lerp);
-  DofTrajectory<double> ra, rb;
-  gen::type4::Profile pa{}, pb{};
-  // both sides must be feasible durations (the segment may leave the feasible set)
-  if (otg::type4::step2(trees, problem(dl), tl, ra, pa, pr.t2) != Status::ok) return {};
-  if (otg::type4::step2(trees, problem(dh), th, rb, pb, pr.t2) != Status::ok) return {};
+  const auto b = solve_boundary<gen::type4::Profile>(
+      bc, [&](const Draw& d, double t) { return tree2_leaf(trees, d, t); }, lerp,
+      [&](const Draw& d, double t, DofTrajectory<double>& tr, gen::type4::Profile& prof) {
+        return otg::type4::step2(trees, problem(d), t, tr, prof, pr.t2) == Status::ok;
+      });
+  if (!b) return {};
   applicable = true;
+  const Draw& dl = b->sides.lo;
+  const double tl = b->sides.t_lo;
+  const DofTrajectory<double>&ra = b->lo, &rb = b->hi;
   double ptol = 1e-7 * (1 + std::fabs(dl.p) + std::fabs(dl.pt) + dl.vmax * tl);
   double vtol = 1e-7 * (1 + dl.vmax + std::fabs(dl.v)) + 2 * position_slack(dl, tl) / tl;
   // (a half whose velocity change lies within the halves' velocity precision vtol vanishes,
@@ -307,9 +305,9 @@ Failure check_boundary(const Trees& trees, const BoundaryCase& bc, P& pr, bool& 
   }
   if (const auto t = first_difference(ra, rb, tl, ptol, vtol, atol)) {
     const auto sa = ra.at(*t), sb = rb.at(*t);
-    return message("[wrong] boundary ", trees.t2.nodes[located->leaf_lo].id, " | ",
-                   trees.t2.nodes[located->leaf_hi].id, " (", gen::type4::profile_name(pa), " | ",
-                   gen::type4::profile_name(pb), ") at t_sync ", tl, ": at t = ", *t, " positions ", sa.p, " / ", sb.p,
+    return message("[wrong] boundary ", trees.t2.nodes[b->where.leaf_lo].id, " | ",
+                   trees.t2.nodes[b->where.leaf_hi].id, " (", gen::type4::profile_name(b->profile_lo), " | ",
+                   gen::type4::profile_name(b->profile_hi), ") at t_sync ", tl, ": at t = ", *t, " positions ", sa.p, " / ", sb.p,
                    ", velocities ", sa.v, " / ", sb.v, ", accelerations ", sa.a, " / ", sb.a, "; problem ", to_json(dl));
   }
   return {};
