@@ -60,6 +60,11 @@ target_link_libraries(otg_type4_step1_cases_test PRIVATE otg::verify GTest::gtes
 target_compile_options(otg_type4_step1_cases_test PRIVATE -Wall -Wextra)
 add_test(NAME type4_step1_cases COMMAND otg_type4_step1_cases_test)
 
+add_executable(otg_type4_sync_cases_test type4_sync_cases_test.cpp)
+target_link_libraries(otg_type4_sync_cases_test PRIVATE otg::verify GTest::gtest_main)
+target_compile_options(otg_type4_sync_cases_test PRIVATE -Wall -Wextra)
+add_test(NAME type4_sync_cases COMMAND otg_type4_sync_cases_test)
+
 # The tree interpreter against the generated code (bitwise), and the mutation test machinery.
 add_executable(otg_interpreter_test interpreter_test.cpp)
 target_link_libraries(otg_interpreter_test PRIVATE otg::verify otg_tree_interpreter GTest::gtest_main)

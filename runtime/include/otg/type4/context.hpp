@@ -135,8 +135,13 @@ struct Context : PhaseLog<T> {
     return -type4::dip_junction(f, T(-vtop), vmax);
   }
 
-  // Apply jerk u for duration d (>= 0), integrating eq. 5 exactly.
+  // Apply jerk u for duration d (>= 0), integrating eq. 5 exactly. A hold (u = 0) at the
+  // acceleration limit runs at exactly +-amax: a state that reached the limit by a jerk phase lies
+  // there only to rounding, which a long hold would integrate (amax (1 + 6.5e-13) for 7e5 s ends
+  // 6e-13 beyond the velocity its half was solved for, and beyond vmax at a cruise at vmax).
   bool phase(const T& u, const T& d) noexcept {
+    using std::abs;
+    if (u == T(0) && a != T(0) && abs(abs(a) - amax) <= num::tol(amax)) a = a > T(0) ? amax : T(-amax);
     if (!this->valid(u, d) || !this->record(d, p, v, a, u)) return false;
     p += d * (v + d * (a / 2 + d * u / 6));
     v += d * (a + d * u / 2);

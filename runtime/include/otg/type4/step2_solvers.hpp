@@ -73,16 +73,24 @@ int admissible(const Time& time, const T& lo, const T& hi, const T& t, const T& 
 // pieces end where T(r) = t within the loose tolerance ttol). Clamping tc to 0 would move the end
 // by r |tc| (the cruise velocity times the excess, e.g. 3.6e-10 at vj = 6.7 with tc = -5.4e-11
 // at t_min, where the admissible set is the one point T(r) = t). Newton on T(r) = t moves r there
-// instead, which moves the position by X' dr only. Steps are kept while they reduce |T - t| and
-// stay in [lo, hi].
-template <class T, class Time>
-T onto_time(const Time& time, T r, const T& t, const T& lo, const T& hi) {
+// instead, which moves the position by X' dr only. Steps are kept while they reduce |T - t|; a
+// step beyond [lo, hi] goes to that end instead, kept only while X stays within eps of the
+// distance d there: where X is flat within eps over the piece (a long motion whose piece is a
+// few ulps of velocity wide) every point of it is a root of X, and the one that ends on time is
+// the end where T = t (the Newton step cannot reach it: T is steep there, or has a kink).
+template <class T, class Time, class X>
+T onto_time(const Time& time, const X& x, const T& d, const T& eps, T r, const T& t, const T& lo, const T& hi) {
   using std::abs;
   Dual<T> y = time(Dual<T>::variable(r));
   for (int k = 0; k < 4 && y.x > t; ++k) {
     if (!(y.d != T(0)) || !num::is_finite(y.d)) break;
-    const T next = r - (y.x - t) / y.d;
-    if (!(next >= lo && next <= hi)) break;
+    T next = r - (y.x - t) / y.d;
+    const bool clamped = !(next >= lo && next <= hi);
+    if (clamped) {
+      if (!num::is_finite(next)) break;
+      next = next < lo ? lo : hi;
+      if (next == r || !(abs(value_of(x(Dual<T>(next))) - d) <= eps)) break;
+    }
     const Dual<T> yn = time(Dual<T>::variable(next));
     if (!(abs(yn.x - t) < abs(y.x - t))) break;
     r = next;
@@ -179,7 +187,7 @@ bool solve_cruise_family(Context<T>& c, const Shape& sh) {
     T r[2];
     const int n = crossings_with(x, pieces[k][0], pieces[k][1], f.d, f.eps_p, kMonotone, r);
     for (int i = 0; i < n; ++i) {
-      r[i] = onto_time(time, r[i], t, pieces[k][0], pieces[k][1]);
+      r[i] = onto_time(time, x, f.d, f.eps_p, r[i], t, pieces[k][0], pieces[k][1]);
       Half<T> h1 = half(f.v, f.a, r[i], f.amax, f.jmax, f.vtol);
       Half<T> h2 = half(r[i], T(0), f.vt, f.amax, f.jmax, f.vtol);
       T tc = t - h1.duration() - h2.duration();
@@ -255,7 +263,7 @@ bool solve_ramp_cruise(Context<T>& c, const Shape& sh) {
     T r[2 * kRampPieces];
     const int n = crossings_pieces<kRampPieces>(x, pieces[k][0], pieces[k][1], T(c.pt - c.p), c.eps_p, r);
     for (int i = 0; i < n; ++i) {
-      r[i] = onto_time(time, r[i], t, pieces[k][0], pieces[k][1]);
+      r[i] = onto_time(time, x, T(c.pt - c.p), c.eps_p, r[i], t, pieces[k][0], pieces[k][1]);
       const Ramp<T> rp = ramp(c.v, c.a, T(m * r[i]), c.vt, c.amax, c.jmax);
       if (!rp.ok) continue;
       T tc = t - rp.duration();

@@ -239,34 +239,49 @@ Status step2(const Trees& trees, const DofProblem<T>& q, const T& t_sync, DofTra
   c.sink = &traj;
   const auto leaf = trees.t2.evaluate(c, probe);
   if (!leaf.ok()) return Status::action_failed;
-  // A solver accepts phases that end off t_sync by up to loose_tol (states fed back online lie
-  // on the surfaces only up to rounding); the trajectory is then retimed to t_sync (its last
-  // cruise absorbs the difference c.t; without one the last phase is stretched, which moves the
-  // end acceleration by jmax |c.t|). A profile whose phases end off t_sync by more than the
-  // acceleration precision allows is kept only as a fallback while the leaf's later candidates
-  // are tried (one may end exactly: e.g. at a t_min of a ramp, the cruise family at its end vj = o
-  // takes 1.3e-10 s too long, the ramp itself none).
+  // A solver accepts phases that end off t_sync by up to loose_tol and an end off the target by
+  // up to twice the position precision (states fed back online lie on the surfaces only up to
+  // rounding); the trajectory is then retimed to t_sync (retime: its cruise absorbs the
+  // difference c.t, which moves the end by v c.t; a hold or the last phase moves velocity or
+  // acceleration too). The retimed trajectory is taken when its forward end is the target within
+  // the precision of the problem (miss() <= 1: position eps_p, velocity the halves' vtol or the
+  // velocity precision, acceleration precision(amax (1 + t_sync))); otherwise it is kept, the
+  // best one so far, while the leaf's later candidates are tried (one may end exactly: e.g. at a
+  // t_min of a ramp, the cruise family at its end vj = o takes 1.3e-10 s too long, the ramp
+  // itself none; at a long motion's t_min the cruise family misses by 1e-8 where the ramp lands).
   const Context<T> start = c;
   const int segs = traj.count;
-  const T a_prec = num::precision(T(q.amax * (1 + t_sync)));
+  using std::abs;
+  // (the segments start at absolute times: the last one's duration rounds by a few ulps of t_sync,
+  // dt, over which the end moves by speed dt, acceleration dt and jerk dt)
+  const T dt = T(4) * std::numeric_limits<T>::epsilon() * t_sync;
+  const T v_scale = num::precision(T(q.vmax + abs(q.v) + abs(q.vt) + q.amax * t_sync));
+  const T p_prec = c.eps_p + (q.vmax + abs(q.v) + abs(q.vt)) * dt;
+  const T v_prec = (c.vtol > v_scale ? c.vtol : v_scale) + q.amax * dt;
+  const T a_prec = num::precision(T(q.amax * (1 + t_sync))) + q.jmax * dt;
+  auto miss = [&](const DofTrajectory<T>& tr) {
+    const MotionState<T> e = tr.count == 0 ? MotionState<T>{q.p, q.v, q.a}
+                                           : tr.segments[static_cast<std::size_t>(tr.count - 1)].at(tr.duration);
+    const T mp = abs(e.p - q.pt) / p_prec, mv = abs(e.v - q.vt) / v_prec, ma = abs(e.a) / a_prec;
+    return mp > mv ? (mp > ma ? mp : ma) : (mv > ma ? mv : ma);
+  };
   std::optional<DofTrajectory<T>> fallback;  // (no storage touched unless one is kept)
   Profile fallback_profile = Profile::None;
-  T fallback_left{};
+  T fallback_miss{};
   for (int k = 0; k < leaf.count; ++k) {
     if (!solve_profile(leaf.profiles[k], c)) continue;
     const Profile own = c.sign < T(0) ? mirror(leaf.profiles[k]) : leaf.profiles[k];
-    using std::abs;
-    const bool exact = q.jmax * abs(c.t) <= a_prec;
-    if (exact || (fallback_profile == Profile::None && k + 1 == leaf.count)) {
+    retime(traj, T(t_sync - c.t), t_sync, q.amax);
+    const T m = miss(traj);
+    if (m <= T(1)) {
       profile = own;
-      retime(traj, T(t_sync - c.t), t_sync, q.amax);
       traj.end = {q.pt, q.vt, T(0)};
       return Status::ok;
     }
-    if (fallback_profile == Profile::None) {  // the first of the inexact ones
-      fallback.emplace(traj);
+    if (num::is_finite(m) && (fallback_profile == Profile::None || m < fallback_miss)) {
+      fallback = traj;
       fallback_profile = own;
-      fallback_left = c.t;
+      fallback_miss = m;
     }
     c = start;
     traj.count = segs;
@@ -274,7 +289,6 @@ Status step2(const Trees& trees, const DofProblem<T>& q, const T& t_sync, DofTra
   if (fallback_profile == Profile::None) return Status::no_solution;
   traj = *fallback;
   profile = fallback_profile;
-  retime(traj, T(t_sync - fallback_left), t_sync, q.amax);
   traj.end = {q.pt, q.vt, T(0)};
   return Status::ok;
 }
