@@ -58,8 +58,8 @@ const std::vector<Case> kCases = {
 };
 // clang-format on
 
-TEST(Type4SyncCases, EachPassesTheSyncCheck) {
-  for (const auto& c : kCases) {
+void expect_sync_passes(const std::vector<Case>& cases) {
+  for (const auto& c : cases) {
     t4::SyncCase sc;
     sc.dofs = c.dofs;
     t4::SyncStats stats;
@@ -69,5 +69,20 @@ TEST(Type4SyncCases, EachPassesTheSyncCheck) {
     EXPECT_FALSE(f.has_value()) << c.why << ": " << f.value_or("");
   }
 }
+
+TEST(Type4SyncCases, EachPassesTheSyncCheck) { expect_sync_passes(kCases); }
+
+// One DOF alone (t_sync = its t_min), checked like a DOF of a sync case.
+const std::vector<Case> kSingleCases = {
+  {"a Tri whose peak lies 1.2e-12 (relative) below a small amax (0.0085): its empty hold must not "
+   "move the peak onto amax (the down phase, timed from the peak, then ended 6e-14 beyond vmax)",
+   {{-3.4807841970056614, 0.005422420416545128, 0.0005761530937969751, -2.0230135865032195,
+     0.04178839623704238, 0.056313432511632865, 0.008520831947542403, 0.001423406568314828}}},
+  {"the same with a Trap second half (amax 1.4e-5)",
+   {{-0.007731365631075827, 0.0002525173139878346, -4.21733150951676e-07, 0.03537717846170066,
+     7.909146087535171e-05, 0.00042144800270348207, 1.4241967815469254e-05, 1.200165105393675e-06}}},
+};
+
+TEST(Type4SyncCases, SingleDofsReachTheirTargets) { expect_sync_passes(kSingleCases); }
 
 }  // namespace

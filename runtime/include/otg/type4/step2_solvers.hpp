@@ -105,6 +105,32 @@ T scale_p(const Context<T>& c) {
   return abs(c.p) + abs(c.pt) + (abs(c.v) + abs(c.vt) + c.vmax) * (c.t + c.amax / c.jmax);
 }
 
+// The two halves of the cruise family at the last few junction velocities, keyed by vj exactly:
+// a solve evaluates T and X at the same points (the bracket's ends for T = t and again for X, the
+// roots of T = t as ends of the pieces, the final junction after onto_time), and the halves are
+// most of the cost of an evaluation.
+template <class T, int N = 4>
+struct PairMemo {
+  T key[N]{};
+  Half<T> h1[N], h2[N];
+  int size = 0, next = 0;
+  template <class Make>
+  void get(const T& vj, Half<T>& a, Half<T>& b, const Make& make) {
+    for (int i = 0; i < size; ++i)
+      if (key[i] == vj) {
+        a = h1[i];
+        b = h2[i];
+        return;
+      }
+    make(vj, a, b);
+    key[next] = vj;
+    h1[next] = a;
+    h2[next] = b;
+    next = (next + 1) % N;
+    if (size < N) ++size;
+  }
+};
+
 // Apply phases (own-frame jerks) and check the precision contract at the end. The velocity is
 // accepted within the halves' velocity precision c.vtol as well: a half whose velocity change
 // lies below it vanishes (half.hpp), which leaves up to vtol (the problem's eps_v, from the state
@@ -150,9 +176,13 @@ bool solve_cruise_family(Context<T>& c, const Shape& sh) {
   // The time T(vj) of the halves and the position X(vj) = pair_dist(f, vj) + vj * (t - T(vj)),
   // evaluated in Dual<T> (a variable, d = 1, or a constant, d = 0) with the slopes of half.hpp:
   //   T' = T1' + T2',  X' = D1' + D2' + (t - T) - vj T'
-  auto slopes = [&f](const T& vj, Half<T>& h1, Half<T>& h2) {
+  PairMemo<T> memo;
+  auto halves = [&f](const T& vj, Half<T>& h1, Half<T>& h2) {
     h1 = half(f.v, f.a, vj, f.amax, f.jmax, f.vtol);
     h2 = half(vj, T(0), f.vt, f.amax, f.jmax, f.vtol);
+  };
+  auto slopes = [&f, &memo, &halves](const T& vj, Half<T>& h1, Half<T>& h2) {
+    memo.get(vj, h1, h2, halves);
     const HalfSlope<T> s1 = slope_at_end(h1, vj, f.jmax), s2 = slope_at_start(h2, vj, f.jmax);
     return HalfSlope<T>{s1.dist + s2.dist, s1.time + s2.time};
   };
@@ -188,8 +218,8 @@ bool solve_cruise_family(Context<T>& c, const Shape& sh) {
     const int n = crossings_with(x, pieces[k][0], pieces[k][1], f.d, f.eps_p, kMonotone, r);
     for (int i = 0; i < n; ++i) {
       r[i] = onto_time(time, x, f.d, f.eps_p, r[i], t, pieces[k][0], pieces[k][1]);
-      Half<T> h1 = half(f.v, f.a, r[i], f.amax, f.jmax, f.vtol);
-      Half<T> h2 = half(r[i], T(0), f.vt, f.amax, f.jmax, f.vtol);
+      Half<T> h1, h2;
+      memo.get(r[i], h1, h2, halves);
       T tc = t - h1.duration() - h2.duration();
       // A half next to vanishing (vj within ~1e-11 of vt, or of o): its time ~ 2 sqrt(|dv| /
       // jmax) moves by more than |tc| per ulp of vj, so onto_time cannot reach T = t. Its peak then
