@@ -42,17 +42,10 @@ set(OTG_TYPE4_STEP2_SAMPLES 2000 CACHE STRING "random cases per Type IV Step 2 p
 add_executable(otg_type4_step2_properties type4_step2_properties_test.cpp)
 target_link_libraries(otg_type4_step2_properties PRIVATE otg::verify rapidcheck_gtest GTest::gtest_main)
 target_compile_options(otg_type4_step2_properties PRIVATE -Wall -Wextra)
-# (a), (b), (d), (e) run in CI; (c) fails today on this seed (issue 4 open: case 1634, a Trap/Tri
-# boundary 2.111 | 2.110 of a state within 3e-14 of the acceleration limit whose sides differ by
-# 1.9e-3 amax in acceleration; trees/type4/README.md "Known limits"): the full set runs as
-# type4_step2_properties_all (`ctest -R type4_step2_properties_all -C all`, or the binary).
-add_test(NAME type4_step2_properties COMMAND otg_type4_step2_properties
-         --gtest_filter=-Type4Step2.BoundariesAgree)
-add_test(NAME type4_step2_properties_all COMMAND otg_type4_step2_properties)
-set_tests_properties(type4_step2_properties type4_step2_properties_all PROPERTIES
+add_test(NAME type4_step2_properties COMMAND otg_type4_step2_properties)
+set_tests_properties(type4_step2_properties PROPERTIES
   ENVIRONMENT "RC_PARAMS=max_success=${OTG_TYPE4_STEP2_SAMPLES} seed=20261217 max_size=100"
   TIMEOUT 300)
-set_tests_properties(type4_step2_properties_all PROPERTIES DISABLED TRUE)
 
 # Type IV Step 1 on fixed problems the properties once failed, and the fixed-duration oracle.
 add_executable(otg_type4_step1_cases_test type4_step1_cases_test.cpp)

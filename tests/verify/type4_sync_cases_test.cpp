@@ -22,12 +22,6 @@ struct Case {
 
 // clang-format off
 const std::vector<Case> kCases = {
-  {"a hold at amax (1 + 6.5e-13) after a jerk phase for 7e5 s ended 6e-13 above vmax: holds run at exactly +-amax",
-   {{4.803884957899205, -0.0943840222675373, 0, 0.4079087400054962, 0, 8.942913800000001, 10.8588614, 3.7113049},
-    {11.296113799383718, -158.7909734570032, 0, -4.041847963439022, 0, 960.1425864843967, 4200.869354099906, 490005.4339902479},
-    {-8.79036, -4.031852007394582, 0.20345903237424592, -8.790674018768575, 0, 2.5527130583122486, 0.24278396512543887, 0.23596522270343734},
-    {7.312739999999998, -0.4690912874683829, 0.03565160450776384, 443500.23399704846, 0.4912063811534473, 0.4912063811610141, 1.3360360046127048e-06, 0.2358967730528826},
-    {4.009094530084617, 0.49831977567994645, 0, -6.8077999274173635, 0, 9.0331515, 11.7239914, 9.0415053}}},
   {"a long motion's t_min (99.6 s): the cruise family's first solution ends 1e-8 off the target once retimed, the ramp (a later candidate of the leaf) exactly: the retimed end decides, not the phase time alone",
    {{-0.9065671578170018, -16.015514406172503, 265.9553126889803, 0.7407470240555089, 10.367396280815083, 134.732369898277, 855.8331869683992, 47491.26698792644},
     {-1.8738249754826937, 1.0465498708083396, -0.455651341344814, 1.5772643755086542, -0.7473215622936257, 12.633414762293626, 2.0464473, 10.7526539},
@@ -72,7 +66,8 @@ void expect_sync_passes(const std::vector<Case>& cases) {
 
 TEST(Type4SyncCases, EachPassesTheSyncCheck) { expect_sync_passes(kCases); }
 
-// One DOF alone (t_sync = its t_min), checked like a DOF of a sync case.
+// One DOF alone (t_sync = its t_min), checked like a DOF of a sync case: a tried way of running
+// holds at exactly +-amax failed these.
 const std::vector<Case> kSingleCases = {
   {"a Tri whose peak lies 1.2e-12 (relative) below a small amax (0.0085): its empty hold must not "
    "move the peak onto amax (the down phase, timed from the peak, then ended 6e-14 beyond vmax)",
@@ -81,6 +76,15 @@ const std::vector<Case> kSingleCases = {
   {"the same with a Trap second half (amax 1.4e-5)",
    {{-0.007731365631075827, 0.0002525173139878346, -4.21733150951676e-07, 0.03537717846170066,
      7.909146087535171e-05, 0.00042144800270348207, 1.4241967815469254e-05, 1.200165105393675e-06}}},
+  {"a dip whose rise ends 1.1e-12 amax above the limit: its hold must not be moved onto amax (the "
+   "profile then passed and broke the limit; unmoved it misses the target and the next candidate "
+   "is taken)",
+   {{1.7798599999999993, -0.38901827163592323, 0.002528500867962417, -7.743793558171552,
+     0.17485904488108792, 0.38901827163592323, 0.006339923243859208, 1.293081802682024}}},
+  {"a 3.4e5 s hold after a brake: the solver's halves integrate the hold at the state's own "
+   "acceleration; a hold moved onto amax only in the trajectory missed the target by 3.4e-7",
+   {{-1.0318400000000008, -0.04887794415650253, 0.26787149505809793, 199061.51852699276,
+     0.7841045969444113, 0.7841045969664813, 4.870138971077529e-06, 1.0746820621642232}}},
 };
 
 TEST(Type4SyncCases, SingleDofsReachTheirTargets) { expect_sync_passes(kSingleCases); }

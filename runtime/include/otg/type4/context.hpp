@@ -135,17 +135,8 @@ struct Context : PhaseLog<T> {
     return -type4::dip_junction(f, T(-vtop), vmax);
   }
 
-  // Apply jerk u for duration d (>= 0), integrating eq. 5 exactly. A hold (u = 0, d > 0) at the
-  // acceleration limit runs at exactly +-amax: a state that reached the limit by a jerk phase lies
-  // there only to rounding, which a long hold would integrate (amax (1 + 6.5e-13) for 7e5 s ends
-  // 6e-13 beyond the velocity its half was solved for, and beyond vmax at a cruise at vmax; the
-  // rounding is that of the jerk phase's start, e.g. a brake from 0.036 down to amax = 1.3e-6, so
-  // the band is num::tol(amax), absolute below amax = 1). Every hold of a profile lies at +-amax
-  // (or at 0: a cruise); an empty hold (d = 0) is none: a triangle's peak just below amax must
-  // stay, or its down phase, timed from the peak, ends off a = 0 (6e-14 beyond vmax at amax 0.0085).
+  // Apply jerk u for duration d (>= 0), integrating eq. 5 exactly.
   bool phase(const T& u, const T& d) noexcept {
-    using std::abs;
-    if (u == T(0) && d > T(0) && a != T(0) && abs(abs(a) - amax) <= num::tol(amax)) a = a > T(0) ? amax : T(-amax);
     if (!this->valid(u, d) || !this->record(d, p, v, a, u)) return false;
     p += d * (v + d * (a / 2 + d * u / 6));
     v += d * (a + d * u / 2);

@@ -260,7 +260,7 @@ int tree2_leaf(const Trees& trees, const Draw& d, double t) {
 // jmax dt). A cruise velocity is fixed only up to the position precision over the time it
 // lasts (at most t): velocities also within 2 s / t. A dropped triangle of the halves' velocity
 // precision adds to velocity and acceleration (below), and the tolerances are at least twice what
-// the trajectory of the low side moves by when its target moves by -+2 s (below).
+// the trajectory of the low side moves by when its target moves within -+2 s (below).
 template <class Trees, class P>
 Failure check_boundary(const Trees& trees, const BoundaryCase& bc, P& pr, bool& applicable) {
   applicable = false;
@@ -283,14 +283,19 @@ Failure check_boundary(const Trees& trees, const BoundaryCase& bc, P& pr, bool& 
   double atol = 1e-7 * (dl.amax + dl.jmax * tl) + 2 * std::sqrt(dl.jmax * vtol_half);
   vtol += 2 * vtol_half;
   // ... and the precision band of the trajectory itself: how far it moves when the target moves
-  // by the position precision (2 s, Step 2's acceptance). The runtime's precision is relative to
-  // the problem's whole velocity range (eps_p has vmax (2 vmax / amax) in it), so for a motion far
-  // shorter than that range the profile's parameters are fixed only to eps_p / distance, and the
-  // two sides of a decision may differ by that much (e.g. 3.5e-6 amax in acceleration for a 1.6e-4
-  // motion with vmax = 37, eps_p = 1.6e-10).
-  for (double sg : {-1.0, 1.0}) {
+  // within the position precision (up to 2 s, Step 2's acceptance). The runtime's precision is
+  // relative to the problem's whole velocity range (eps_p has vmax (2 vmax / amax) in it), so for
+  // a motion far shorter than that range the profile's parameters are fixed only to eps_p /
+  // distance, and the two sides of a decision may differ by that much (e.g. 3.5e-6 amax in
+  // acceleration for a 1.6e-4 motion with vmax = 37, eps_p = 1.6e-10). The target moves by 2 s
+  // and by smaller fractions of s: where a family's position is flat within the precision over
+  // its whole range (a 1.5 ms motion whose family misses the target by 3.3e-10 to 4.6e-10 at
+  // every junction velocity, s = 3.3e-8), a move by 2 s leaves no solution at all, while a move
+  // of a few 1e-10 shifts the junction across the range: the members the precision admits.
+  const double s_move = position_slack(dl, tl);
+  for (double move : {-2.0, 2.0, -0.5, 0.5, -1.0 / 8, 1.0 / 8, -1.0 / 32, 1.0 / 32, -1.0 / 128, 1.0 / 128}) {
     Draw moved = dl;
-    moved.pt = dl.pt + sg * 2 * position_slack(dl, tl);
+    moved.pt = dl.pt + move * s_move;
     DofTrajectory<double> rm;
     gen::type4::Profile pm{};
     const NoProbe none;
