@@ -250,7 +250,9 @@ Status step2(const Trees& trees, const DofProblem<T>& q, const T& t_sync, DofTra
   // t_min of a ramp, the cruise family at its end vj = o takes 1.3e-10 s too long, the ramp
   // itself none; at a long motion's t_min the cruise family misses by 1e-8 where the ramp lands).
   const Context<T> start = c;
-  const int segs = traj.count;
+  // the segments the tree's edges emitted (a brake): retime may move them (a hold of the brake
+  // taking the shift), so a rejected candidate restores them
+  const DofTrajectory<T> prefix = traj;
   using std::abs;
   // (the segments start at absolute times: the last one's duration rounds by a few ulps of t_sync,
   // dt, over which the end moves by speed dt, acceleration dt and jerk dt)
@@ -284,7 +286,7 @@ Status step2(const Trees& trees, const DofProblem<T>& q, const T& t_sync, DofTra
       fallback_miss = m;
     }
     c = start;
-    traj.count = segs;
+    traj = prefix;
   }
   if (fallback_profile == Profile::None) return Status::no_solution;
   traj = *fallback;
