@@ -85,8 +85,7 @@ T onto_time(const Time& time, const X& x, const T& d, const T& eps, T r, const T
   for (int k = 0; k < 4 && y.x > t; ++k) {
     if (!(y.d != T(0)) || !num::is_finite(y.d)) break;
     T next = r - (y.x - t) / y.d;
-    const bool clamped = !(next >= lo && next <= hi);
-    if (clamped) {
+    if (!(next >= lo && next <= hi)) {
       if (!num::is_finite(next)) break;
       next = next < lo ? lo : hi;
       if (next == r || !(abs(value_of(x(Dual<T>(next))) - d) <= eps)) break;

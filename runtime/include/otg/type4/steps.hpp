@@ -3,6 +3,7 @@
 // t1c with evaluate(Context<T>&, Probe&) and computes) so that the verifier can substitute trees.
 #pragma once
 
+#include <algorithm>
 #include <limits>
 #include <optional>
 
@@ -264,10 +265,10 @@ Status step2(const Trees& trees, const DofProblem<T>& q, const T& t_sync, DofTra
   auto miss = [&](const DofTrajectory<T>& tr) {
     const MotionState<T> e = tr.count == 0 ? MotionState<T>{q.p, q.v, q.a}
                                            : tr.segments[static_cast<std::size_t>(tr.count - 1)].at(tr.duration);
-    const T mp = abs(e.p - q.pt) / p_prec, mv = abs(e.v - q.vt) / v_prec, ma = abs(e.a) / a_prec;
-    return mp > mv ? (mp > ma ? mp : ma) : (mv > ma ? mv : ma);
+    using std::max;
+    return max(T(abs(e.p - q.pt) / p_prec), max(T(abs(e.v - q.vt) / v_prec), T(abs(e.a) / a_prec)));
   };
-  std::optional<DofTrajectory<T>> fallback;  // (no storage touched unless one is kept)
+  std::optional<DofTrajectory<T>> fallback;  // the best inexact one (no storage touched unless kept)
   Profile fallback_profile = Profile::None;
   T fallback_miss{};
   for (int k = 0; k < leaf.count; ++k) {
@@ -280,7 +281,7 @@ Status step2(const Trees& trees, const DofProblem<T>& q, const T& t_sync, DofTra
       traj.end = {q.pt, q.vt, T(0)};
       return Status::ok;
     }
-    if (num::is_finite(m) && (fallback_profile == Profile::None || m < fallback_miss)) {
+    if (num::is_finite(m) && (!fallback || m < fallback_miss)) {
       fallback = traj;
       fallback_profile = own;
       fallback_miss = m;
@@ -288,7 +289,7 @@ Status step2(const Trees& trees, const DofProblem<T>& q, const T& t_sync, DofTra
     c = start;
     traj = prefix;
   }
-  if (fallback_profile == Profile::None) return Status::no_solution;
+  if (!fallback) return Status::no_solution;
   traj = *fallback;
   profile = fallback_profile;
   traj.end = {q.pt, q.vt, T(0)};
