@@ -17,8 +17,8 @@
 //     the sorted distinct durations are t_min and (t_begin, t_end). The oracle allocates
 //     (std::vector, std::string): it is a reference, not a real-time implementation;
 //   t_sync: otg::synchronize (sync.hpp) with the same t_precision (otg::time_precision);
-//   Step 2: the same as the tree version, otg::type4::step2 (tree 2 and its solvers) at t_sync
-//     with calculate()'s retry at a t_min / t_begin a few ulps before t_sync. Step 2 needs one
+//   Step 2: the same as the tree version, otg::type4::step2_synced (tree 2 and its solvers at
+//     t_sync, with calculate()'s retry at a t_min / t_begin just before t_sync). Step 2 needs one
 //     profile of one duration, which tree 2 names; enumerating its families instead would need
 //     tree 2's edge actions (brake, mirroring) re-implemented, so the baseline keeps Step 2 fixed
 //     and the ratio measures the Step 1 decision trees against enumerating every family;
@@ -50,7 +50,7 @@ Result enumerate_all(const Input<N>& in, Trajectory<N>& out, double cycle, Outpu
   }
   const double t_sync = synchronize<double>(n, [&](std::size_t k) -> const DofTiming<double>& {
     return out.timing[k];
-  });
+  }).t;
   out.duration = t_sync;
   constexpr Profile all[] = {Profile::PosZeroPos, Profile::PosZeroNeg, Profile::NegZeroPos,
                              Profile::NegZeroNeg};
@@ -103,24 +103,21 @@ Result enumerate_all_type4(const Input<N>& in, Trajectory<N>& out, double cycle,
     t.t_end = r.t_end;
     t.t_precision = time_precision(q);
   }
-  const double t_sync = synchronize<double>(n, [&](std::size_t k) -> const DofTiming<double>& {
+  const SyncTime<double> sync = synchronize<double>(n, [&](std::size_t k) -> const DofTiming<double>& {
     return out.timing[k];
   });
+  const double t_sync = sync.t;
   out.duration = t_sync;
   if (t_sync > kMaxDuration) return Result::error_invalid_input;
   for (std::size_t k = 0; k < n; ++k) {
     const DofProblem<double> q = detail::problem_of(in, k);
     gen::type4::Profile prof{};
     out.dof[k].clear();
-    Status s = type4::step2(q, t_sync, out.dof[k], prof);
-    // as calculate(): t_sync a few ulps past a t_min or t_begin that opens a hole
+    // as calculate(): with the retry at a t_min or t_begin just before t_sync
     const DofTiming<double>& tk = out.timing[k];
-    const double slack = tk.t_precision + num::tol(t_sync);
-    for (const double& anchor : {tk.t_begin, tk.t_min}) {
-      if (s == Status::ok || !(anchor > 0) || !(t_sync - anchor <= slack) || t_sync < anchor) continue;
-      s = type4::step2(q, anchor, out.dof[k], prof);
-      if (s == Status::ok) out.dof[k].duration = t_sync;
-    }
+    const NoProbe none;
+    const Status s = type4::step2_synced(type4::GeneratedTrees{}, q, t_sync, tk.t_min, tk.t_begin, tk.t_precision,
+                                         sync.precision, out.dof[k], prof, none);
     if (s != Status::ok) return Result::error_no_solution;
     const MotionState<double> st = out.dof[k].at(cycle);
     o.new_position[k] = st.p;

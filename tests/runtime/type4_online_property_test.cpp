@@ -204,3 +204,30 @@ TEST(Type4OnlineProperty, RandomThreeDof) { run_random_online<3>(20261214, 40); 
 TEST(Type4OnlineProperty, RandomSixDof) { run_random_online<6>(20261215, 25); }
 
 }  // namespace
+
+// Problem 872 of the 1000-problem 6-DOF run: 1.0075 s before the end, DOFs 0 and 1 each have an
+// inoperative interval that opens at the instant DOF 2's t_min stands for (each time off it by up
+// to its DOF's precision); t_sync jumped by 18 s when synchronize() allowed one DOF's precision
+// only (sync.hpp). Cycle 0's input.
+TEST(Type4OnlineProperty, IntervalsOpeningAtTheSyncInstant) {
+  otg::Input<6> in;
+  in.current_position = {3.8791781939767769, 7.8994754149048187, -4.1335036618682581,
+                         6.0535900236267608, 0.077758206347172509, 3.1199963670356725};
+  in.current_velocity = {0.32997596853767347, 1.4146605961908687, 0.14394765070824356,
+                         -0.12029531749931882, 0, 0.35744718040093398};
+  in.current_acceleration = {-0.23528567450008664, -0.8411416825452428, 0.22626753427539584,
+                             0.013043984727674133, 1.2707668751676264, -0.70184437980904424};
+  in.target_position = {3.9025249966562532, 4.5997117480032159, -1.0809576803318417,
+                        -5.813096372770846, 4.5162955814298131, 5.9780842723533132};
+  in.target_velocity = {1.6465592714542414, 1.2726037743180285, -0.062645968285655163,
+                        -0.020651849519283512, 0, -0.2054468231801968};
+  in.max_velocity = {5.4598166765862697, 5.5985591945818349, 2.1484374055597342,
+                     0.1619961708800419, 10.124955531056106, 2.6378811101275921};
+  in.max_acceleration = {0.30523204292959893, 11.727429845658955, 6.8609210562550915,
+                         2.6791389238548504, 3.8837246940865904, 6.4166349911649831};
+  in.max_jerk = {3.86365307261813, 1.8594283633322786, 0.40299051354221138,
+                 1.6157324619538942, 10.628052694235564, 9.1465572332051455};
+  Stats st;
+  EXPECT_TRUE(run_one(in, 872, st));
+  EXPECT_EQ(st.failures, 0);
+}

@@ -100,9 +100,10 @@ Result calculate(const Input<N, T>& in, Trajectory<N, T>& out, Diagnostic& diag)
     tk.enabled = true;
     tk.t_precision = time_precision(q);
   }
-  const T t_sync = synchronize<T>(n, [&](std::size_t k) -> const DofTiming<T>& {
+  const SyncTime<T> sync = synchronize<T>(n, [&](std::size_t k) -> const DofTiming<T>& {
     return out.timing[k];
   });
+  const T t_sync = sync.t;
   out.duration = t_sync;
   if (t_sync > T(kMaxDuration)) {
     diag = {ErrorCode::out_of_range, -1, "duration"};
@@ -120,7 +121,7 @@ Result calculate(const Input<N, T>& in, Trajectory<N, T>& out, Diagnostic& diag)
       const DofTiming<T>& tk = out.timing[k];
       const NoProbe none;
       s = type4::step2_synced(type4::GeneratedTrees{}, q, t_sync, tk.t_min, tk.t_begin, tk.t_precision,
-                              out.dof[k], prof, none);
+                              sync.precision, out.dof[k], prof, none);
       out.profile[k] = gen::type4::profile_name(prof);
     } else {
       gen::type2::Profile prof{};

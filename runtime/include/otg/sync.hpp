@@ -17,31 +17,41 @@ struct DofTiming {
   T t_precision{};       // a time within this of t_begin counts as t_begin (precision contract)
 };
 
+// t_sync and the time precision of the DOF whose t_min or t_end it is (0 with no enabled DOF).
+template <class T>
+struct SyncTime {
+  T t{};
+  T precision{};
+};
+
 // `timing(k)` returns the DofTiming of DOF k, for k < dofs. With no enabled DOF, t_sync = 0.
 template <class T, class Timing>
-T synchronize(std::size_t dofs, Timing&& timing) {
-  T t{0};
+SyncTime<T> synchronize(std::size_t dofs, Timing&& timing) {
+  SyncTime<T> s;
   for (std::size_t k = 0; k < dofs; ++k) {
     const DofTiming<T>& d = timing(k);
-    if (d.enabled && t < d.t_min) t = d.t_min;
+    if (d.enabled && s.t < d.t_min) s = {d.t_min, d.t_precision};
   }
   // Each pass moves t to the end of an interval that contains it; t only grows, and an interval
   // once left cannot contain t again, so at most `dofs` moves happen. A t above t_begin by no
-  // more than the DOF's time precision (and rounding) is t_begin: online, the t_min of one DOF
-  // and the t_begin of another often stand for the same instant, reached along different paths
-  // of fed-back states; Step 2 reaches the target there within the position precision.
+  // more than the two time precisions involved (this DOF's, for its t_begin, and that of the DOF
+  // whose t_min or t_end t is), and rounding, is t_begin: online, the t_min of one DOF and the
+  // t_begin of another often stand for the same instant, reached along different paths of
+  // fed-back states, each computed within its own DOF's precision (two DOFs whose intervals both
+  // open at the instant t_min of a third: 2.8e-11 s and 6.9e-12 s off it, one DOF's precision
+  // 2.1e-11 s). Step 2 solves at t_begin and retimes to t (type4::step2_synced).
   for (bool moved = true; moved;) {
     moved = false;
     for (std::size_t k = 0; k < dofs; ++k) {
       const DofTiming<T>& d = timing(k);
-      if (d.enabled && d.has_interval && d.t_begin + d.t_precision + num::tol(t) < t &&
-          t < d.t_end) {
-        t = d.t_end;
+      if (d.enabled && d.has_interval && d.t_begin + d.t_precision + s.precision + num::tol(s.t) < s.t &&
+          s.t < d.t_end) {
+        s = {d.t_end, d.t_precision};
         moved = true;
       }
     }
   }
-  return t;
+  return s;
 }
 
 }  // namespace otg

@@ -297,10 +297,12 @@ Status step2(const Trees& trees, const DofProblem<T>& q, const T& t_sync, DofTra
 }
 
 // Step 2 at the synchronization time t_sync of a DOF whose Step 1 gave t_min and t_begin (0
-// without an interval) and whose time precision is t_precision (otg::time_precision). t_sync a
-// few ulps past a t_min or t_begin that opens a hole (two DOFs on their switching surfaces,
-// online): solve at that instant and retime it to t_sync (its last cruise absorbs the shift);
-// the end moves by at most speed * t_precision, i.e. the position precision. Where the feasible set is one point there
+// without an interval) and whose time precision is t_precision (otg::time_precision);
+// sync_precision is that of the DOF whose t_min or t_end t_sync is (SyncTime::precision). t_sync
+// a little past a t_min or t_begin that opens a hole (two DOFs on their switching surfaces,
+// online; by up to both precisions, synchronize): solve at that instant and retime it to t_sync
+// (its last cruise absorbs the shift); the end moves by speed * the shift, about the position
+// precision. Where the feasible set is one point there
 // (an isolated t_min: t_begin = t_min), rounding may put it a few ulps before the computed time:
 // the instant tol(anchor) (256 ulps) earlier is tried too. Last, where Step 1's t_min (or t_end)
 // lies a rounding before the exact one (the target a little beyond the positions reachable at
@@ -308,10 +310,10 @@ Status step2(const Trees& trees, const DofProblem<T>& q, const T& t_sync, DofTra
 // otg::calculate runs.
 template <class Trees, class T, class Probe>
 Status step2_synced(const Trees& trees, const DofProblem<T>& q, const T& t_sync, const T& t_min,
-                    const T& t_begin, const T& t_precision, DofTrajectory<T>& traj, Profile& profile,
-                    Probe& probe) {
+                    const T& t_begin, const T& t_precision, const T& sync_precision,
+                    DofTrajectory<T>& traj, Profile& profile, Probe& probe) {
   Status s = step2(trees, q, t_sync, traj, profile, probe);
-  const T slack = t_precision + num::tol(t_sync);
+  const T slack = t_precision + sync_precision + num::tol(t_sync);
   for (const T& anchor : {t_begin, t_min}) {
     if (!(anchor > T(0)) || t_sync < anchor) continue;
     for (const T& at : {anchor, T(anchor - num::tol(anchor))}) {

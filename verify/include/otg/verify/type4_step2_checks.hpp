@@ -140,7 +140,8 @@ Failure check_step2_with(const Trees& trees, const Draw& d, double t, const R& r
   const auto q = problem(d);
   DofTrajectory<double> tr;
   gen::type4::Profile prof{};
-  const Status s = otg::type4::step2_synced(trees, q, t, r.t_min, r.t_begin, otg::time_precision(q), tr, prof, pr.t2);
+  const Status s = otg::type4::step2_synced(trees, q, t, r.t_min, r.t_begin, otg::time_precision(q), 0.0, tr,
+                                            prof, pr.t2);  // (one DOF: no other DOF's precision)
   if (s == Status::ok) {
     DofTrajectory<double> plain;
     gen::type4::Profile p2{};
@@ -399,13 +400,20 @@ inline Failure check_sync(const SyncCase& c, SyncStats& stats, bool& applicable)
   const double tol = time_tol(ts);
   if (ts < t_lo - tol) return message("[wrong] t_sync ", ts, " before the largest t_min ", t_lo);
   // the candidates: the largest t_min and every t_end after it; t_sync is the first that lies in
-  // no interval (a time within a DOF's time precision of its t_begin counts as t_begin)
+  // no interval (a time past a DOF's t_begin by no more than its time precision plus that of a
+  // DOF whose t_min or t_end t_sync is counts as t_begin: both times are that precise)
   std::vector<double> cand{t_lo};
+  double set_precision = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto& tk = tr.timing[k];
+    if (std::fabs(ts - tk.t_min) <= tol || (tk.has_interval && std::fabs(ts - tk.t_end) <= tol))
+      set_precision = std::fmax(set_precision, tk.t_precision);
+  }
   bool at_end = false;
   for (std::size_t k = 0; k < n; ++k) {
     const auto& tk = tr.timing[k];
     if (!tk.has_interval) continue;
-    if (tk.t_begin + tk.t_precision + tol < ts && ts < tk.t_end - tol)
+    if (tk.t_begin + tk.t_precision + set_precision + tol < ts && ts < tk.t_end - tol)
       return message("[wrong] t_sync ", ts, " inside the interval (", tk.t_begin, ", ", tk.t_end, ") of DOF ", k);
     if (tk.t_end > t_lo) cand.push_back(tk.t_end);
     at_end = at_end || std::fabs(ts - tk.t_end) <= tol;
