@@ -85,6 +85,10 @@ const std::vector<Case> kSingleCases = {
    "acceleration; a hold moved onto amax only in the trajectory missed the target by 3.4e-7",
    {{-1.0318400000000008, -0.04887794415650253, 0.26787149505809793, 199061.51852699276,
      0.7841045969444113, 0.7841045969664813, 4.870138971077529e-06, 1.0746820621642232}}},
+  {"a 1.6e6 s motion whose brake from 0.036 ends on amax = 1.3e-6 within the rounding of a + d j: "
+   "the hold after it must run at amax itself (at amax (1 + 6.5e-13) it ended 6e-13 above vmax)",
+   {{7.312739999999998, -0.4690912874683829, 0.03565160450776384, 443500.23399704846,
+     0.4912063811534473, 0.4912063811610141, 1.3360360046127048e-06, 0.2358967730528826}}},
 };
 
 TEST(Type4SyncCases, SingleDofsReachTheirTargets) { expect_sync_passes(kSingleCases); }

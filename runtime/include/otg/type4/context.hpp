@@ -5,6 +5,7 @@
 // ramp_low, dip_junction, turn_junction, pair_time, cruise_dist) are its const members.
 #pragma once
 
+#include <limits>
 #include <type_traits>
 
 #include <otg/numeric.hpp>
@@ -135,12 +136,19 @@ struct Context : PhaseLog<T> {
     return -type4::dip_junction(f, T(-vtop), vmax);
   }
 
-  // Apply jerk u for duration d (>= 0), integrating eq. 5 exactly.
+  // Apply jerk u for duration d (>= 0), integrating eq. 5 exactly. A jerk phase that ends on an
+  // acceleration limit within the rounding of a + d u ends exactly on it: its duration was
+  // (+-amax - a) / u, and what follows (a hold at +-amax, in the trajectory and in every solver
+  // that continues from this state alike) must not run at amax (1 + 1e-12) (after a brake from
+  // 0.036 down to amax = 1.3e-6: 7e5 s at amax (1 + 6.5e-13), 6e-13 above vmax at its end).
   bool phase(const T& u, const T& d) noexcept {
     if (!this->valid(u, d) || !this->record(d, p, v, a, u)) return false;
+    using std::abs;
+    const T rounding = 4 * std::numeric_limits<T>::epsilon() * (abs(a) + amax);
     p += d * (v + d * (a / 2 + d * u / 6));
     v += d * (a + d * u / 2);
     a += d * u;
+    if (u != T(0) && abs(abs(a) - amax) <= rounding) a = a < T(0) ? T(-amax) : amax;
     t -= d;
     return true;
   }
