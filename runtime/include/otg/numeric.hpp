@@ -39,6 +39,15 @@ inline T precision(const T& scale) {
   return T(1000) * std::numeric_limits<T>::epsilon() * scale_of(scale);
 }
 
+// The same relative to `scale` itself, without the floor at 1: for a quantity whose every value
+// is formed on that scale (Type IV velocities of a problem: vmax, |v|, |vt|, a^2 / jmax), so that
+// tiny limits (vmax ~ 1e-3) keep the relative precision of ordinary ones.
+template <class T>
+inline T relative_precision(const T& scale) {
+  using std::abs;
+  return T(1000) * std::numeric_limits<T>::epsilon() * T(abs(scale));
+}
+
 // Position precision of one DOF: what a state may miss a switching surface or a target by and
 // still count as on it: precision() of the positions and of the distance the longest phase of
 // the family can cover (Type II: 2 vmax / amax). Online, fed-back states travel on a switching

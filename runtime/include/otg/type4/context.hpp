@@ -73,7 +73,10 @@ struct Context : PhaseLog<T> {
     using std::abs;
     const T v_peak = abs(q.v) + q.a * q.a / (2 * q.jmax);
     const T brake = abs(q.a) / q.jmax + v_peak / q.amax;
-    c.eps_v = num::precision(T(q.vmax + abs(q.v) + abs(q.vt) + q.a * q.a / q.jmax));
+    // relative to the problem's own velocity scale: with the floor of num::precision, tiny limits
+    // (jmax 3.9e-4, vmax 4e-3) took velocities 5e-11 relative apart as equal, and the halves
+    // dropped triangles that move t_min by 2.5e-8 s
+    c.eps_v = num::relative_precision(T(q.vmax + abs(q.v) + abs(q.vt) + q.a * q.a / q.jmax));
     c.vtol = half_velocity_tol(q.vmax, q.amax, q.jmax, c.eps_v);
     c.eps_p = num::position_precision(q.p, q.pt, v_peak, q.vt, q.vmax,
                                       T(2 * q.vmax / q.amax + 2 * q.amax / q.jmax + brake));

@@ -25,8 +25,9 @@ namespace otg::type4 {
 inline constexpr int kHalfVelocityUlps = 64;
 
 // The velocity precision of the halves of one problem: kHalfVelocityUlps ulps of its velocity
-// scale 1 + 2 vmax + 2 amax^2 / jmax (after the brake every velocity of a half lies within vmax
-// and every a^2 / jmax within amax^2 / jmax), and not below the problem's velocity precision
+// scale 2 vmax + 2 amax^2 / jmax (after the brake every velocity of a half lies within vmax and
+// every a^2 / jmax within amax^2 / jmax; no absolute floor, so that tiny limits keep the relative
+// precision of ordinary ones), and not below the problem's velocity precision
 // eps_v (context.hpp), by which the trees take two velocities as equal (e.g. vt and o in 1A.041):
 // a velocity change the trees take as none must be dropped by the halves as well, or a leaf
 // would be reached beyond its domain (the ramp family's p_lo apart from p_d by the triangle).
@@ -35,7 +36,7 @@ inline constexpr int kHalfVelocityUlps = 64;
 // must drop it alike.
 template <class T>
 T half_velocity_tol(const T& vmax, const T& amax, const T& jmax, const T& eps_v) {
-  const T own = T(kHalfVelocityUlps) * std::numeric_limits<T>::epsilon() * (1 + 2 * vmax + 2 * amax * amax / jmax);
+  const T own = T(kHalfVelocityUlps) * std::numeric_limits<T>::epsilon() * (2 * vmax + 2 * amax * amax / jmax);
   return own < eps_v ? eps_v : own;
 }
 
