@@ -14,7 +14,8 @@ struct DofTiming {
   T t_min{};
   bool has_interval = false;
   T t_begin{}, t_end{};  // open interval (t_begin, t_end): the DOF cannot reach its target then
-  T t_precision{};       // a time within this of t_begin counts as t_begin (precision contract)
+  T t_precision{};       // its times are this precise: a time within this (plus the precision of
+                         // the DOF that sets it) of t_begin counts as t_begin (synchronize)
 };
 
 // t_sync and the time precision of the DOF whose t_min or t_end it is (0 with no enabled DOF).
