@@ -70,8 +70,10 @@ void expect_sync_passes(const std::vector<Case>& cases) {
 
 TEST(Type4SyncCases, EachPassesTheSyncCheck) { expect_sync_passes(kCases); }
 
-// The failing DOF of a sync case (same seed) alone, t_sync = its t_min, checked the same way: a
-// tried way of running holds at exactly +-amax failed these (trees/type4/README.md).
+// The failing DOF of a sync case (same seed) alone, t_sync = its t_min, checked the same way. The
+// first four failed a tried way of running only the trajectory's holds at exactly +-amax; the
+// last is the case that rule was for, which Context::phase's end-on-the-limit rule fixes
+// (trees/type4/README.md, "Holds on the acceleration limit").
 const std::vector<Case> kSingleCases = {
   {"a Tri whose peak lies 1.2e-12 (relative) below a small amax (0.0085): its empty hold must not "
    "move the peak onto amax (the down phase, timed from the peak, then ended 6e-14 beyond vmax)",

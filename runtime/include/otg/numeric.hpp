@@ -32,20 +32,20 @@ inline T loose_tol(const T& scale) {
   return T(10000000) * std::numeric_limits<T>::epsilon() * scale_of(scale);
 }
 
-// Target precision of a profile for positions / velocities of magnitude `scale`
-// (double: 2.2e-13 relative, i.e. 2.2e-11 at a position of 100).
-template <class T>
-inline T precision(const T& scale) {
-  return T(1000) * std::numeric_limits<T>::epsilon() * scale_of(scale);
-}
-
-// The same relative to `scale` itself, without the floor at 1: for a quantity whose every value
-// is formed on that scale (Type IV velocities of a problem: vmax, |v|, |vt|, a^2 / jmax), so that
-// tiny limits (vmax ~ 1e-3) keep the relative precision of ordinary ones.
+// Precision relative to `scale` itself (double: 2.2e-13 relative), for a quantity whose every
+// value is formed on that scale (Type IV velocities of a problem: vmax, |v|, |vt|, a^2 / jmax),
+// so that tiny limits (vmax ~ 1e-3) keep the relative precision of ordinary ones.
 template <class T>
 inline T relative_precision(const T& scale) {
   using std::abs;
   return T(1000) * std::numeric_limits<T>::epsilon() * T(abs(scale));
+}
+
+// Target precision of a profile for positions / velocities of magnitude `scale`: the relative
+// one, not below that of magnitude 1 (2.2e-11 at a position of 100, 2.2e-13 below 1).
+template <class T>
+inline T precision(const T& scale) {
+  return relative_precision(scale_of(scale));
 }
 
 // Position precision of one DOF: what a state may miss a switching surface or a target by and
