@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <otg/verify/type4_checks.hpp>
+#include <otg/calculator.hpp>
 #include <otg/verify/type4_reach.hpp>
 
 namespace {
@@ -88,6 +89,44 @@ TEST(Type4Step1Cases, KnownResults) {
   expect_times(2, 0.0, 0.0, 6.0);
   // case 3: the three PosTriNegTri solutions
   expect_times(3, 2.1303669993121019, 2.4439692547304213, 3.0910817641394908);
+}
+
+// A junction just above o with a small a > 0 (half 1 the ramp of a to 0 plus a triangle): half()
+// drops a velocity change above o within its precision vtol, a jump of the family's position by
+// about vj vtol / a (6e-5 m in the first problem, 3000 eps_p). A target inside the jump was
+// "reached" there: t_min 3.9e-8 s before the exact one (first problem, sync case 991970 of the
+// 10^6 run: Step 2 found no profile at that t_sync), 2.8e-10 s after it (second, case 374317:
+// past the 6.9e-11 s wide feasible set [t_min, t_begin]), t_min 0.97 s for 3.82 s (third, a
+// crossing at the jump where there is none, step1_oracle case 563043), t_begin 3e-8 s late
+// (fourth, precision case 180392). Solved in the triangle's peak (pair.hpp), the times are those of
+// the cpp_bin_float_50 oracle within the runtime's time precision (otg::time_precision: the slack
+// by which Step 2 retries at a t_min).
+TEST(Type4Step1Cases, JunctionJustAboveTheRampEnd) {
+  using Big = boost::multiprecision::cpp_bin_float_50;
+  const t4::Draw draws[] = {
+      {1336.6340380587073, -516.8690022811844, -0.0027102796031011358, -18682.607019059076,
+       -99.30749154704087, 870.1337219027669, 6.530794224340107, 6.274368187008786},
+      {-9.20968, 3.813241198734428, 0.006366109240603751, 31.430578345722644, 1.8700011199123867,
+       3.8216947876046095, 0.14106783461717246, 0.28449327187296797},
+      {-1.7023799999999998, 0.26781352835747385, -1.2002975614522255, -1.8188545172648904,
+       -0.3140884743390957, 0.3140884743390957, 3.7555539052840867, 1.2379354507385478},
+      {6.054179999999999, -0.05002981116099298, 2.2783125094739685e-06, 5.982909043754877,
+       -0.12051797713240471, 0.14573034733353815, 0.1084910718794609, 0.5830583241175787},
+  };
+  for (const auto& d : draws) {
+    const auto q = t4::problem(d);
+    const auto r = otg::type4::step1(q);
+    ASSERT_EQ(r.status, otg::Status::ok);
+    const t4::Type4Oracle<Big> oracle(t4::Type4Problem<Big>{d.p, d.v, d.a, d.pt, d.vt, d.vmax, d.amax, d.jmax});
+    const auto& o = oracle.solve();
+    ASSERT_TRUE(o.ok);
+    const double tp = otg::time_precision(q);
+    EXPECT_NEAR(r.t_min, static_cast<double>(o.t_min), tp) << "p " << d.p;
+    ASSERT_EQ(r.has_interval, o.has_interval) << "p " << d.p;
+    if (!o.has_interval) continue;
+    EXPECT_NEAR(r.t_begin, static_cast<double>(o.t_begin), tp) << "p " << d.p;
+    EXPECT_NEAR(r.t_end, static_cast<double>(o.t_end), tp) << "p " << d.p;
+  }
 }
 
 // The fixed-duration oracle (type4_reach.hpp) against closed forms.

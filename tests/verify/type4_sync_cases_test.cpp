@@ -72,8 +72,9 @@ TEST(Type4SyncCases, EachPassesTheSyncCheck) { expect_sync_passes(kCases); }
 
 // The failing DOF of a sync case (same seed) alone, t_sync = its t_min, checked the same way. The
 // first four failed a tried way of running only the trajectory's holds at exactly +-amax; the
-// last is the case that rule was for, which Context::phase's end-on-the-limit rule fixes
-// (trees/type4/README.md, "Holds on the acceleration limit").
+// fifth is the case that rule was for, which Context::phase's end-on-the-limit rule fixes
+// (trees/type4/README.md, "Holds on the acceleration limit"); the last two had a t_min off the
+// feasible set (Step 1's junction just above the ramp end of a small a > 0, pair.hpp).
 const std::vector<Case> kSingleCases = {
   {"a Tri whose peak lies 1.2e-12 (relative) below a small amax (0.0085): its empty hold must not "
    "move the peak onto amax (the down phase, timed from the peak, then ended 6e-14 beyond vmax)",
@@ -95,6 +96,14 @@ const std::vector<Case> kSingleCases = {
    "the hold after it must run at amax itself (at amax (1 + 6.5e-13) it ended 6e-13 above vmax)",
    {{7.312739999999998, -0.4690912874683829, 0.03565160450776384, 443500.23399704846,
      0.4912063811534473, 0.4912063811610141, 1.3360360046127048e-06, 0.2358967730528826}}},
+  {"a junction 1e-10 above o = v + a^2 / (2 jmax) with a = 0.0027, v = 517 (DOF 4 of case 991970): "
+   "t_min came 3.9e-8 s early, where no profile reaches the target",
+   {{1336.6340380587073, -516.8690022811844, -0.0027102796031011358, -18682.607019059076,
+     -99.30749154704087, 870.1337219027669, 6.530794224340107, 6.274368187008786}}},
+  {"the same 4e-13 above o (DOF 2 of case 374317): t_min 2.8e-10 s late, past its feasible set "
+   "[t_min, t_begin] (6.9e-11 s wide)",
+   {{-9.20968, 3.813241198734428, 0.006366109240603751, 31.430578345722644, 1.8700011199123867,
+     3.8216947876046095, 0.14106783461717246, 0.28449327187296797}}},
 };
 
 TEST(Type4SyncCases, SingleDofsReachTheirTargets) { expect_sync_passes(kSingleCases); }

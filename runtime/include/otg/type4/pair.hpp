@@ -51,6 +51,12 @@ Dual<T> pair_dist_slope(const Frame<T>& f, const T& vj) {
 // sqrt(jmax dvj): in vj neither the root nor its time can be resolved. There the family is
 // parametrized by the vanishing half's peak z, vj = end + z^2 / jmax, and that half is built from
 // z itself (half_peak): P(z) is smooth at z = 0 and the phases are exact.
+// Half 1 at vj = o with a > 0 does not vanish (it is the ramp of a to 0, peak a), but half()
+// drops a velocity change above o within its precision vtol, which is a jump of P by about
+// vj vtol / a where a is small and vj large (6e-5 m at a = 0.0027, vj = 517, 3000 times the
+// position precision: a target inside the jump got a t_min 3.9e-8 s early). The same
+// parametrization holds there with half 1's peak x = sqrt(z^2 + a^2) (vj = o + z^2 / jmax):
+// z = 0 is the ramp, and P(z) is exact and smooth.
 enum class Vanishing { half1, half2 };
 
 template <class T>
@@ -81,7 +87,8 @@ PairZ<T> pair_at_z(const Frame<T>& f, Vanishing which, const T& z) {
   }
   const T vj = o + dv;
   const Half<T> h2 = both ? half_peak(-1, vj, T(0), z, f.amax, f.jmax) : half(vj, T(0), f.vt, f.amax, f.jmax, f.vtol);
-  return {vj, half_peak(1, f.v, f.a, z, f.amax, f.jmax), h2};
+  const T x1 = f.a > T(0) ? T(sqrt(z * z + f.a * f.a)) : z;
+  return {vj, half_peak(1, f.v, f.a, x1, f.amax, f.jmax), h2};
 }
 
 // The end of the range where half `which` vanishes.
@@ -91,13 +98,14 @@ T vanishing_end(const Frame<T>& f, Vanishing which) {
 }
 
 // P(z) and dP/dz = P'(vj) 2z / jmax (half.hpp's slopes). The vanishing half's term,
-// (vj / x + x / (2 jmax)) 2z / jmax with z / x = 1 (Tri) or z / amax (Trap), has no singularity.
+// (vj / x + x / (2 jmax)) 2z / jmax with z / x = 1 (Tri; z / sqrt(z^2 + a^2) for half 1 from
+// a > 0) or z / amax (Trap), has no singularity.
 template <class T>
 Dual<T> pair_dist_slope_z(const Frame<T>& f, Vanishing which, const T& z) {
   const PairZ<T> p = pair_at_z(f, which, z);
   const T dz = 2 * z / f.jmax;  // dvj / dz
   const Half<T>& hv = which == Vanishing::half2 ? p.h2 : p.h1;
-  const T r = hv.trap ? T(z / f.amax) : T(1);  // z / x
+  const T r = hv.trap ? T(z / f.amax) : (hv.peak > z ? T(z / hv.peak) : T(1));  // z / x
   const T sv = 2 * p.vj * r / f.jmax + hv.peak * z / (f.jmax * f.jmax);
   const T so = (which == Vanishing::half2 ? slope_at_end(p.h1, p.vj, f.jmax).dist
                                           : slope_at_start(p.h2, p.vj, f.jmax).dist) * dz;

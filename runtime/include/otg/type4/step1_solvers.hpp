@@ -12,8 +12,9 @@
 //    vj = 0 separates the slower root that does not turn back (t_begin: vj <= 0) from the one that
 //    does (t_end: vj >= 0). t_min takes the whole bracket, where P crosses pt - p once. P's slope
 //    and its one extremum (the dip) are closed-form (pair.hpp); where the bracket starts at an end
-//    at which a half vanishes (vj = vt, or vj = o with a <= 0), the equation is solved in that
-//    half's peak z, vj = end + z^2 / jmax, in which P is smooth and the half exact.
+//    at which a half vanishes (vj = vt, or vj = o with a <= 0) or half 1 is the ramp of a > 0 to
+//    0 (vj = o), the equation is solved in that half's peak z, vj = end + z^2 / jmax, in which P
+//    is smooth and the half exact.
 //  * Zero: both halves at vj = s1 vmax, cruise for (pt - p - P(vmax)) / vmax (closed form).
 //  * Ramp (ramp.hpp): the parameter is the first arc's end acceleration u in [a, 0].
 // Every solution is checked: its position equation within the position precision eps_p.
@@ -75,7 +76,8 @@ bool solve_junction(const Frame<T>& f, const Shape& sh, const T& after, T& time)
   // the junction just above lo is then unresolvable in vj (a few ulps of vj are the whole
   // triangle), so the z range starts at the vanishing end itself, vt or o.
   const bool half2_vanishes = lo - f.vt <= f.vtol;
-  const bool half1_vanishes = !half2_vanishes && f.a <= T(0) && lo - reach_velocity(f.v, f.a, f.jmax) <= f.vtol;
+  // (half 1 at o: vanishing for a <= 0, the ramp of a to 0 for a > 0; either way solved in z)
+  const bool half1_vanishes = !half2_vanishes && lo - reach_velocity(f.v, f.a, f.jmax) <= f.vtol;
   if ((half2_vanishes || half1_vanishes) && hi > lo) {
     const Vanishing which = half2_vanishes ? Vanishing::half2 : Vanishing::half1;
     // the peak z of the vanishing half at junction x: z^2 = jmax (x - end), end = vt or o. Near
