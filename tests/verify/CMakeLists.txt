@@ -28,11 +28,9 @@ target_compile_options(otg_type4_step1_properties PRIVATE -Wall -Wextra)
 add_test(NAME type4_step1_properties COMMAND otg_type4_step1_properties)
 set_tests_properties(type4_step1_properties PROPERTIES
   ENVIRONMENT "RC_PARAMS=max_success=${OTG_TYPE4_PROPERTY_SAMPLES} seed=20261213 max_size=100"
-  TIMEOUT 300
-  # MatchesOracle fails on ~1e-5 of the hard inputs today (issue 3 open; this seed: case 18919,
-  # an isolated feasible t_min with vt = vmax, trees/type4/README.md "Known limits"): run it with
-  # `ctest -R type4_step1_properties -C all` / the binary itself until the trees are fixed
-  DISABLED TRUE)
+  # (MatchesOracle fails on ~1e-6 of the hard inputs of a 10^6 run, trees/type4/README.md "Known
+  # limits"; none of this seed's 30000)
+  TIMEOUT 300)
 
 # Type IV Step 2 properties (a)-(e) (type4_step2_properties_test.cpp): tree 2 against the
 # fixed-duration oracle, and synchronization through otg::calculate. CI size: ~2000 cases per

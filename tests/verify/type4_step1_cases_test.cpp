@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <otg/verify/type4_checks.hpp>
+#include <otg/verify/type4_precision_check.hpp>
 #include <otg/calculator.hpp>
 #include <otg/verify/type4_reach.hpp>
 
@@ -49,6 +50,54 @@ const std::vector<Case> kCases = {
    "the bare ramp's end: accepted as the problem with vt on o_b and the target on the ramp surface",
    {8.1136800000000022, -0.64830403138354287, -2.3775125135328974, -25.9311004967511,
     0.87614099171302406, 0.87614099171508342, 2.66791506876833, 0.55562528361897245}},
+  {"no_solution: o = vmax exactly and vt 2.7e-11 below it, the target on the direct change within "
+   "eps_p; the junction range of PosTriNegTri is the one point o, where half 2 (a triangle of "
+   "peak 5.4e-6) built from the rounded o missed the trees' p_d by 4 eps_p (half 2's peak is "
+   "formed from the exact velocity difference now, pair.hpp; the direct change's x^2 with one "
+   "rounding, half.hpp)",
+   {-5.0129600000000005, 2.9915570181263913, 1.1661723878061174, -1.3462237440719698,
+    3.618611841166544, 3.6186118411939043, 1.409288798421875, 1.08440122621862}},
+  {"the same kind: o at vmax, vt 2.3e-11 below (the double path of the precision check failed)",
+   {-0.4461000000000013, 2.2735671678186122, 0.4108865204649086, -0.22035145432553785,
+    2.2938446389569247, 2.2938446389797575, 0.48448685683398696, 4.162938547861452}},
+  {"the same after a brake from v above vmax (vt 6.5e-13 below vmax)",
+   {-1.7748799999999996, 0.28409049833598077, -1.0073525974601318, -3.029207773182468,
+    0.2112613253429881, 0.21126132534364075, 0.7200721264939937, 0.5322136390111462}},
+  {"the same after an overshoot brake downwards (vt 7.3e-13 below vmax)",
+   {-1.4813200000000002, -0.03211419960064073, -1.9458232701867015, -1.8916872608379292,
+    0.12572799793464484, 0.12572799793537354, 4.0746470905020304, 3.5330680303995914}},
+  {"no_solution: braked onto o = vmax within 3e-17 (one ulp), vt 8e-13 inside; the junction range "
+   "[o, vmax] was one point in double, but the target 7.3e-12 beyond the direct change is reached "
+   "by a junction 4e-19 above o (the vanishing half's peak z from jmax (x - o) formed without "
+   "rounding o, half.hpp jerk_velocity_above_o)",
+   {7.63982, -0.3118540661821672, 2.050426372466958, 8.526579199632682, -0.2024967232651926,
+    0.20249672326598717, 1.3694368182693006, 1.9011745850417132}},
+  {"the same with o and vmax 1 ulp apart and the target at the junction vj = vmax itself",
+   {9.62108, -1.1364693575292166, 0.5286307109894344, 8.537240178521795, 0.2606669677653117,
+    0.2606669677666636, 2.6376672071562877, 0.10000828964990727}},
+  {"braked (overshoot) onto o = -vmax 2e-15 beyond it, vt 7.5e-12 inside: 1B's p_max took the "
+   "junction at the nearer end -vmax of the empty range, 1.1e-9 m off the profile through o (a "
+   "down-first leaf the solver could not solve: no_solution); the empty range is the point o now, "
+   "and the half from o takes its change from the exact o (half_after)",
+   {-2.89546, -1.632917999021301, 2.300992515914611, 52.104213700038365, -0.82984312433411,
+    0.8298431243415939, 2.0225068444457315, 0.32232945954551484}},
+  {"the same, smaller",
+   {-2.89546, -1.527609590023577, 1.326237202177551, 80.61677905146763, -0.7763257651103335,
+    0.7763257651144367, 1.1822082888375434, 0.11446270368043605}},
+  {"verifier: an isolated t_min on the direct change after a brake whose end has o 1.3e-9 from "
+   "vt = -vmax: the change ends in a triangle whose position moves by 1.4e5 m per m/s of vt, so "
+   "the exact surface lies 5.7e-11 from pt (beyond the position slack) and 4e-16 away in vt; "
+   "accepted as the problem with vt moved onto that surface within the velocity slack",
+   {-8.47402, -0.8414084613373987, -0.4480045686331153, -14.102564073647265, -1.7233440934276338,
+    1.7233440934276338, 1.1732106589111124, 0.11378840241849884}},
+  {"the same on large scaled limits (vt = vmax = 251)",
+   {-17.687837919885425, 135.93170864694613, 2055.3497351354363, 6.0785610797140786,
+    250.8453183574435, 250.8453183574435, 6307.888383599937, 18381.036607953207}},
+  {"verifier: the same where the state itself lies on the brake surface (o 4e-16 inside -vmax: "
+   "the double path does not brake, the exact one does) and vt 1e-13 inside the limit: accepted "
+   "as the problem with the state moved onto o = -vmax and vt onto the direct change's surface",
+   {-10, 5.8143361456194995, -1.0875969975702857, 10.353783764066673, -0.0999999999999, 0.1,
+    1.0875969975702857, 0.1}},
 };
 // clang-format on
 
@@ -66,6 +115,25 @@ TEST(Type4Step1Cases, EachPassesTheOracleCheck) {
   EXPECT_EQ(probes.t1a.domain_violation_count + probes.t1b.domain_violation_count +
                 probes.t1c.domain_violation_count,
             0u);
+}
+
+// The double path against the cpp_bin_float_50 path (check_precision) on every case, and on the
+// cases where only the double path once failed (no_solution; cpp_bin_float_50 succeeded).
+const std::vector<Case> kPrecisionCases = {
+  {"braked for 26 s from above vmax onto o = vmax (1 ulp below), vt 9.4e-12 under the limit, the "
+   "target on the junction vj = vmax: the double path's junction range [o, vmax] of 1 ulp had no "
+   "root in z until z at vmax was formed without rounding o (jerk_velocity_above_o)",
+   {-2.0473600000000003, 4.460864572507456, -2.139111149795202, -204.9337699720354,
+    2.2158277654422283, 2.215827765451636, 3.452740984916554, 0.138053048114889}},
+};
+
+TEST(Type4Step1Cases, EachPassesThePrecisionCheck) {
+  t4::PrecisionStats stats;
+  for (const auto* list : {&kCases, &kPrecisionCases})
+    for (const auto& c : *list) {
+      const auto f = t4::check_precision(c.d, stats);
+      EXPECT_FALSE(f) << c.why << ": " << (f ? *f : std::string());
+    }
 }
 
 // Step 1 of case k: t_min and the interval (t_begin, t_end), each within time_tol.

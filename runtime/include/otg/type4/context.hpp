@@ -90,7 +90,7 @@ struct Context : PhaseLog<T> {
 
   // Family functions (trees/type4/family.json), on the current state.
   T reach_dist(const T& vc) const { return half(v, a, vc, amax, jmax, vtol).dist; }
-  T change_dist(const T& v1, const T& v2) const { return half(v1, T(0), v2, amax, jmax, vtol).dist; }
+  T change_dist(const T& v1, const T& v2) const { return half_after(v, a, v1, v2, amax, jmax, vtol).dist; }
   T ramp_dist(const T& u) const { return ramp(v, a, u, vt, amax, jmax).dist; }
   // Step 2: duration of the two halves meeting at vj, and the position change of the cruise
   // family (step2_solvers.hpp): the halves with a cruise at vj for the rest of the time t.

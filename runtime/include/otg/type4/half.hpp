@@ -16,6 +16,7 @@
 
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include <otg/type4/dual.hpp>
 
@@ -25,9 +26,13 @@ namespace otg::type4 {
 inline constexpr int kHalfVelocityUlps = 64;
 
 // The velocity precision of the halves of one problem: kHalfVelocityUlps ulps of its velocity
-// scale 2 vmax + 2 amax^2 / jmax (after the brake every velocity of a half lies within vmax and
-// every a^2 / jmax within amax^2 / jmax; no absolute floor, so that tiny limits keep the relative
-// precision of ordinary ones), and not below the problem's velocity precision
+// scale 2 vmax + 2 min(amax^2 / jmax, 4 vmax) (after the brake every velocity of a half lies
+// within vmax, and so does o = v + a|a| / (2 jmax), so a^2 / jmax <= min(amax^2, 4 vmax jmax) /
+// jmax: amax^2 / jmax is the bound only where the limit can be reached; uncapped, a 1420 s motion
+// with amax^2 / jmax = 66000 m/s and vmax 2.5 accepted an end velocity 9e-10 off, which 1200 s of
+// phases turned into 1.1e-6 m between at() and the forward evaluation; no absolute floor, so
+// that tiny limits keep the relative precision of ordinary ones), and not below the problem's
+// velocity precision
 // eps_v (context.hpp), by which the trees take two velocities as equal (e.g. vt and o in 1A.041):
 // a velocity change the trees take as none must be dropped by the halves as well, or a leaf
 // would be reached beyond its domain (the ramp family's p_lo apart from p_d by the triangle).
@@ -36,7 +41,8 @@ inline constexpr int kHalfVelocityUlps = 64;
 // must drop it alike.
 template <class T>
 T half_velocity_tol(const T& vmax, const T& amax, const T& jmax, const T& eps_v) {
-  const T own = T(kHalfVelocityUlps) * std::numeric_limits<T>::epsilon() * (2 * vmax + 2 * amax * amax / jmax);
+  const T reach = amax * amax / jmax < 4 * vmax ? T(amax * amax / jmax) : T(4 * vmax);
+  const T own = T(kHalfVelocityUlps) * std::numeric_limits<T>::epsilon() * (2 * vmax + 2 * reach);
   return own < eps_v ? eps_v : own;
 }
 
@@ -98,10 +104,66 @@ void integrate(Half<S>& h, const S& vm, const S& am, const S& jmax) {
   h.dist = S(h.sign) * p;
 }
 
+// x - v = d + d_err exactly (two-sum); d_err = 0 for scalars other than the built-in floating
+// types (the multiprecision types of the verifier have the digits).
+template <class E>
+E difference_error(const E& x, const E& v, const E& d) {
+  if constexpr (std::is_floating_point_v<E>) {
+    const E dx = d - x;
+    return (x - (d - dx)) + (-v - dx);
+  } else {
+    return E(0);
+  }
+}
+
+// y - j d with one rounding (fma) where the scalar is a built-in floating-point type: the part of
+// y that the quotient d = y / j lost.
+template <class E>
+E quotient_error(const E& y, const E& j, const E& d) {
+  if constexpr (std::is_floating_point_v<E>) {
+    return std::fma(-j, d, y);
+  } else {
+    return y - j * d;
+  }
+}
+
+// jmax (d + d_err) + c a^2 / 2 (c = +-1) with the rounding errors of the product and of a^2 added
+// back (error-free transformations, fma), where the scalar is a built-in floating-point type:
+// one final rounding of the cancelling sum, whose terms are each rounded to ~1e-16 of themselves.
+template <class E>
+E jerk_velocity_sum(const E& jmax, const E& d, const E& d_err, const E& a, int c) {
+  if constexpr (std::is_floating_point_v<E>) {
+    const E aa = a * a;
+    const E aa_err = std::fma(a, a, -aa);  // a^2 = aa + aa_err exactly
+    const E h(E(0.5) * E(c));
+    return std::fma(jmax, d, h * aa) + (h * aa_err + jmax * d_err);
+  } else {
+    return jmax * (d + d_err) + E(c) * a * a * E(0.5);
+  }
+}
+
+// jmax (x - o) with o = v + a|a| / (2 jmax), without forming o: jmax (x - v) - a|a| / 2 with the
+// rounding of x - v added back. Near x = o the terms cancel, and a rounded o (or x - v) is all of
+// the difference: with o at vmax within 3e-17, the junction range [o, vmax] of a braked state was
+// one point, and a target 7e-12 beyond the direct change, reached by a junction 4e-19 above o,
+// had no solution.
+template <class E>
+E jerk_velocity_above_o(const E& jmax, const E& x, const E& v, const E& a) {
+  const E d = x - v;
+  return jerk_velocity_sum(jmax, d, difference_error(x, v, d), a, a < E(0) ? 1 : -1);
+}
+
+// Replace the floating-point value of a scalar or of a (nested) dual number.
+template <class E>
+void set_scalar_value(E& x, const E& value) { x = value; }
+template <class T, class E>
+void set_scalar_value(Dual<T>& x, const E& value) { set_scalar_value(x.x, value); }
+
 // The half from (v, a) by the velocity change dv (to vc = v + dv).
 template <class S>
 Half<S> half_dv(const S& v, const S& a, const S& dv, const S& amax, const S& jmax,
-                const typename scalar_of<S>::type& vtol) {
+                const typename scalar_of<S>::type& vtol,
+                const typename scalar_of<S>::type& dv_err = typename scalar_of<S>::type(0)) {
   using std::sqrt;
   Half<S> h;
   using E = typename scalar_of<S>::type;
@@ -117,6 +179,14 @@ Half<S> half_dv(const S& v, const S& a, const S& dv, const S& amax, const S& jma
   const S s(h.sign);
   const S vm = s * v, am = s * a, dvm = s * dv;
   S x2 = jmax * dvm + am * am * E(0.5);
+  // x^2 = jmax dv' + a'^2 / 2 cancels where the half's velocity change is about the ramp's
+  // a^2 / (2 jmax) (vc next to o: a small triangle after the ramp of a to 0): the roundings of
+  // the terms (~1e-16 of a^2 / 2) and of dv = vc - v itself are 3e-6 of an x^2 of 3e-11, and the
+  // triangle's peak, time and position were 1e-6 off (1.2e-10 m between the direct change and
+  // the same profile as two halves meeting at o). Its value is formed with one rounding
+  // (jerk_velocity_sum, dv's rounding dv_err from half()); the derivative part of a dual number
+  // keeps the plain formula.
+  set_scalar_value(x2, jerk_velocity_sum(jv, scalar_value(dvm), E(h.sign * dv_err), scalar_value(am), 1));
   // x >= max(a', 0) (vc' >= o'). Where vc = o within rounding the half is the ramp of a to 0
   // itself: x = max(a', 0). Taken literally, a velocity rounding dv would add a triangle of peak
   // sqrt(jmax dv) and turn ~1e-14 of velocity into ~1e-6 of position (online, states travel on
@@ -154,7 +224,25 @@ Half<S> half_peak(int s, const S& v, const S& a, const S& x, const S& amax, cons
 template <class S>
 Half<S> half(const S& v, const S& a, const S& vc, const S& amax, const S& jmax,
              const typename scalar_of<S>::type& vtol) {
-  return half_dv(v, a, S(vc - v), amax, jmax, vtol);
+  const S dv = vc - v;
+  return half_dv(v, a, dv, amax, jmax, vtol, difference_error(scalar_value(vc), scalar_value(v), scalar_value(dv)));
+}
+
+// The half from (v1, 0) to (v2, 0) that follows a half from the state (v, a) (the second half of
+// a profile): where v1 is the state's own o (bitwise, as reach_velocity and the trees derive it:
+// the trees' p_o, and p_lo, p_max, p_V at a junction o) its velocity change is taken from the
+// exact o (jerk_velocity_above_o): from the rounded o, a change of 7.5e-12 to vt kept 1e-4 of it
+// as error, and these distances missed p_d, formed without that rounding, by 1e-9 (1B then looked
+// for a down-first solution short of p_d while 1A had gone up from beyond it). The cruise family
+// (solve_cruise) builds its second half the same way, or a target between its p_V and the
+// rounded one would reach the cruise leaf with a negative cruise.
+template <class T>
+Half<T> half_after(const T& v, const T& a, const T& v1, const T& v2, const T& amax, const T& jmax,
+                   const T& vtol) {
+  if (v1 != reach_velocity(v, a, jmax)) return half(v1, T(0), v2, amax, jmax, vtol);
+  const T jdv = jerk_velocity_above_o(jmax, v2, v, a);  // jmax (v2 - o)
+  const T dv = jdv / jmax;
+  return half_dv(v1, T(0), dv, amax, jmax, vtol, T(quotient_error(jdv, jmax, dv) / jmax));
 }
 
 // The slopes of a half with respect to its end velocity vc (sign s, peak x): in the frame mirrored

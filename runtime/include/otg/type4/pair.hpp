@@ -76,7 +76,8 @@ PairZ<T> pair_at_z(const Frame<T>& f, Vanishing which, const T& z) {
   // (half 2 has none). Through half() it would be dropped while z^2 / jmax < vtol and appear
   // beyond: P would jump there, and a target inside the jump would be "reached" at the jump.
   // Otherwise the other half's velocity change stays above vtol on the whole range, and half()
-  // builds it (the same values the trees' thresholds use).
+  // builds it (the same values the trees' thresholds use), or, for half 2 after half 1's ramp,
+  // its peak from the exact velocity difference (below).
   const bool both = which == Vanishing::half2 ? f.vt - o <= f.vtol : o - f.vt <= f.vtol;
   if (which == Vanishing::half2) {
     const T vj = f.vt + dv;
@@ -86,7 +87,12 @@ PairZ<T> pair_at_z(const Frame<T>& f, Vanishing which, const T& z) {
     return {vj, h1, half_peak(-1, vj, T(0), z, f.amax, f.jmax)};
   }
   const T vj = o + dv;
-  const Half<T> h2 = both ? half_peak(-1, vj, T(0), z, f.amax, f.jmax) : half(vj, T(0), f.vt, f.amax, f.jmax, f.vtol);
+  // Half 2 falls from vj by vj - vt = (o - vt) + z^2 / jmax, its peak^2 jmax (o - vt) + z^2 with
+  // jmax (o - vt) formed without rounding o (jerk_velocity_above_o, half.hpp): through the
+  // rounded o, a small half 2 (o - vt = 2.7e-11) had its peak 8e-6 off that of the direct
+  // change to vt (the same profile at z = 0) and missed the trees' p_d by 4 eps_p.
+  const T x2sq = both ? T(0) : T(-jerk_velocity_above_o(f.jmax, f.vt, f.v, f.a) + z * z);
+  const Half<T> h2 = half_peak(-1, vj, T(0), both ? z : T(sqrt(x2sq > T(0) ? x2sq : T(0))), f.amax, f.jmax);
   const T x1 = f.a > T(0) ? T(sqrt(z * z + f.a * f.a)) : z;
   return {vj, half_peak(1, f.v, f.a, x1, f.amax, f.jmax), h2};
 }
@@ -148,7 +154,11 @@ template <class T>
 T dip_junction(const Frame<T>& f, const T& lo, const T& hi) {
   using std::abs;
   using std::sqrt;
-  if (!(lo < hi)) return pair_dist(f, lo) <= pair_dist(f, hi) ? lo : hi;
+  // an empty bracket (lo above hi by rounding: o beyond vmax after a brake) is the one point lo,
+  // as in solve_junction; the nearer end vmax, whose first half drops o's excess, was 1.1e-9 m
+  // off the profile through o with vt 7.5e-12 from it, and 1B took a family reaching the target
+  // that the solver then could not find
+  if (!(lo < hi)) return lo;
   if (!(dip_slope_sign(f, lo) < T(0))) return lo;
   if (!(dip_slope_sign(f, hi) > T(0))) return hi;
   const T A = f.amax, J = f.jmax;

@@ -78,15 +78,16 @@ bool solve_junction(const Frame<T>& f, const Shape& sh, const T& after, T& time)
   const bool half2_vanishes = lo - f.vt <= f.vtol;
   // (half 1 at o: vanishing for a <= 0, the ramp of a to 0 for a > 0; either way solved in z)
   const bool half1_vanishes = !half2_vanishes && lo - reach_velocity(f.v, f.a, f.jmax) <= f.vtol;
-  if ((half2_vanishes || half1_vanishes) && hi > lo) {
+  if ((half2_vanishes || half1_vanishes) && hi >= lo) {
     const Vanishing which = half2_vanishes ? Vanishing::half2 : Vanishing::half1;
     // the peak z of the vanishing half at junction x: z^2 = jmax (x - end), end = vt or o. Near
-    // o the difference is taken as (x - v) - a|a| / (2 jmax): o is v plus a small term, and x - o
-    // would keep the rounding of o relative to that term (a bracket of a few 1e-12 wide keeps
-    // 1e-4 of it, and P's end at hi moves by more than eps_p)
+    // o the difference is formed without rounding o (jerk_velocity_above_o, half.hpp): x - o
+    // would keep the rounding of o relative to the small term a|a| / (2 jmax) (a bracket of a few
+    // 1e-12 wide keeps 1e-4 of it, and P's end at hi moves by more than eps_p), and a bracket
+    // [o, vmax] of 1 ulp holds junctions whose triangle is all of the position still to go
     auto peak_at = [&](const T& x) {
-      const T dv = half2_vanishes ? T(x - f.vt) : T((x - f.v) - f.a * abs(f.a) / (2 * f.jmax));
-      return dv > T(0) ? T(sqrt(f.jmax * dv)) : T(0);
+      const T jdv = half2_vanishes ? T(f.jmax * (x - f.vt)) : jerk_velocity_above_o(f.jmax, x, f.v, f.a);
+      return jdv > T(0) ? T(sqrt(jdv)) : T(0);
     };
     const T zhi = peak_at(hi);
     auto p = [&f, which](const Dual<T>& z) {
@@ -139,7 +140,7 @@ bool solve_ramp(const Context<T>& c, const Shape& sh, const T& after, T& time) {
 template <class T>
 bool solve_cruise(const Frame<T>& f, const T& after, T& time) {
   const Half<T> h1 = half(f.v, f.a, f.vmax, f.amax, f.jmax, f.vtol);
-  const Half<T> h2 = half(f.vmax, T(0), f.vt, f.amax, f.jmax, f.vtol);
+  const Half<T> h2 = half_after(f.v, f.a, f.vmax, f.vt, f.amax, f.jmax, f.vtol);
   T tc = (f.d - h1.dist - h2.dist) / f.vmax;
   if (!num::clamp_nonnegative(tc, T(f.eps_p / f.vmax))) return false;
   time = h1.duration() + tc + h2.duration();

@@ -53,8 +53,9 @@ inline double position_slack(const Draw& d, double t) {
 
 // The velocity slack of the same comparison: 1000 eps of the velocity scale 1 + |v| + |vt| +
 // vmax + (a^2 + amax^2) / jmax, the magnitude of the terms of a half's velocity equation (v +
-// (x^2 - a^2/2) / jmax, peaks x up to amax). The runtime decides velocities within 64 eps of
-// 1 + 2 vmax + 2 amax^2 / jmax (half_velocity_tol, type4/half.hpp), below this. Two surfaces
+// (x^2 - a^2/2) / jmax, peaks x up to amax). The runtime decides velocities within its eps_v
+// (1000 eps of vmax + |v| + |vt| + a^2 / jmax) or 64 eps of 2 vmax + 2 min(amax^2 / jmax,
+// 4 vmax) (half_velocity_tol, type4/half.hpp), below this. Two surfaces
 // are decided by that rounding: a state whose overshoot velocity o = v + a|a| / (2 jmax) lies
 // within the slack of +-vmax will overshoot the limit (and is braked first) or just reach it; a
 // target velocity within the slack of +-vmax is reached from the limit by a triangle of peak
@@ -143,8 +144,9 @@ inline std::vector<Ref> interpretations(const Ref& x) {
 
 // The problems near d whose exact results the comparisons accept for d (backward stability,
 // verify/TYPE4_INPUTS.md), in scalar T. Velocities: d's own, the initial state moved onto the
-// brake surface o = +-vmax, and the target velocity moved onto +-vmax or onto o_b (the braked
-// state's o), each where within the velocity slack (velocity_slack). For each of these, the
+// brake surface o = +-vmax, and for each of these states the target velocity moved onto +-vmax,
+// onto o_b (the braked state's o) or onto the velocities at which the direct change reaches pt,
+// each where within the velocity slack (velocity_slack). For each of these, the
 // targets: pt -+ s, and the switching surfaces of the direct velocity change and of coming to
 // rest (from that problem's braked state) where within s of pt (the problem as well as moved
 // onto a surface, e.g. a target that a bare ramp reaches when vt is moved onto o_b); for moved
@@ -154,30 +156,76 @@ struct Nearby {
   T pt, v0, vt;
 };
 
+// The target velocities within sv of vt (and within +-vmax) at which the direct velocity change
+// from the braked state b reaches pt exactly: its position is monotone in the target velocity
+// on either side of o_b (the velocity where b's acceleration reaches 0), so each side with a
+// sign change is bisected to the scalar's precision.
+template <class T>
+std::vector<T> direct_change_velocities(const State<T>& b, const T& pt, const T& vt, const T& sv,
+                                        const T& vmax, const T& A, const T& J) {
+  using std::abs;
+  std::vector<T> r;
+  auto miss = [&](const T& w) { return T(b.p + half_move<T>(b.v, b.a, w, A, J).dist - pt); };
+  const T lo = vt - sv < -vmax ? T(-vmax) : T(vt - sv);
+  const T hi = vt + sv > vmax ? T(vmax) : T(vt + sv);
+  const T o_b = b.v + b.a * abs(b.a) / (2 * J);
+  std::vector<T> cuts{lo};
+  if (o_b > lo && o_b < hi) cuts.push_back(o_b);
+  cuts.push_back(hi);
+  for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+    T x0 = cuts[k], x1 = cuts[k + 1];
+    T f0 = miss(x0);
+    const T f1 = miss(x1);
+    if (f0 == T(0)) { r.push_back(x0); continue; }
+    if ((f0 < T(0)) == (f1 < T(0))) continue;
+    for (int i = 0; i < 400; ++i) {
+      const T m = (x0 + x1) / 2;
+      if (!(m > x0 && m < x1)) break;
+      const T fm = miss(m);
+      if ((fm < T(0)) == (f0 < T(0))) { x0 = m; f0 = fm; } else { x1 = m; }
+    }
+    if (x0 != vt) r.push_back(x0);
+  }
+  return r;
+}
+
 template <class T>
 std::vector<Nearby<T>> nearby_problems(const Draw& d, double s) {
   using std::abs;
   const T pt(d.pt), sl(s), A(d.amax), J(d.jmax), v0(d.v), vt(d.vt);
   const T sv(velocity_slack(d));
-  std::vector<Nearby<T>> velocities{{pt, v0, vt}};
-  // the state moved onto the brake surface o = +-vmax
+  // the state: d's own, and moved onto the brake surface o = +-vmax
+  std::vector<T> states{v0};
   const double o = d.v + d.a * std::fabs(d.a) / (2 * d.jmax);
   for (const double side : {1.0, -1.0})
     if (std::fabs(o - side * d.vmax) <= velocity_slack(d))
-      velocities.push_back({pt, T(T(side * d.vmax) - T(d.a) * T(std::fabs(d.a)) / (2 * J)), vt});
-  // the target velocity moved onto the limit +-vmax: a half between vmax and vt is a triangle
-  // of peak sqrt(jmax |vt -+ vmax|), which the runtime drops below its velocity precision, and
-  // with it up to 2 sqrt(|vt -+ vmax| / jmax) of time
-  for (const double side : {1.0, -1.0})
-    if (d.vt != side * d.vmax && std::fabs(d.vt - side * d.vmax) <= velocity_slack(d))
-      velocities.push_back({pt, v0, T(side * d.vmax)});
-  // ... and onto the velocity o_b where the braked state's acceleration reaches 0: the direct
-  // change to vt is then the bare ramp of a to 0, while just beside it the half dips to a peak
-  // of sqrt(jmax |vt - o_b|) (the same triangle, the other way round)
-  const Type4Oracle<T> base(oracle_problem<T>(d));
-  const State<T> b0 = base.brake_part().end;
-  const T o_b = b0.v + b0.a * abs(b0.a) / (2 * J);
-  if (abs(T(o_b - vt)) <= sv && o_b != vt) velocities.push_back({pt, v0, o_b});
+      states.push_back(T(T(side * d.vmax) - T(d.a) * T(std::fabs(d.a)) / (2 * J)));
+  // for each state, the target velocity: d's own, ...
+  std::vector<Nearby<T>> velocities;
+  for (const T& w0 : states) {
+    velocities.push_back({pt, w0, vt});
+    // ... moved onto the limit +-vmax: a half between vmax and vt is a triangle of peak
+    // sqrt(jmax |vt -+ vmax|), which the runtime drops below its velocity precision, and with it
+    // up to 2 sqrt(|vt -+ vmax| / jmax) of time
+    for (const double side : {1.0, -1.0})
+      if (d.vt != side * d.vmax && std::fabs(d.vt - side * d.vmax) <= velocity_slack(d))
+        velocities.push_back({pt, w0, T(side * d.vmax)});
+    // ... onto the velocity o_b where the braked state's acceleration reaches 0: the direct
+    // change to vt is then the bare ramp of a to 0, while just beside it the half dips to a peak
+    // of sqrt(jmax |vt - o_b|) (the same triangle, the other way round)
+    auto q = oracle_problem<T>(d);
+    q.v0 = w0;
+    const State<T> b0 = Type4Oracle<T>(q).brake_part().end;
+    const T o_b = b0.v + b0.a * abs(b0.a) / (2 * J);
+    if (abs(T(o_b - vt)) <= sv && o_b != vt) velocities.push_back({pt, w0, o_b});
+    // ... and onto a velocity vt' where the direct change from the braked state reaches pt
+    // exactly: next to o_b the direct change ends with a triangle of peak sqrt(jmax |vt - o_b|),
+    // whose position moves by vt / peak per unit of vt (1.4e5 m per m/s at |vt - o_b| = 1.3e-9),
+    // so a target on that surface for a vt' a few ulps away lies beyond the position slack; the
+    // direct change's position is monotone on either side of o_b, bisected on each
+    for (const auto& vt2 : direct_change_velocities<T>(b0, pt, vt, sv, T(d.vmax), A, J))
+      velocities.push_back({pt, w0, vt2});
+  }
   for (std::size_t k = velocities.size(); k-- > 1;)  // the same velocities twice (o_b = vmax)
     for (std::size_t i = 0; i < k; ++i)
       if (velocities[i].v0 == velocities[k].v0 && velocities[i].vt == velocities[k].vt) {
