@@ -121,11 +121,10 @@ TEST(CliVerify, SteeringHitsTheEdgesATinyBudgetMisses) {
 // `otg verify --family type4` (Step 1 trees 1A/1B/1C): a short run must pass every check and,
 // with steering, hit every edge. 3000 cases per check: ~5 s of checks (the precision check runs
 // the trees in cpp_bin_float_50), plus the steering of the edges the sample left unhit.
-// DISABLED: the Type IV Step 1 trees still fail ~1e-6 of the hard inputs of verify/TYPE4_INPUTS.md
-// (none of this run's), and this run with its steering leaves 11 Step 1 edges unhit, 4 of which
-// (1A.052 -> 1A.062, 1B.042 -> 1B.052, 1C.022 -> 1C.025, 1C.023 -> 1C.026) a 10^6 run leaves
-// unhit too (issue 3 open, trees/type4/README.md "Known limits"); re-enable when they are hit or
-// found dead and removed.
+// DISABLED: the checks pass (and passed a 1.01e6-case run), but this run with its steering leaves
+// 11 Step 1 edges unhit, 4 of which (1A.052 -> 1A.062, 1B.042 -> 1B.052, 1C.022 -> 1C.025,
+// 1C.023 -> 1C.026) a 10^6 run leaves unhit too (issue 3 open, trees/type4/README.md "Known
+// limits"); re-enable when they are hit or found dead and removed.
 TEST(CliVerifyType4, DISABLED_ShortRunPassesAndHitsEveryEdge) {
   const auto out = temp_path("verify-type4.json");
   const auto r = run_otg({"verify", "--family", "type4", "--samples", "3000", "--seed", "5", "--quiet",

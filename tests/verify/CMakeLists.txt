@@ -28,8 +28,7 @@ target_compile_options(otg_type4_step1_properties PRIVATE -Wall -Wextra)
 add_test(NAME type4_step1_properties COMMAND otg_type4_step1_properties)
 set_tests_properties(type4_step1_properties PROPERTIES
   ENVIRONMENT "RC_PARAMS=max_success=${OTG_TYPE4_PROPERTY_SAMPLES} seed=20261213 max_size=100"
-  # (MatchesOracle fails on ~1e-6 of the hard inputs of a 10^6 run, trees/type4/README.md "Known
-  # limits"; none of this seed's 30000)
+  # (the same properties passed a 1.01e6-case run, trees/type4/README.md "Known limits")
   TIMEOUT 300)
 
 # Type IV Step 2 properties (a)-(e) (type4_step2_properties_test.cpp): tree 2 against the

@@ -93,6 +93,15 @@ const std::vector<Case> kCases = {
   {"the same on large scaled limits (vt = vmax = 251)",
    {-17.687837919885425, 135.93170864694613, 2055.3497351354363, 6.0785610797140786,
     250.8453183574435, 250.8453183574435, 6307.888383599937, 18381.036607953207}},
+  {"the target within eps_p of the direct change with vt = vmax (frame), a > 0: the window after "
+   "t_min closes within 1e-9 s and the down-first ramp's far solution 4e-3 s on ends the "
+   "interval; 1B had taken the ramp's solution at t_min (its end u = a) as t_min's own and the far "
+   "one as t_begin, and 1C (1C.036) found it again: no interval (steps.hpp, step1: reopened)",
+   {-0.01, 0.0006166000000000006, -0.226944, -0.01009532873385891, -0.010000000000000002,
+    0.010000000000000002, 1, 103.82678031747831}},
+  {"the same, unscaled",
+   {9.39872, 0.19809188210115392, -1.2013534269586141, 8.145733591308062, -2.652613649282973,
+    2.652613649282973, 5.293635084398347, 11.119008288903935}},
   {"verifier: the same where the state itself lies on the brake surface (o 4e-16 inside -vmax: "
    "the double path does not brake, the exact one does) and vt 1e-13 inside the limit: accepted "
    "as the problem with the state moved onto o = -vmax and vt onto the direct change's surface",

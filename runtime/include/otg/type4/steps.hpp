@@ -25,6 +25,8 @@ struct TreeTime {
   T time{};
   int leaf = -1;    // node index of the leaf reached
   int solves = 0;   // profile solvers called
+  // tree 1B: the time is a ramp's later solution, its solution at `after` taken as t_min's own
+  bool skipped_ramp_root = false;
 };
 
 struct GeneratedTrees {
@@ -66,6 +68,7 @@ TreeTime<T> run_time_tree(const TreeT& tree, const DofProblem<T>& q, Probe& prob
     const Profile prof = leaf.profiles[k];
     if (prof == Profile::None) { r.profile = Profile::None; return r; }
     const Profile own = c.sign < T(0) ? mirror(prof) : prof;
+    bool skipped = false;
     T t;
     ++r.solves;
     bool ok = solve_time(prof, c, T(after - below - c.elapsed), t);
@@ -84,10 +87,12 @@ TreeTime<T> run_time_tree(const TreeT& tree, const DofProblem<T>& q, Probe& prob
       const bool next = solve_time(prof, c, T(after + slack - c.elapsed), later);
       if (next) t = later;
       ok = next || stage == Stage::t_end || (ramp_begin && own != previous);
+      skipped = next && ramp_begin && own != previous;
     }
     if (ok && (!found || c.elapsed + t < r.time)) {
       r.profile = own;
       r.time = c.elapsed + t < after ? after : T(c.elapsed + t);
+      r.skipped_ramp_root = skipped;
       found = true;
     }
   }
@@ -136,9 +141,22 @@ DofStep1<T> step1(const Trees& trees, const DofProblem<T>& q, P1A& pa, P1B& pb, 
     }
     r.t_begin = b.time < r.t_min ? r.t_min : b.time;
     r.t_end = c.time < r.t_begin ? r.t_begin : c.time;
+    // 1B took a ramp's later solution, its solution at t_min as t_min's own, and 1C finds none
+    // after it (t_end = t_begin, a double root): then the ramp's solution at t_min was the
+    // interval's start and the later one its end. A target within eps_p of the direct change with
+    // vt = vmax: the window after t_min (the cruise at vmax of (d - p_d) / vmax going on for a
+    // moment) closes within 1e-9 s, and the ramp's later solution 4e-3 s on, which 1C.036 ("the
+    // ramp's second solution") takes as t_end, had been taken as t_begin: no interval, where
+    // there is one. (Where 1C finds a later solution, the window up to the ramp's later
+    // solution is feasible: the Fig. 17 state of cycle 3697.)
+    const bool reopened = b.skipped_ramp_root && !(r.t_end > r.t_begin) && r.t_begin > r.t_min;
+    if (reopened) {
+      r.t_end = r.t_begin;
+      r.t_begin = r.t_min;
+    }
     r.has_interval = r.t_end > r.t_begin;
-    r.profile_begin = b.profile;
-    r.profile_end = c.profile;
+    r.profile_begin = reopened ? r.profile_min : b.profile;
+    r.profile_end = reopened ? b.profile : c.profile;
   }
   return r;
 }
