@@ -73,6 +73,9 @@ OTG_DUAL_INLINE Dual<T> operator*(const typename scalar_of<T>::type& s, const Du
 // The floating-point value of a scalar or of a (nested) dual number.
 template <class T> const T& scalar_value(const T& x) { return x; }
 template <class T> const typename scalar_of<T>::type& scalar_value(const Dual<T>& x) { return scalar_value(x.x); }
+// ... and its replacement (the derivative parts are left as they are)
+template <class T> void set_scalar_value(T& x, const T& value) { x = value; }
+template <class T, class E> void set_scalar_value(Dual<T>& x, const E& value) { set_scalar_value(x.x, value); }
 
 // The value of a scalar or of a dual number.
 template <class T> const T& value_of(const T& x) { return x; }

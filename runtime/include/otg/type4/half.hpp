@@ -116,17 +116,6 @@ E difference_error(const E& x, const E& v, const E& d) {
   }
 }
 
-// y - j d with one rounding (fma) where the scalar is a built-in floating-point type: the part of
-// y that the quotient d = y / j lost.
-template <class E>
-E quotient_error(const E& y, const E& j, const E& d) {
-  if constexpr (std::is_floating_point_v<E>) {
-    return std::fma(-j, d, y);
-  } else {
-    return y - j * d;
-  }
-}
-
 // jmax (d + d_err) + c a^2 / 2 (c = +-1) with the rounding errors of the product and of a^2 added
 // back (error-free transformations, fma), where the scalar is a built-in floating-point type:
 // one final rounding of the cancelling sum, whose terms are each rounded to ~1e-16 of themselves.
@@ -152,12 +141,6 @@ E jerk_velocity_above_o(const E& jmax, const E& x, const E& v, const E& a) {
   const E d = x - v;
   return jerk_velocity_sum(jmax, d, difference_error(x, v, d), a, a < E(0) ? 1 : -1);
 }
-
-// Replace the floating-point value of a scalar or of a (nested) dual number.
-template <class E>
-void set_scalar_value(E& x, const E& value) { x = value; }
-template <class T, class E>
-void set_scalar_value(Dual<T>& x, const E& value) { set_scalar_value(x.x, value); }
 
 // The half from (v, a) by the velocity change dv (to vc = v + dv).
 template <class S>
@@ -239,10 +222,14 @@ Half<S> half(const S& v, const S& a, const S& vc, const S& amax, const S& jmax,
 template <class T>
 Half<T> half_after(const T& v, const T& a, const T& v1, const T& v2, const T& amax, const T& jmax,
                    const T& vtol) {
+  using std::abs;
+  using std::sqrt;
   if (v1 != reach_velocity(v, a, jmax)) return half(v1, T(0), v2, amax, jmax, vtol);
+  // from (o, 0) the peak is x = sqrt(jmax |v2 - o|), dropped below the velocity precision as in
+  // half_dv
   const T jdv = jerk_velocity_above_o(jmax, v2, v, a);  // jmax (v2 - o)
-  const T dv = jdv / jmax;
-  return half_dv(v1, T(0), dv, amax, jmax, vtol, T(quotient_error(jdv, jmax, dv) / jmax));
+  const T x = abs(jdv) <= jmax * vtol ? T(0) : T(sqrt(abs(jdv)));
+  return half_peak(jdv >= T(0) ? 1 : -1, v1, T(0), x, amax, jmax);
 }
 
 // The slopes of a half with respect to its end velocity vc (sign s, peak x): in the frame mirrored

@@ -91,8 +91,9 @@ PairZ<T> pair_at_z(const Frame<T>& f, Vanishing which, const T& z) {
   // jmax (o - vt) formed without rounding o (jerk_velocity_above_o, half.hpp): through the
   // rounded o, a small half 2 (o - vt = 2.7e-11) had its peak 8e-6 off that of the direct
   // change to vt (the same profile at z = 0) and missed the trees' p_d by 4 eps_p.
-  const T x2sq = both ? T(0) : T(-jerk_velocity_above_o(f.jmax, f.vt, f.v, f.a) + z * z);
-  const Half<T> h2 = half_peak(-1, vj, T(0), both ? z : T(sqrt(x2sq > T(0) ? x2sq : T(0))), f.amax, f.jmax);
+  const T x2sq = z * z - jerk_velocity_above_o(f.jmax, f.vt, f.v, f.a);
+  const T x2 = both ? z : T(sqrt(x2sq > T(0) ? x2sq : T(0)));
+  const Half<T> h2 = half_peak(-1, vj, T(0), x2, f.amax, f.jmax);
   const T x1 = f.a > T(0) ? T(sqrt(z * z + f.a * f.a)) : z;
   return {vj, half_peak(1, f.v, f.a, x1, f.amax, f.jmax), h2};
 }

@@ -158,17 +158,15 @@ struct Nearby {
 
 // The target velocities within sv of vt (and within +-vmax) at which the direct velocity change
 // from the braked state b reaches pt exactly: its position is monotone in the target velocity
-// on either side of o_b (the velocity where b's acceleration reaches 0), so each side with a
+// on either side of o_b (b's o, where its acceleration reaches 0), so each side with a
 // sign change is bisected to the scalar's precision.
 template <class T>
-std::vector<T> direct_change_velocities(const State<T>& b, const T& pt, const T& vt, const T& sv,
-                                        const T& vmax, const T& A, const T& J) {
-  using std::abs;
+std::vector<T> direct_change_velocities(const State<T>& b, const T& o_b, const T& pt, const T& vt,
+                                        const T& sv, const T& vmax, const T& A, const T& J) {
   std::vector<T> r;
   auto miss = [&](const T& w) { return T(b.p + half_move<T>(b.v, b.a, w, A, J).dist - pt); };
   const T lo = vt - sv < -vmax ? T(-vmax) : T(vt - sv);
   const T hi = vt + sv > vmax ? T(vmax) : T(vt + sv);
-  const T o_b = b.v + b.a * abs(b.a) / (2 * J);
   std::vector<T> cuts{lo};
   if (o_b > lo && o_b < hi) cuts.push_back(o_b);
   cuts.push_back(hi);
@@ -223,7 +221,7 @@ std::vector<Nearby<T>> nearby_problems(const Draw& d, double s) {
     // whose position moves by vt / peak per unit of vt (1.4e5 m per m/s at |vt - o_b| = 1.3e-9),
     // so a target on that surface for a vt' a few ulps away lies beyond the position slack; the
     // direct change's position is monotone on either side of o_b, bisected on each
-    for (const auto& vt2 : direct_change_velocities<T>(b0, pt, vt, sv, T(d.vmax), A, J))
+    for (const auto& vt2 : direct_change_velocities<T>(b0, o_b, pt, vt, sv, T(d.vmax), A, J))
       velocities.push_back({pt, w0, vt2});
   }
   for (std::size_t k = velocities.size(); k-- > 1;)  // the same velocities twice (o_b = vmax)
