@@ -22,6 +22,13 @@ else()
   message(STATUS "otg ${otg_VERSION} from ${otg_DIR}")
 endif()
 
+# otg::runtime carries -ffp-contract=off to its users (runtime/CMakeLists.txt): without it a
+# consumer built with -march=native would not run the arithmetic that was verified.
+get_target_property(_otg_options otg::runtime INTERFACE_COMPILE_OPTIONS)
+if(NOT _otg_options MATCHES "-ffp-contract=off")
+  message(FATAL_ERROR "otg::runtime does not carry -ffp-contract=off (INTERFACE_COMPILE_OPTIONS: ${_otg_options})")
+endif()
+
 # No C++ standard is set here: otg::runtime requires C++20 itself.
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE otg::runtime)

@@ -116,15 +116,23 @@ E difference_error(const E& x, const E& v, const E& d) {
   }
 }
 
-// jmax (d + d_err) + c a^2 / 2 (c = +-1) with the rounding errors of the product and of a^2 added
-// back (error-free transformations, fma), where the scalar is a built-in floating-point type:
-// one final rounding of the cancelling sum, whose terms are each rounded to ~1e-16 of themselves.
+// jmax (d + d_err) + c a^2 / 2 (c = +-1), where the scalar is a built-in floating-point type: where
+// the terms cancel, with the rounding errors of the product and of a^2 added back (error-free
+// transformations, fma): one final rounding of the cancelling sum, whose terms are each rounded
+// to ~1e-16 of themselves. Where they do not (the sum at least 1/8 of |jmax d| + a^2 / 2), those
+// roundings are within 2^-49 of the sum, and the plain sum is taken: the fma is a library call
+// where the target has no fma instruction (x86-64 without -mfma), and half() forms this sum in
+// every call.
 template <class E>
 E jerk_velocity_sum(const E& jmax, const E& d, const E& d_err, const E& a, int c) {
   if constexpr (std::is_floating_point_v<E>) {
+    using std::abs;
     const E aa = a * a;
-    const E aa_err = std::fma(a, a, -aa);  // a^2 = aa + aa_err exactly
     const E h(E(0.5) * E(c));
+    const E jd = jmax * d;
+    const E plain = (jd + h * aa) + jmax * d_err;
+    if (abs(plain) >= E(0.125) * (abs(jd) + E(0.5) * aa)) return plain;
+    const E aa_err = std::fma(a, a, -aa);  // a^2 = aa + aa_err exactly
     return std::fma(jmax, d, h * aa) + (h * aa_err + jmax * d_err);
   } else {
     return jmax * (d + d_err) + E(c) * a * a * E(0.5);

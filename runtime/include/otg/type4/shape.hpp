@@ -1,8 +1,15 @@
 // The structure of a Type IV profile, read from its name (trees/type4/family.json):
 //   <s1><Tri|Trap|Ramp>[Zero|Dip]<s2><Tri|Trap>[Zero],  s1, s2 in {Pos, Neg}
-// e.g. PosTrapZeroNegTri; a trailing Zero is a cruise at vt after the second half (Step 2 ramps). Parsed at compile time from the generated profile_name(), so the solvers
-// need no table that could drift from the family file.
+// e.g. PosTrapZeroNegTri; a trailing Zero is a cruise at vt after the second half (Step 2 ramps).
+// Parsed at compile time from the generated profile_name() into a table indexed by Profile, so the
+// solvers need no hand-written table that could drift from the family file, and no parsing at run
+// time.
 #pragma once
+
+#include <array>
+#include <cstddef>
+
+#include <otg/generated/type4/profiles.hpp>
 
 namespace otg::type4 {
 
@@ -49,5 +56,15 @@ constexpr Shape shape_of(const char* name) {
   r.valid = *s == '\0';
   return r;
 }
+
+// The shapes of the family's profiles, indexed by Profile (None: not valid).
+inline constexpr auto kShapes = [] {
+  std::array<Shape, gen::type4::kProfileCount> t{};
+  for (int i = 0; i < gen::type4::kProfileCount; ++i)
+    t[static_cast<std::size_t>(i)] = shape_of(gen::type4::profile_name(static_cast<gen::type4::Profile>(i)));
+  return t;
+}();
+
+constexpr const Shape& shape_of(gen::type4::Profile p) { return kShapes[static_cast<std::size_t>(p)]; }
 
 }  // namespace otg::type4

@@ -153,7 +153,7 @@ bool solve_cruise(const Frame<T>& f, const T& after, T& time) {
 // solution after t_min, t_end the first after t_begin (paper Sec. VI-A.2).
 template <class T>
 bool solve_time(Profile prof, const Context<T>& c, const T& after, T& time) {
-  const Shape sh = shape_of(gen::type4::profile_name(prof));
+  const Shape sh = shape_of(prof);
   if (!sh.valid) return false;
   if (sh.ramp) return solve_ramp(c, sh, after, time);
   const Frame<T> f =

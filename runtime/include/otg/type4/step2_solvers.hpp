@@ -437,7 +437,7 @@ bool solve_dip(Context<T>& c, const Shape& sh) {
 // Apply profile `prof` for the time c.t; false (context unchanged) when it has no solution.
 template <class T>
 bool solve_profile(Profile prof, Context<T>& c) {
-  const Shape sh = shape_of(gen::type4::profile_name(prof));
+  const Shape sh = shape_of(prof);
   if (!sh.valid) return false;
   if (sh.ramp) return sh.end_zero && step2_detail::solve_ramp_cruise(c, sh);
   if (sh.dip) return step2_detail::solve_dip(c, sh);

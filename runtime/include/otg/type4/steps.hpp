@@ -78,7 +78,7 @@ TreeTime<T> run_time_tree(const TreeT& tree, const DofProblem<T>& q, Probe& prob
     // another name); a ramp with only the one at t_min opens the interval there. In tree 1C any
     // candidate's solution at t_begin counts as 1B's: on a shape boundary the sibling family is
     // the same profile (PosTrapNegTrap with a zero plateau is PosTrapNegTri).
-    const bool ramp_begin = stage == Stage::t_begin && shape_of(gen::type4::profile_name(prof)).ramp;
+    const bool ramp_begin = stage == Stage::t_begin && shape_of(prof).ramp;
     if (ok && (own == previous || ramp_begin || stage == Stage::t_end) && c.elapsed + t <= after + slack) {
       // look for the family's next solution; in tree 1C, without one the solution at `after` is
       // a double root: the interval closes where it opens (t_end = t_begin, no interval)
