@@ -122,9 +122,11 @@ TEST(CliVerify, SteeringHitsTheEdgesATinyBudgetMisses) {
 // with steering, hit every edge. 3000 cases per check: ~5 s of checks (the precision check runs
 // the trees in cpp_bin_float_50), plus the steering of the edges the sample left unhit.
 // DISABLED: the checks pass (and passed a 1.01e6-case run), but this run with its steering leaves
-// 11 Step 1 edges unhit, 4 of which (1A.052 -> 1A.062, 1B.042 -> 1B.052, 1C.022 -> 1C.025,
-// 1C.023 -> 1C.026) a 10^6 run leaves unhit too (issue 3 open, trees/type4/README.md "Known
-// limits"); re-enable when they are hit or found dead and removed.
+// 7 Step 1 edges unhit, all of which a 10^6 run hits: the three ramps (1B.019 -> 1B.020 and
+// 1C.019 -> 1C.020 with the edges out of 1B.020 and 1C.020) and 1C.034 -> 1C.036. (The 4
+// measure-zero edges that a 10^6 run leaves unhit, 1A.052 -> 1A.062, 1B.042 -> 1B.052,
+// 1C.022 -> 1C.025, 1C.023 -> 1C.026, are steered for with problems constructed on their
+// thresholds: trees/type4/README.md "Known limits".) Re-enable when steering reaches those 7.
 TEST(CliVerifyType4, DISABLED_ShortRunPassesAndHitsEveryEdge) {
   const auto out = temp_path("verify-type4.json");
   const auto r = run_otg({"verify", "--family", "type4", "--samples", "3000", "--seed", "5", "--quiet",

@@ -6,7 +6,10 @@
 // Time tolerance of the direct checks: 1e-9 (1 + t), the time_tol of the properties
 // (verify/TYPE4_INPUTS.md); the expected times are the long-double oracle's (17 digits).
 #include <cmath>
+#include <cstdint>
+#include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -15,6 +18,7 @@
 #include <otg/verify/type4_precision_check.hpp>
 #include <otg/calculator.hpp>
 #include <otg/verify/type4_reach.hpp>
+#include <otg/verify/type4_step2_checks.hpp>
 
 namespace {
 
@@ -107,6 +111,26 @@ const std::vector<Case> kCases = {
    "as the problem with the state moved onto o = -vmax and vt onto the direct change's surface",
    {-10, 5.8143361456194995, -1.0875969975702857, 10.353783764066673, -0.0999999999999, 0.1,
     1.0875969975702857, 0.1}},
+  // The measure-zero edges of the Step 1 trees that no random draw hits (trees/type4/README.md,
+  // "Known limits"; steering builds such problems: step1_threshold_problem), each checked to take
+  // its edge below (MeasureZeroEdges).
+  {"1A.052 -> 1A.062: v_trap1 <= v_trap2 <= vlo holds only with a = amax (v_trap1 <= o is "
+   "amax^2 - a^2/2 <= a|a|/2) and then o = v_trap1 = v_trap2 = vt + amax^2/jmax; here o = 1 = "
+   "0 + 1, the target between the direct change (1.83) and the profile touching vmax (5.83)",
+   {0, 0.5, 1, 3.5, 0, 2, 1, 1}},
+  {"1B.042 -> 1B.052, the mirror image: a = -amax and o = v_trap1 = v_trap2 = vt - amax^2/jmax "
+   "(o = 1.5 = 2.5 - 1); o > amax^2/(2 jmax), so a down-first profile passes beyond the direct "
+   "change (5.67; the farthest 6.67 at the junction 0.5), the target between them",
+   {0, 2, -1, 6.2, 2.5, 3, 1, 1}},
+  {"1C.022 -> 1C.025: cruising at v = vt = vmax at the target (1e-13 short of it, within eps_p: "
+   "the profile down to -vmax and back travels 0 as well, 1C.040) with 2 vmax = amax^2/jmax, "
+   "vmax half the rounded quotient: jmax (v + vmax) rounds above amax^2 (1C.021: a trapezoid "
+   "down), vt + vmax is not above amax^2/jmax (1C.022: a triangle up); both halves are the "
+   "triangle of peak amax, t_end = 4 amax/jmax",
+   {0, 1.1569996805111822, 0, -1e-13, 1.1569996805111822, 1.1569996805111822, 1.903, 1.565}},
+  {"1C.023 -> 1C.026: the same with vmax 1 ulp of the quotient above: jmax (v + vmax) does not "
+   "round above amax^2 (1C.021: a triangle down), vt + vmax is above amax^2/jmax (1C.023)",
+   {0, 0.9167963187702266, 0, -1e-13, 0.9167963187702266, 0.9167963187702266, 2.129, 2.472}},
 };
 // clang-format on
 
@@ -166,6 +190,63 @@ TEST(Type4Step1Cases, KnownResults) {
   expect_times(2, 0.0, 0.0, 6.0);
   // case 3: the three PosTriNegTri solutions
   expect_times(3, 2.1303669993121019, 2.4439692547304213, 3.0910817641394908);
+}
+
+// Each measure-zero edge of the Step 1 trees (the last four cases) is taken by its case, and by
+// problems constructed on its threshold (step1_threshold_problem, as steering builds them).
+template <class Tree>
+int edge_index(const char* from, const char* to) {
+  for (int k = 0; k < Tree::edge_count; ++k)
+    if (std::string(Tree::nodes[Tree::edges[k].from].id) == from && std::string(Tree::nodes[Tree::edges[k].to].id) == to)
+      return k;
+  return -1;
+}
+
+TEST(Type4Step1Cases, MeasureZeroEdges) {
+  namespace gen = otg::gen::type4;
+  const int e1a = edge_index<gen::Tree1A>("1A.052", "1A.062"), e1b = edge_index<gen::Tree1B>("1B.042", "1B.052"),
+            e25 = edge_index<gen::Tree1C>("1C.022", "1C.025"), e26 = edge_index<gen::Tree1C>("1C.023", "1C.026");
+  ASSERT_TRUE(e1a >= 0 && e1b >= 0 && e25 >= 0 && e26 >= 0);
+  const std::size_t n = kCases.size();
+  const std::pair<std::size_t, std::function<std::uint64_t(const t4::Probes&)>> edges[] = {
+      {n - 4, [&](const t4::Probes& p) { return p.t1a.edges[static_cast<std::size_t>(e1a)]; }},
+      {n - 3, [&](const t4::Probes& p) { return p.t1b.edges[static_cast<std::size_t>(e1b)]; }},
+      {n - 2, [&](const t4::Probes& p) { return p.t1c.edges[static_cast<std::size_t>(e25)]; }},
+      {n - 1, [&](const t4::Probes& p) { return p.t1c.edges[static_cast<std::size_t>(e26)]; }}};
+  for (const auto& [k, hits] : edges) {
+    t4::Probes probes;
+    t4::Step1Stats stats;
+    bool applicable = true;
+    EXPECT_FALSE(t4::check_step1(kCases[k].d, probes, stats, applicable));
+    EXPECT_EQ(hits(probes), 1u) << kCases[k].why;
+  }
+  // t_end in closed form: the two triangles of peak amax
+  for (std::size_t k : {n - 2, n - 1}) {
+    const auto& d = kCases[k].d;
+    const auto r = otg::type4::step1(t4::problem(d));
+    ASSERT_EQ(r.status, otg::Status::ok);
+    EXPECT_EQ(r.t_min, 0.0);
+    ASSERT_TRUE(r.has_interval);
+    EXPECT_NEAR(r.t_end, 4 * d.amax / d.jmax, time_tol(4 * d.amax / d.jmax));
+  }
+  // constructed problems: 200 of each kind, every check passing (the precision check on every
+  // fifth), each edge taken
+  t4::Probes probes;
+  t4::Step1Stats stats;
+  t4::PrecisionStats precision;
+  for (int i = 0; i < 200; ++i)
+    for (int kind = 0; kind < 3; ++kind) {
+      const double u[5] = {std::fmod(0.37 * i, 1.0), std::fmod(0.61 * i + 0.2, 1.0), std::fmod(0.5 * i + 0.1, 1.0),
+                           std::fmod(0.23 * i + 0.4, 1.0), std::fmod(0.71 * i, 1.0)};
+      const t4::Draw d = t4::step1_threshold_problem(u, kind, i % 2 ? -1.0 : 1.0);
+      bool applicable = true;
+      const auto f = t4::check_step1(d, probes, stats, applicable);
+      EXPECT_FALSE(f) << t4::to_json(d) << ": " << f.value_or("");
+      if (i % 5 != 0) continue;
+      const auto g = t4::check_precision(d, precision);
+      EXPECT_FALSE(g) << t4::to_json(d) << ": " << g.value_or("");
+    }
+  for (const auto& [k, hits] : edges) EXPECT_GT(hits(probes), 0u) << kCases[k].why;
 }
 
 // A junction just above o with a small a > 0 (half 1 the ramp of a to 0 plus a triangle): half()

@@ -41,9 +41,12 @@ std::vector<Outcome> steer_type2(type2::Probes& probes, std::uint64_t seed,
                                  std::uint64_t budget_per_edge);
 
 // Steers every unhit edge of the Type IV Step 1 trees (counted in `probes`; type4_steering.cpp).
-// Witnesses are kept per node and refreshed by every perturbed case that reaches the node, and
-// the unhit edges are swept until a sweep hits none, so that an edge whose source node no drawn
-// case reaches can be steered for after an edge into that node was. A perturbation moves one
+// First, for up to a tenth of the budget, problems constructed on the trees' measure-zero
+// thresholds (type4_step2_checks.hpp, step1_threshold_problem: 1A.052 -> 1A.062, 1B.042 ->
+// 1B.052, 1C.022 -> 1C.025, 1C.023 -> 1C.026); then the perturbations. Witnesses are kept per
+// node and refreshed by every perturbed case that reaches the node, and the unhit edges are swept
+// until a sweep hits none, so that an edge whose source node no drawn case reaches can be steered
+// for after an edge into that node was. A perturbation moves one
 // input (or all of pt, v, a, vt) by a factor (1 + m)^(+-1), m = 10^U(-12, 0), the limits included.
 // `check` runs the ordinary check on a case that takes the edge (with `probes`, so it is counted;
 // a Step 1 that fails in an earlier tree leaves the edge uncounted, and the failure is reported).

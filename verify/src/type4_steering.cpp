@@ -63,6 +63,25 @@ void steer_tree(Probe& counted, std::uint64_t seed, std::uint64_t budget, Check&
     }
   };
   std::vector<Outcome> outcome(unhit.size());
+  std::vector<bool> done(unhit.size(), false);
+  // problems constructed on the trees' measure-zero thresholds (step1_threshold_problem), which
+  // neither draws nor perturbations of them hit (an equality of two derived values, or two tests
+  // of one threshold rounding apart), for up to a tenth of the budget
+  std::mt19937_64 trng(seed * 1000003 + 6);
+  std::uint64_t constructed = 0;
+  std::vector<bool> by_construction(unhit.size(), false);
+  for (std::size_t left = unhit.size(); left > 0 && constructed < budget / 10; ++constructed) {
+    const double u[5] = {u01(trng), u01(trng), u01(trng), u01(trng), u01(trng)};
+    const t4::Draw d = t4::step1_threshold_problem(u, static_cast<int>(constructed % 3), u01(trng) < 0.5 ? 1.0 : -1.0);
+    const Trace tr = trace<Tree>(d);
+    for (std::size_t i = 0; i < unhit.size(); ++i) {
+      if (done[i] || !tr.edges.test(static_cast<std::size_t>(unhit[i]))) continue;
+      outcome[i].hit = done[i] = by_construction[i] = true;
+      outcome[i].attempts = constructed + 1;
+      if (const auto f = check(d)) outcome[i].failure = *f;
+      --left;
+    }
+  }
   // witnesses from drawn cases
   rc::Random random(seed * 7919 + 4);
   std::uint64_t drawn = 0;
@@ -70,10 +89,10 @@ void steer_tree(Probe& counted, std::uint64_t seed, std::uint64_t budget, Check&
     const t4::Draw d = t4::problems()(random.split(), rc::kNominalSize).value();
     remember(d, trace<Tree>(d));
     bool all = true;
-    for (int k : unhit) all = all && pool[static_cast<std::size_t>(Tree::edges[k].from)].size() >= kPool;
+    for (std::size_t i = 0; i < unhit.size(); ++i)
+      all = all && (done[i] || pool[static_cast<std::size_t>(Tree::edges[unhit[i]].from)].size() >= kPool);
     if (all) break;
   }
-  std::vector<bool> done(unhit.size(), false);
   for (bool progress = true; progress;) {
     progress = false;
     for (std::size_t i = 0; i < unhit.size(); ++i) {
@@ -105,7 +124,8 @@ void steer_tree(Probe& counted, std::uint64_t seed, std::uint64_t budget, Check&
     o.tree = Tree::name;
     o.edge = std::string(Tree::nodes[Tree::edges[k].from].id) + " -> " + Tree::nodes[Tree::edges[k].to].id +
              (Tree::edges[k].branch ? " (then)" : " (else)");
-    if (i == 0) o.attempts += drawn;  // the tree's witness draws are counted with its first edge
+    // the tree's draws are counted with its first edge (the constructed ones unless they hit it)
+    if (i == 0) o.attempts += drawn + (by_construction[0] ? 0 : constructed);
     out.push_back(o);
   }
 }

@@ -213,6 +213,57 @@ inline Draw threshold_problem(const double (&u)[5], double s) {
   return d;
 }
 
+// Problems on the measure-zero thresholds of the Step 1 trees (trees/type4/README.md, "Known
+// limits"), from the unit draws u[0..4] (amax, jmax in [0.5, 5]), mirrored by s:
+// * kind 0, 1A.052 -> 1A.062: a = A and o = vt + A^2/J (the state of threshold_problem), so that
+//   v_trap1 = o = v_trap2 (1A.050, 1A.051, 1A.052 all hold with equality); the target between the
+//   direct change and the profile touching vmax.
+// * kind 1, 1B.042 -> 1B.052: the mirror image a = -A, o = vt - A^2/J = v_trap1 = v_trap2, with
+//   o > A^2/(2J) so that a down-first profile passes beyond the direct change (their position falls
+//   with the junction only above x1 x2 / (2J)); the target between the direct change and the
+//   farthest down-first profile (the largest on a grid of its junctions).
+// * kind 2, 1C.022 -> 1C.025 and 1C.023 -> 1C.026: cruising at v = vt = vmax, a = 0, at the
+//   target (d = -eps_p / 2: on the direct change, where the profile down to -vmax and back travels
+//   0 as well, 1C.040), with 2 vmax = amax^2 / jmax to rounding (vmax from the rounded quotient or
+//   1 ulp above it), where the tests of 1C.021 (jmax (v + vmax) + a^2/2 > amax^2) and 1C.022/1C.023
+//   (vt + vmax > amax^2 / jmax) may round apart.
+// Whether the rounding lets a problem take its edge is for the caller to see (steering.hpp).
+inline Draw step1_threshold_problem(const double (&u)[5], int kind, double s) {
+  Draw d{};
+  d.amax = 0.5 + 4.5 * u[0];
+  d.jmax = 0.5 + 4.5 * u[1];
+  d.state = 4;
+  d.dist = 3;
+  const double rise = d.amax * d.amax / (2 * d.jmax);
+  if (kind == 2) {
+    const double q = d.amax * d.amax / d.jmax;
+    d.vmax = (u[2] < 0.5 ? q : std::nextafter(q, 2 * q)) / 2;
+    d.v = d.vt = s * d.vmax;
+    d.p = s * (40 * u[3] - 20);
+    d.pt = d.p - s * (0.25 + 0.5 * u[4]) * position_precision(d);
+    return d;
+  }
+  d.vmax = 4 * rise + 0.5 + 4.5 * u[2];
+  const double f = 0.05 + 0.9 * u[3];
+  d.vt = kind == 0 ? -d.vmax + f * (2 * d.vmax - 2 * rise) : 3 * rise + f * (d.vmax - 3 * rise);
+  d.a = kind == 0 ? d.amax : -d.amax;
+  d.v = d.vt + (kind == 0 ? rise : -rise);
+  const Thresholds t = thresholds(d.v, d.a, d.vt, d.vmax, d.amax, d.jmax);
+  double far = t.up;
+  if (kind == 1) {
+    const double o = d.v - rise;
+    far = t.direct;
+    for (int i = 0; i <= 64; ++i) {
+      const double w = -d.vmax + (o + d.vmax) * i / 64;
+      far = std::max(far, half_move(d.v, d.a, w, d.amax, d.jmax).dist + half_move(w, 0.0, d.vt, d.amax, d.jmax).dist);
+    }
+  }
+  d.p = 0;
+  d.pt = t.direct + (0.05 + 0.9 * u[4]) * (far - t.direct);
+  if (s < 0) { d.v = -d.v; d.a = -d.a; d.vt = -d.vt; d.pt = -d.pt; }
+  return d;
+}
+
 // ---------------------------------------------------------------------------------------------
 // Boundary agreement (eq. 31).
 
