@@ -111,6 +111,16 @@ const std::vector<Case> kCases = {
    "as the problem with the state moved onto o = -vmax and vt onto the direct change's surface",
    {-10, 5.8143361456194995, -1.0875969975702857, 10.353783764066673, -0.0999999999999, 0.1,
     1.0875969975702857, 0.1}},
+  {"verifier (seed 20261220): on the direct change after a brake from a beyond amax (v = vt = "
+   "-vmax), 1B's PosRampNegTri had its only solution at t_min and opened the interval there, to "
+   "1C's 7.2787; but it was t_min's own profile (PosRampNegTrap, its hold 0), and the oracle, and "
+   "tree 2, reach the target all along (its interval is (7.27870, 7.27872), or none within the "
+   "position slack): tree 2 in the middle of the interval now rules it out (steps.hpp, step1)",
+   {-5.2149600000000005, -0.1, 0.244977982929723, -4.786872489222542, -0.1, 0.1,
+    0.14142135623707697, 0.1}},
+  {"the same as drawn (before shrinking)",
+   {-5.2149600000000005, -0.034027977970113886, 1.4007862112043863, 61.906318008955324,
+    -0.1809305902532747, 0.1809305902532747, 0.27137697543283734, 0.20351855010317715}},
   // The measure-zero edges of the Step 1 trees that no random draw hits (trees/type4/README.md,
   // "Known limits"; steering builds such problems: step1_threshold_problem), each checked to take
   // its edge below (MeasureZeroEdges).

@@ -95,12 +95,13 @@ struct Context : PhaseLog<T> {
   // Step 2: duration of the two halves meeting at vj, and the position change of the cruise
   // family (step2_solvers.hpp): the halves with a cruise at vj for the rest of the time t.
   T pair_time(const T& vj) const {
-    return half(v, a, vj, amax, jmax, vtol).duration() + half(vj, T(0), vt, amax, jmax, vtol).duration();
+    const Pair& h = pair_at(vj);
+    return h.h1.duration() + h.h2.duration();
   }
   // = reach_dist(vj) + change_dist(vj, vt) + vj * (t - pair_time(vj)), each half evaluated once
   T cruise_dist(const T& vj) const {
-    const Half<T> h1 = half(v, a, vj, amax, jmax, vtol), h2 = half(vj, T(0), vt, amax, jmax, vtol);
-    return h1.dist + h2.dist + vj * (t - (h1.duration() + h2.duration()));
+    const Pair& h = pair_at(vj);
+    return h.h1.dist + h.h2.dist + vj * (t - (h.h1.duration() + h.h2.duration()));
   }
   // The first-arc end acceleration between u0 and 0 where the ramp profile reaches farthest (its
   // position may have two interior extrema: see kRampPieces).
@@ -137,6 +138,28 @@ struct Context : PhaseLog<T> {
   T turn_junction(const T& vtop) const {
     const auto f = Frame<T>::make(-1, v, a, vt, T(pt - p), vmax, amax, jmax, eps_p, eps_v);
     return -type4::dip_junction(f, T(-vtop), vmax);
+  }
+
+  // The two halves at junction vj from the current state, the last ones remembered: tree 2 asks
+  // for pair_time and then cruise_dist at the same junction (2.010/2.011, 2.121/2.102, ...).
+  struct Pair {
+    bool valid = false;
+    T v, a, vt, vj;
+    Half<T> h1, h2;
+  };
+  mutable Pair last_pair_{};
+  const Pair& pair_at(const T& vj) const {
+    Pair& m = last_pair_;
+    if (!(m.valid && m.vj == vj && m.v == v && m.a == a && m.vt == vt)) {
+      m.h1 = half(v, a, vj, amax, jmax, vtol);
+      m.h2 = half(vj, T(0), vt, amax, jmax, vtol);
+      m.v = v;
+      m.a = a;
+      m.vt = vt;
+      m.vj = vj;
+      m.valid = true;
+    }
+    return m;
   }
 
   // Apply jerk u for duration d (>= 0), integrating eq. 5 exactly. A jerk phase that ends on an

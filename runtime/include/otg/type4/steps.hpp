@@ -27,6 +27,8 @@ struct TreeTime {
   int solves = 0;   // profile solvers called
   // tree 1B: the time is a ramp's later solution, its solution at `after` taken as t_min's own
   bool skipped_ramp_root = false;
+  // tree 1B: the time is `after` itself, a ramp's only solution there (it opens the interval)
+  bool lone_ramp_root = false;
 };
 
 struct GeneratedTrees {
@@ -44,12 +46,13 @@ enum class Stage { t_min, t_begin, t_end };
 // solution (`previous`, the profile found at `after`): where a family reaches the target twice,
 // t_begin is its second solution, while a solution of another family at t_min itself is a
 // t_begin equal to t_min (the interval starts right at t_min). A finished leaf has one candidate.
-// `stage` says which of the three times the tree computes (the refinements on the surfaces below).
+// `stage` says which of the three times the tree computes (the refinements on the surfaces below);
+// `lone_ramp`: in tree 1B, whether a ramp's only solution at t_min opens the interval (step1).
 template <class TreeT, class T, class Probe>
 TreeTime<T> run_time_tree(const TreeT& tree, const DofProblem<T>& q, Probe& probe,
                           const T& after = -std::numeric_limits<T>::infinity(),
                           Profile previous = Profile::None, FamilyMemo<T>* memo = nullptr,
-                          Stage stage = Stage::t_min) {
+                          Stage stage = Stage::t_min, bool lone_ramp = true) {
   TreeTime<T> r;
   Context<T> c = Context<T>::from(q);
   c.memo = memo;
@@ -68,7 +71,7 @@ TreeTime<T> run_time_tree(const TreeT& tree, const DofProblem<T>& q, Probe& prob
     const Profile prof = leaf.profiles[k];
     if (prof == Profile::None) { r.profile = Profile::None; return r; }
     const Profile own = c.sign < T(0) ? mirror(prof) : prof;
-    bool skipped = false;
+    bool skipped = false, lone = false;
     T t;
     ++r.solves;
     bool ok = solve_time(prof, c, T(after - below - c.elapsed), t);
@@ -86,19 +89,27 @@ TreeTime<T> run_time_tree(const TreeT& tree, const DofProblem<T>& q, Probe& prob
       T later;
       const bool next = solve_time(prof, c, T(after + slack - c.elapsed), later);
       if (next) t = later;
-      ok = next || stage == Stage::t_end || (ramp_begin && own != previous);
+      lone = !next && ramp_begin && own != previous;
+      ok = next || stage == Stage::t_end || (lone && lone_ramp);
       skipped = next && ramp_begin && own != previous;
     }
     if (ok && (!found || c.elapsed + t < r.time)) {
       r.profile = own;
       r.time = c.elapsed + t < after ? after : T(c.elapsed + t);
       r.skipped_ramp_root = skipped;
+      r.lone_ramp_root = lone;
       found = true;
     }
   }
   if (!found) r.status = Status::no_solution;
   return r;
 }
+
+// Step 2 of one DOF (below); `exact`, if given, tells whether the trajectory returned ends on the
+// target within the precision of the problem (otherwise it is the best inexact one).
+template <class Trees, class T, class Probe>
+Status step2(const Trees& trees, const DofProblem<T>& q, const T& t_sync, DofTrajectory<T>& traj,
+             Profile& profile, Probe& probe, bool* exact = nullptr);
 
 template <class T>
 struct DofStep1 {
@@ -121,12 +132,34 @@ DofStep1<T> step1(const Trees& trees, const DofProblem<T>& q, P1A& pa, P1B& pb, 
   if (a.profile == Profile::None) { r.status = Status::inconsistent; return r; }
   r.t_min = a.time;
   r.profile_min = a.profile;
-  const auto b = run_time_tree(trees.t1b, q, pb, r.t_min, r.profile_min, &memo, Stage::t_begin);
-  r.solves += b.solves;
+  TreeTime<T> b, c;
+  auto run_bc = [&](bool lone_ramp) {
+    b = run_time_tree(trees.t1b, q, pb, r.t_min, r.profile_min, &memo, Stage::t_begin, lone_ramp);
+    r.solves += b.solves;
+    if (b.status != Status::ok) return;
+    c = b.profile == Profile::None ? run_time_tree(trees.t1c, q, pc, r.t_min, r.profile_min, &memo, Stage::t_end)
+                                   : run_time_tree(trees.t1c, q, pc, b.time, b.profile, &memo, Stage::t_end);
+    r.solves += c.solves;
+  };
+  run_bc(true);
+  // An interval opened at t_min by a ramp's root there (run_time_tree: a ramp's only solution at
+  // t_min, or, below, its solution at t_min when 1B took its later one and 1C found none after
+  // that) holds where the window after t_min closes at once (the direct change under the ramp's
+  // name, the cruise at vt = vmax for a moment). It is confirmed by tree 2 in its middle, where no
+  // profile may reach the target: on the direct change with a beyond amax, PosRampNegTri's root at
+  // t_min was t_min's own profile (PosRampNegTrap, its hold 0), and an interval of 1.17 s was
+  // reported where the oracle, and tree 2, reach the target all along.
+  auto reached_midway = [&](const T& t0, const T& t1) {
+    DofTrajectory<T> traj;
+    Profile prof{};
+    const NoProbe n;
+    bool exact = false;
+    return step2(trees, q, T(t0 + (t1 - t0) / 2), traj, prof, n, &exact) == Status::ok && exact;
+  };
+  if (b.status == Status::ok && c.status == Status::ok && b.lone_ramp_root && c.profile != Profile::None &&
+      c.time > b.time && reached_midway(b.time, c.time))
+    run_bc(false);
   if (b.status != Status::ok) { r.status = b.status; return r; }
-  const auto c = b.profile == Profile::None ? run_time_tree(trees.t1c, q, pc, r.t_min, r.profile_min, &memo, Stage::t_end)
-                                            : run_time_tree(trees.t1c, q, pc, b.time, b.profile, &memo, Stage::t_end);
-  r.solves += c.solves;
   if (c.status != Status::ok) { r.status = c.status; return r; }
   if ((b.profile == Profile::None) != (c.profile == Profile::None)) {
     r.status = Status::inconsistent;
@@ -149,7 +182,8 @@ DofStep1<T> step1(const Trees& trees, const DofProblem<T>& q, P1A& pa, P1B& pb, 
     // ramp's second solution") takes as t_end, had been taken as t_begin: no interval, where
     // there is one. (Where 1C finds a later solution, the window up to the ramp's later
     // solution is feasible: the Fig. 17 state of cycle 3697.)
-    const bool reopened = b.skipped_ramp_root && !(r.t_end > r.t_begin) && r.t_begin > r.t_min;
+    const bool reopened = b.skipped_ramp_root && !(r.t_end > r.t_begin) && r.t_begin > r.t_min &&
+                          !reached_midway(r.t_min, r.t_begin);
     if (reopened) {
       r.t_end = r.t_begin;
       r.t_begin = r.t_min;
@@ -252,7 +286,7 @@ void retime(DofTrajectory<T>& traj, const T& at, const T& t_sync, const T& amax)
 // leaf's candidates are tried in order; the first that has a solution is taken.
 template <class Trees, class T, class Probe>
 Status step2(const Trees& trees, const DofProblem<T>& q, const T& t_sync, DofTrajectory<T>& traj,
-             Profile& profile, Probe& probe) {
+             Profile& profile, Probe& probe, bool* exact) {
   traj.clear();
   Context<T> c = Context<T>::from(q, t_sync);
   c.sink = &traj;
@@ -297,6 +331,7 @@ Status step2(const Trees& trees, const DofProblem<T>& q, const T& t_sync, DofTra
     if (m <= T(1)) {
       profile = own;
       traj.end = {q.pt, q.vt, T(0)};
+      if (exact != nullptr) *exact = true;
       return Status::ok;
     }
     if (num::is_finite(m) && (!fallback || m < fallback_miss)) {
@@ -307,6 +342,7 @@ Status step2(const Trees& trees, const DofProblem<T>& q, const T& t_sync, DofTra
     c = start;
     traj = prefix;
   }
+  if (exact != nullptr) *exact = false;
   if (!fallback) return Status::no_solution;
   traj = *fallback;
   profile = fallback_profile;
