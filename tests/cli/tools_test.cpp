@@ -119,15 +119,15 @@ TEST(CliVerify, SteeringHitsTheEdgesATinyBudgetMisses) {
 }
 
 // `otg verify --family type4` (Step 1 trees 1A/1B/1C): a short run must pass every check and,
-// with steering, hit every edge. 3000 cases per check: ~5 s of checks (the precision check runs
-// the trees in cpp_bin_float_50), plus the steering of the edges the sample left unhit.
-// DISABLED: the checks pass (and passed a 1.01e6-case run), but this run with its steering leaves
-// 7 Step 1 edges unhit, all of which a 10^6 run hits: the three ramps (1B.019 -> 1B.020 and
-// 1C.019 -> 1C.020 with the edges out of 1B.020 and 1C.020) and 1C.034 -> 1C.036. (The 4
-// measure-zero edges that a 10^6 run leaves unhit, 1A.052 -> 1A.062, 1B.042 -> 1B.052,
-// 1C.022 -> 1C.025, 1C.023 -> 1C.026, are steered for with problems constructed on their
-// thresholds: trees/type4/README.md "Known limits".) Re-enable when steering reaches those 7.
-TEST(CliVerifyType4, DISABLED_ShortRunPassesAndHitsEveryEdge) {
+// with steering, hit every edge. 3000 cases per check (the precision check runs
+// the trees in cpp_bin_float_50), plus the steering of the edges the sample left unhit. The
+// edges that random draws reach only a few times in 10^6 cases (the three ramps, 1B.019 -> 1B.020
+// and 1C.019 -> 1C.020 with the edges out of 1B.020 and 1C.020, and 1C.034 -> 1C.036) and the 4
+// measure-zero edges (1A.052 -> 1A.062, 1B.042 -> 1B.052, 1C.022 -> 1C.025, 1C.023 -> 1C.026)
+// are steered for with constructed problems (step1_ramp_problem, step1_threshold_problem:
+// trees/type4/README.md "Known limits"), each hit within about a thousand of them (the run takes
+// ~2.5 s).
+TEST(CliVerifyType4, ShortRunPassesAndHitsEveryEdge) {
   const auto out = temp_path("verify-type4.json");
   const auto r = run_otg({"verify", "--family", "type4", "--samples", "3000", "--seed", "5", "--quiet",
                           "--output", out.string()});

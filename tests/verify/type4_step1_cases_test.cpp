@@ -5,6 +5,7 @@
 //
 // Time tolerance of the direct checks: 1e-9 (1 + t), the time_tol of the properties
 // (verify/TYPE4_INPUTS.md); the expected times are the long-double oracle's (17 digits).
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -247,6 +248,85 @@ TEST(Type4Step1Cases, MeasureZeroEdges) {
       EXPECT_FALSE(g) << t4::to_json(d) << ": " << g.value_or("");
     }
   for (const auto& [k, hits] : edges) EXPECT_GT(hits(probes), 0u) << kCases[k].why;
+}
+
+// The Step 1 edges of the ramp families that random draws reach a few times in 10^6 cases (the
+// three ramps and the down-first ramp's second solution; trees/type4/README.md, "Known limits"),
+// in problems constructed in their target bands (step1_ramp_problem, as steering builds them):
+// each edge is taken by a good share of its kind's problems, and the first problem taking it (the
+// one steering checks) passes the oracle and precision checks.
+struct EdgeTrace {
+  std::vector<int> edges;
+  template <class Ctx>
+  void node(int, const Ctx&) {}
+  void edge(int k) { edges.push_back(k); }
+  void leaf(int) {}
+};
+
+template <class Tree>
+bool takes(const t4::Draw& d, int edge) {
+  EdgeTrace tr;
+  auto c = otg::type4::Context<double>::from(t4::problem(d));
+  (void)Tree::evaluate(c, tr);
+  return std::find(tr.edges.begin(), tr.edges.end(), edge) != tr.edges.end();
+}
+
+TEST(Type4Step1Cases, RampBandEdges) {
+  namespace gen = otg::gen::type4;
+  struct Edge {
+    int kind;
+    bool in_1c;
+    int index;
+    const char* name;
+  };
+  const Edge edges[] = {
+      {0, false, edge_index<gen::Tree1B>("1B.019", "1B.020"), "1B.019 -> 1B.020"},
+      {0, false, edge_index<gen::Tree1B>("1B.020", "1B.082"), "1B.020 -> 1B.082"},
+      {1, false, edge_index<gen::Tree1B>("1B.020", "1B.031"), "1B.020 -> 1B.031"},
+      {0, true, edge_index<gen::Tree1C>("1C.019", "1C.020"), "1C.019 -> 1C.020"},
+      {0, true, edge_index<gen::Tree1C>("1C.020", "1C.082"), "1C.020 -> 1C.082"},
+      {1, true, edge_index<gen::Tree1C>("1C.020", "1C.031"), "1C.020 -> 1C.031"},
+      {2, true, edge_index<gen::Tree1C>("1C.034", "1C.036"), "1C.034 -> 1C.036"}};
+  // the share of its kind's problems that take the edge, at least (measured: 26%, 26%, 4%, 26%,
+  // 26%, 4%, 9%)
+  const double share[] = {0.1, 0.1, 0.01, 0.1, 0.1, 0.01, 0.03};
+  constexpr int n = 400;
+  std::uint64_t x = 0x9e3779b97f4a7c15u;  // splitmix64: the same draws on every platform
+  auto unit = [&x] {
+    std::uint64_t z = (x += 0x9e3779b97f4a7c15u);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9u;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebu;
+    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1p-53;
+  };
+  for (int kind = 0; kind < 3; ++kind) {
+    std::vector<t4::Draw> draws;
+    for (int i = 0; i < n; ++i) {
+      const double u[7] = {unit(), unit(), unit(), unit(), unit(), unit(), unit()};
+      draws.push_back(t4::step1_ramp_problem(u, kind, i % 2 ? -1.0 : 1.0));
+    }
+    for (std::size_t k = 0; k < std::size(edges); ++k) {
+      const Edge& e = edges[k];
+      if (e.kind != kind) continue;
+      ASSERT_GE(e.index, 0) << e.name;
+      int hits = 0;
+      const t4::Draw* first = nullptr;
+      for (const auto& d : draws) {
+        if (!(e.in_1c ? takes<gen::Tree1C>(d, e.index) : takes<gen::Tree1B>(d, e.index))) continue;
+        ++hits;
+        if (first == nullptr) first = &d;
+      }
+      EXPECT_GE(hits, share[k] * n) << e.name;
+      if (first == nullptr) continue;
+      t4::Probes probes;
+      t4::Step1Stats stats;
+      t4::PrecisionStats precision;
+      bool applicable = true;
+      const auto f = t4::check_step1(*first, probes, stats, applicable);
+      EXPECT_FALSE(f) << e.name << ": " << t4::to_json(*first) << ": " << f.value_or("");
+      const auto g = t4::check_precision(*first, precision);
+      EXPECT_FALSE(g) << e.name << ": " << t4::to_json(*first) << ": " << g.value_or("");
+    }
+  }
 }
 
 // A junction just above o with a small a > 0 (half 1 the ramp of a to 0 plus a triangle): half()

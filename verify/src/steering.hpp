@@ -43,7 +43,9 @@ std::vector<Outcome> steer_type2(type2::Probes& probes, std::uint64_t seed,
 // Steers every unhit edge of the Type IV Step 1 trees (counted in `probes`; type4_steering.cpp).
 // First, for up to a tenth of the budget, problems constructed on the trees' measure-zero
 // thresholds (type4_step2_checks.hpp, step1_threshold_problem: 1A.052 -> 1A.062, 1B.042 ->
-// 1B.052, 1C.022 -> 1C.025, 1C.023 -> 1C.026); then the perturbations. Witnesses are kept per
+// 1B.052, 1C.022 -> 1C.025, 1C.023 -> 1C.026) and in the ramp families' narrow target bands
+// (step1_ramp_problem: the three ramps 1B.019 -> 1B.020, 1C.019 -> 1C.020 and the edges out of
+// 1B.020 and 1C.020; 1C.034 -> 1C.036), in turn; then the perturbations. Witnesses are kept per
 // node and refreshed by every perturbed case that reaches the node, and the unhit edges are swept
 // until a sweep hits none, so that an edge whose source node no drawn case reaches can be steered
 // for after an edge into that node was. A perturbation moves one

@@ -66,13 +66,22 @@ void steer_tree(Probe& counted, std::uint64_t seed, std::uint64_t budget, Check&
   std::vector<bool> done(unhit.size(), false);
   // problems constructed on the trees' measure-zero thresholds (step1_threshold_problem), which
   // neither draws nor perturbations of them hit (an equality of two derived values, or two tests
-  // of one threshold rounding apart), for up to a tenth of the budget
+  // of one threshold rounding apart), and in the narrow target bands of the ramp families
+  // (step1_ramp_problem: the three ramps, the down-first ramp's second solution), which draws
+  // reach a few times in 10^6 cases; in turn, for up to a tenth of the budget
   std::mt19937_64 trng(seed * 1000003 + 6);
   std::uint64_t constructed = 0;
   std::vector<bool> by_construction(unhit.size(), false);
   for (std::size_t left = unhit.size(); left > 0 && constructed < budget / 10; ++constructed) {
-    const double u[5] = {u01(trng), u01(trng), u01(trng), u01(trng), u01(trng)};
-    const t4::Draw d = t4::step1_threshold_problem(u, static_cast<int>(constructed % 3), u01(trng) < 0.5 ? 1.0 : -1.0);
+    const int kind = static_cast<int>(constructed % 6);
+    t4::Draw d;
+    if (kind < 3) {
+      const double u[5] = {u01(trng), u01(trng), u01(trng), u01(trng), u01(trng)};
+      d = t4::step1_threshold_problem(u, kind, u01(trng) < 0.5 ? 1.0 : -1.0);
+    } else {
+      const double u[7] = {u01(trng), u01(trng), u01(trng), u01(trng), u01(trng), u01(trng), u01(trng)};
+      d = t4::step1_ramp_problem(u, kind - 3, u01(trng) < 0.5 ? 1.0 : -1.0);
+    }
     const Trace tr = trace<Tree>(d);
     for (std::size_t i = 0; i < unhit.size(); ++i) {
       if (done[i] || !tr.edges.test(static_cast<std::size_t>(unhit[i]))) continue;

@@ -213,6 +213,17 @@ inline Draw threshold_problem(const double (&u)[5], double s) {
   return d;
 }
 
+// The limits of a constructed Step 1 problem, amax and jmax in [0.5, 5] from two unit draws (tagged
+// as a state and a target on a threshold).
+inline Draw constructed_limits(double u0, double u1) {
+  Draw d{};
+  d.amax = 0.5 + 4.5 * u0;
+  d.jmax = 0.5 + 4.5 * u1;
+  d.state = 4;
+  d.dist = 3;
+  return d;
+}
+
 // Problems on the measure-zero thresholds of the Step 1 trees (trees/type4/README.md, "Known
 // limits"), from the unit draws u[0..4] (amax, jmax in [0.5, 5]), mirrored by s:
 // * kind 0, 1A.052 -> 1A.062: a = A and o = vt + A^2/J (the state of threshold_problem), so that
@@ -229,11 +240,7 @@ inline Draw threshold_problem(const double (&u)[5], double s) {
 //   (vt + vmax > amax^2 / jmax) may round apart.
 // Whether the rounding lets a problem take its edge is for the caller to see (steering.hpp).
 inline Draw step1_threshold_problem(const double (&u)[5], int kind, double s) {
-  Draw d{};
-  d.amax = 0.5 + 4.5 * u[0];
-  d.jmax = 0.5 + 4.5 * u[1];
-  d.state = 4;
-  d.dist = 3;
+  Draw d = constructed_limits(u[0], u[1]);
   const double rise = d.amax * d.amax / (2 * d.jmax);
   if (kind == 2) {
     const double q = d.amax * d.amax / d.jmax;
@@ -260,6 +267,87 @@ inline Draw step1_threshold_problem(const double (&u)[5], int kind, double s) {
   }
   d.p = 0;
   d.pt = t.direct + (0.05 + 0.9 * u[4]) * (far - t.direct);
+  if (s < 0) { d.v = -d.v; d.a = -d.a; d.vt = -d.vt; d.pt = -d.pt; }
+  return d;
+}
+
+// The distance of a ramp profile (runtime/include/otg/type4/ramp.hpp, verify/TYPE4_ORACLE.md
+// "Extension"), integrated with the verifier's phases: the acceleration a is moved towards 0 only
+// to u (between a and 0), then one triangle or trapezoid of the other sign takes it to 0 at vt.
+// NaN where the velocity equation has no solution (w^2 < 0).
+inline double ramp_move(double v, double a, double u, double vt, double A, double J) {
+  const double m = a < 0 ? 1.0 : -1.0;  // the frame where a < 0
+  const double vm = m * v, am = m * a, um = m * u, vtm = m * vt;
+  const double w2 = um * um - am * am / 2 + J * (vm - vtm);
+  if (w2 < 0) return std::numeric_limits<double>::quiet_NaN();
+  const double w = std::sqrt(w2);
+  State<double> st{0, vm, am};
+  st = advance(st, J, (um - am) / J);
+  if (w <= A) {
+    st = advance(st, -J, (um + w) / J);
+    st = advance(st, J, w / J);
+  } else {
+    st = advance(st, -J, (um + A) / J);
+    st = advance(st, 0.0, ((2 * um * um - am * am - 2 * A * A) / (2 * J) - (vtm - vm)) / A);
+    st = advance(st, J, A / J);
+  }
+  return m * st.p;
+}
+
+// Problems for the Step 1 edges of the ramp families that random draws reach a few times in 10^6
+// cases (trees/type4/README.md, "Known limits"), from the unit draws u[0..6] (amax, jmax in
+// [0.5, 5]), mirrored by s. Both need o = v + a|a|/(2 jmax) close to 0 on the side of a, relative
+// to the velocity change c = |vt - o| (o = e c, e = 10^U(-2.5, 0)), which the draws rarely combine
+// with a target in the narrow band the edge needs: the ramps' position (in the frame where a < 0)
+// then rises from the direct change p_d (u = a), has a local maximum, dips and rises again towards
+// u = 0, where the ramps meet the two-half profile through o (p_o), whose slope there has the sign
+// of o. The band is found on a grid of 256 ramps (ramp_move); the grid's extrema lie within the
+// true ones, so a target inside the grid's band lies inside the true band.
+// * kind 0, 1B.019 -> 1B.020 -> 1B.082 (1C the same): a < 0, vt < o, o > 0; the target between
+//   the lowest ramp after the first local maximum (r_low) and that maximum (r_top), and below p_o
+//   (three ramps reach it).
+// * kind 1, 1B.020 -> 1B.031 (1C.020 -> 1C.031): as kind 0, the target between r_top and p_o,
+//   where the ramps rise beyond their first maximum again before u = 0.
+// * kind 2, 1C.034 -> 1C.036: a > 0, vt > o, o < 0 (the mirror image of the up-first ramps with
+//   o > 0): a down-first ramp falls from p_d to a minimum and rises again beyond both ends, and
+//   the target lies between max(p_d, p_o) and the ramps' farthest (the ramp's second solution is
+//   t_end; 1C.034: d > p_o).
+// A kind whose grid shows no band returns its problem with the target at p_d (the caller sees
+// that it takes no edge: steering.hpp).
+inline Draw step1_ramp_problem(const double (&u)[7], int kind, double s) {
+  Draw d = constructed_limits(u[0], u[1]);
+  const double q = d.amax * d.amax / d.jmax;  // the velocity scale of the acceleration ramps
+  const double m = kind == 2 ? -1.0 : 1.0;  // the frame of the ramps: m a < 0
+  // |a| = amax in 3 of 10, else in [0.1, 1] amax; c = |vt - o| in [10^-2.5, 10^0.5] q
+  const double am = u[2] < 0.3 ? -d.amax : -d.amax * (0.1 + 0.9 * (u[2] - 0.3) / 0.7);
+  const double c = q * std::pow(10.0, -2.5 + 3 * u[3]);
+  const double o = c * std::pow(10.0, -2.5 + 2.5 * u[4]);
+  d.a = m * am;
+  d.v = m * (o + am * am / (2 * d.jmax));
+  d.vt = m * (o - c);
+  const double vhi = std::max({std::fabs(d.v), std::fabs(d.vt), o});
+  d.vmax = u[6] < 0.4 ? vhi : vhi * (1 + 2 * (u[6] - 0.4));
+  d.p = 0;
+  // the ramps' distances on a grid of u from a (the direct change) to 0 (p_o)
+  constexpr int n = 256;
+  double r[n + 1];
+  for (int k = 0; k <= n; ++k) r[k] = ramp_move(d.v, d.a, d.a * (n - k) / n, d.vt, d.amax, d.jmax);
+  const double p_d = r[0], p_o = r[n];
+  double lo = p_d, hi = p_d;
+  if (kind == 2) {
+    lo = std::max(p_d, p_o);
+    hi = *std::max_element(r, r + n + 1);
+  } else {
+    int i = 0;
+    while (i < n && !(r[i + 1] < r[i])) ++i;  // the first local maximum
+    int j = i;
+    while (j < n && !(r[j + 1] > r[j])) ++j;  // the lowest ramp after it
+    if (i < n && j < n) {
+      if (kind == 0) lo = std::max(r[j], p_d), hi = std::min(r[i], p_o);
+      else lo = std::max(r[i], p_d), hi = p_o;
+    }
+  }
+  d.pt = d.p + (hi > lo ? lo + (0.05 + 0.9 * u[5]) * (hi - lo) : p_d);
   if (s < 0) { d.v = -d.v; d.a = -d.a; d.vt = -d.vt; d.pt = -d.pt; }
   return d;
 }
