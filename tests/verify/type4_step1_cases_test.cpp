@@ -122,6 +122,33 @@ const std::vector<Case> kCases = {
   {"the same as drawn (before shrinking)",
    {-5.2149600000000005, -0.034027977970113886, 1.4007862112043863, 61.906318008955324,
     -0.1809305902532747, 0.1809305902532747, 0.27137697543283734, 0.20351855010317715}},
+  // Three ramp solutions (step1_ramp_problem's bands; trees/type4/README.md, "Three ramp
+  // solutions"): the ramp position rises, dips and rises again.
+  {"a dip narrower than an eighth of [a, 0]: the equal pieces of the ramp's search held the first "
+   "maximum and the dip in one, ramp_first_peak returned 0 and no interval was found (the pieces "
+   "are graded towards both ends now, kGradedCuts)",
+   {0, -0.054373598809471908, 0.54413396705987926, -0.0034113872189290356, 0.0049838509464864506,
+    0.054928522028520596, 2.0155519265921882, 2.7239773760459212}},
+  {"the first ramp to reach the target is a trapezoid on the first rise while the farthest ramp "
+   "(u_pk, after the dip) is a triangle: 1A.043 chose by u_pk and took the third solution (8.21 "
+   "s) as t_min (5.99 s), and 1B then found none (no_solution); 1A.043 now compares with the "
+   "first maximum u_p1 and u_star",
+   {0, -1.745986639504723, 1.4709288661937412, 24.059551553699244, 8.224485495298568,
+    12.17216505773991, 2.679105626648338, 0.80750555159161763}},
+  {"t_begin a trapezoid ramp on the falling side, t_end the triangle ramp after the dip: 1C took "
+   "the trapezoid's solution at t_begin without a later one of its own as a double root (no "
+   "interval); the ramps' next solution is now looked for across the Tri/Trap cut as well",
+   {0, -0.081590837030975166, 0.60090885048556952, 0.028737211921280228, 0.14796913401914613,
+    0.14796913401914613, 0.60090885048556952, 2.3557182181191925}},
+  {"verifier (seed 20261221): the target on the down-first ramps' end p_o (2e-16 short of it): "
+   "1C.034 (d > p_o) sent it past the ramp's second solution, at that end u = 0 (the two-half "
+   "profile through o), and 1C found no t_end after 1B's t_begin: inconsistent; within eps_p the "
+   "end belongs to the ramp leaf 1C.036",
+   {-7.13658, 0.0545016494514196, -0.551767822089001, -8.46142706803402, -1.8164098622325398,
+    1.8213356988176543, 2.4733524086738283, 3.3762357448827465}},
+  {"the same for the down-first ramps (1C.036)",
+   {0, 0.10321259692323312, -0.66196678601173975, -0.45727739511692922, -0.93478253412046908,
+    0.93478253412046908, 1.8940644959717945, 3.5557051586142654}},
   // The measure-zero edges of the Step 1 trees that no random draw hits (trees/type4/README.md,
   // "Known limits"; steering builds such problems: step1_threshold_problem), each checked to take
   // its edge below (MeasureZeroEdges).
@@ -349,6 +376,32 @@ TEST(Type4Step1Cases, RampBandEdges) {
 // (fourth, precision case 180392). Solved in the triangle's peak (pair.hpp), the times are those of
 // the cpp_bin_float_50 oracle within the runtime's time precision (otg::time_precision: the slack
 // by which Step 2 retries at a t_min).
+// Every problem of the ramps' bands (the 3 x 400 problems above) passes the oracle check: the
+// three ramp solutions in each of them.
+TEST(Type4Step1Cases, RampBandProblemsPassTheOracleCheck) {
+  std::uint64_t x = 0x2545f4914f6cdd1du;  // splitmix64
+  auto unit = [&x] {
+    std::uint64_t z = (x += 0x9e3779b97f4a7c15u);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9u;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebu;
+    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1p-53;
+  };
+  t4::Probes probes;
+  t4::Step1Stats stats;
+  int failed = 0, checked = 0;
+  for (int kind = 0; kind < 3; ++kind)
+    for (int i = 0; i < 400; ++i) {
+      const double u[7] = {unit(), unit(), unit(), unit(), unit(), unit(), unit()};
+      const t4::Draw d = t4::step1_ramp_problem(u, kind, i % 2 ? -1.0 : 1.0);
+      bool applicable = true;
+      const auto f = t4::check_step1(d, probes, stats, applicable);
+      checked += applicable;
+      if (f && ++failed <= 5) ADD_FAILURE() << "kind " << kind << ": " << t4::to_json(d) << ": " << *f;
+    }
+  EXPECT_EQ(failed, 0) << "of " << checked;
+  EXPECT_GE(checked, 1100);
+}
+
 TEST(Type4Step1Cases, JunctionJustAboveTheRampEnd) {
   using Big = boost::multiprecision::cpp_bin_float_50;
   const t4::Draw draws[] = {

@@ -118,8 +118,20 @@ inline constexpr auto kMonotone = [](auto&) { return false; };
 // one extremum (the ramps of ramp.hpp have up to two). X and X' are evaluated once at every cut;
 // a piece holds an extremum where X' changes sign over it (at lo and hi X' is taken just inside,
 // slope_nudge).
+// The cuts of a PieceGrid, as fractions of [lo, hi] from the end nearer to 0 (the ramps' u = 0,
+// ramp.hpp): geometric there, where a ramp's position can dip and rise again within a small part
+// of its range, at a scale set by o (a fixed ratio between the cuts holds such a dip at any
+// scale: its extrema lie a factor 2 to 3 apart), then equal parts of 1/8 as far as the other end
+// (an end on the direct change, u = a, where cuts next to it find rounding-level roots of the
+// family's solution there).
+inline constexpr double kGradedCuts[] = {0,    1e-6, 1e-5, 1e-4, 1e-3,  0.004, 0.01, 0.02,
+                                         0.035, 0.055, 0.08, 0.11, 0.15,  0.2,   0.27, 0.35,
+                                         0.45,  0.55,  0.65, 0.75, 0.875, 1};
+inline constexpr int kGradedPieces = sizeof(kGradedCuts) / sizeof(kGradedCuts[0]) - 1;
+
 template <int Pieces, class T>
 struct PieceGrid {
+  static_assert(Pieces == kGradedPieces, "the cuts are kGradedCuts");
   T cut[Pieces + 1];
   Dual<T> y[Pieces + 1];  // X, X' at the cuts
   T slope[Pieces + 1];    // X' at the cuts (inside at lo and hi)
@@ -127,8 +139,14 @@ struct PieceGrid {
 
   template <class X>
   PieceGrid(const X& x, const T& lo, const T& hi) : nudge(slope_nudge(lo, hi) / T(Pieces)) {
+    using std::abs;
+    const bool dense_lo = abs(lo) <= abs(hi);
     for (int k = 0; k <= Pieces; ++k) {
-      cut[k] = k == 0 ? lo : (k == Pieces ? hi : T(lo + (hi - lo) * T(k) / T(Pieces)));
+      // dense at lo where |lo| <= |hi|, else at hi (the cuts in ascending order either way)
+      cut[k] = k == 0 ? lo
+               : k == Pieces ? hi
+               : dense_lo    ? T(lo + (hi - lo) * T(kGradedCuts[k]))
+                             : T(hi - (hi - lo) * T(kGradedCuts[Pieces - k]));
       y[k] = x(Dual<T>::variable(cut[k]));
       slope[k] = y[k].d;
     }

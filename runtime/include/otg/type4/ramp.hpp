@@ -20,8 +20,9 @@ namespace otg::type4 {
 
 // The position of a ramp as a function of u may have a maximum and, close to u = 0 where the ramp
 // meets the two-half profiles, a shallow minimum. Root and extremum searches cut [a, 0] into this
-// many parts, each with at most one extremum (crossings.hpp).
-inline constexpr int kRampPieces = 8;
+// many parts, each with at most one extremum, geometrically finer towards u = 0 (crossings.hpp,
+// kGradedCuts: with 8 equal parts a dip within 1/8 of the range had both extrema in one part).
+inline constexpr int kRampPieces = 21;
 
 template <class S>
 struct Ramp {

@@ -87,7 +87,23 @@ TreeTime<T> run_time_tree(const TreeT& tree, const DofProblem<T>& q, Probe& prob
       // a double root: the interval closes where it opens (t_end = t_begin, no interval)
       ++r.solves;
       T later;
-      const bool next = solve_time(prof, c, T(after + slack - c.elapsed), later);
+      bool next = solve_time(prof, c, T(after + slack - c.elapsed), later);
+      // In tree 1C the ramps are one family in their first-arc end u across the Tri/Trap cut of
+      // the second half (u_star): before t_begin is taken as a double root, the family's next
+      // solution is looked for in the sibling's part too (a ramp position that rises, dips and
+      // rises again: a trapezoid ramp at t_begin, the triangle ramp after the dip at t_end). Not
+      // within `below` after t_begin: on the cut the sibling is t_begin's profile itself, its time
+      // off by rounding (5.7e-9 s seen in tree 1B, whose t_begin then closed at once).
+      if (stage == Stage::t_end && shape_of(prof).ramp) {
+        T other;
+        const Profile sibling = second_half_sibling(prof);
+        ++r.solves;
+        if (sibling != Profile::None && solve_time(sibling, c, T(after + below - c.elapsed), other) &&
+            (!next || other < later)) {
+          later = other;
+          next = true;
+        }
+      }
       if (next) t = later;
       lone = !next && ramp_begin && own != previous;
       ok = next || stage == Stage::t_end || (lone && lone_ramp);
