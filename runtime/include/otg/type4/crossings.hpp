@@ -114,10 +114,6 @@ int crossings(const X& x, const T& lo, const T& hi, const T& d, const T& ftol, T
 // X monotone on [lo, hi]: no extremum to look for.
 inline constexpr auto kMonotone = [](auto&) { return false; };
 
-// X with a few extrema: [lo, hi] is cut into `Pieces` equal parts, each assumed to hold at most
-// one extremum (the ramps of ramp.hpp have up to two). X and X' are evaluated once at every cut;
-// a piece holds an extremum where X' changes sign over it (at lo and hi X' is taken just inside,
-// slope_nudge).
 // The cuts of a PieceGrid, as fractions of [lo, hi] from the end nearer to 0 (the ramps' u = 0,
 // ramp.hpp): geometric there, where a ramp's position can dip and rise again within a small part
 // of its range, at a scale set by o (a fixed ratio between the cuts holds such a dip at any
@@ -129,6 +125,10 @@ inline constexpr double kGradedCuts[] = {0,    1e-6, 1e-5, 1e-4, 1e-3,  0.004, 0
                                          0.45,  0.55,  0.65, 0.75, 0.875, 1};
 inline constexpr int kGradedPieces = sizeof(kGradedCuts) / sizeof(kGradedCuts[0]) - 1;
 
+// X with a few extrema: [lo, hi] is cut into `Pieces` parts (kGradedCuts), each assumed to hold at
+// most one extremum (the ramps of ramp.hpp have up to two). X and X' are evaluated once at every
+// cut; a piece holds an extremum where X' changes sign over it (at lo and hi X' is taken just
+// inside, slope_nudge).
 template <int Pieces, class T>
 struct PieceGrid {
   static_assert(Pieces == kGradedPieces, "the cuts are kGradedCuts");
