@@ -117,7 +117,8 @@ inline constexpr auto kMonotone = [](auto&) { return false; };
 // The cuts of a PieceGrid, as fractions of [lo, hi] from the end nearer to 0 (the ramps' u = 0,
 // ramp.hpp): geometric there, where a ramp's position can dip and rise again within a small part
 // of its range, at a scale set by o (a fixed ratio between the cuts holds such a dip at any
-// scale: its extrema lie a factor 2 to 3 apart), then equal parts of 1/8 as far as the other end
+// scale where its extrema lie a factor 2 to 3 apart; a shallow dip whose extrema nearly merge is
+// still missed: trees/type4/README.md, "Three ramp solutions"), then equal parts of 1/8 as far as the other end
 // (an end on the direct change, u = a, where cuts next to it find rounding-level roots of the
 // family's solution there).
 inline constexpr double kGradedCuts[] = {0,    1e-6, 1e-5, 1e-4, 1e-3,  0.004, 0.01, 0.02,

@@ -67,17 +67,25 @@ inline constexpr auto kShapes = [] {
 
 constexpr const Shape& shape_of(gen::type4::Profile p) { return kShapes[static_cast<std::size_t>(p)]; }
 
-// The profile of the same shape with the other second half (Tri <-> Trap), None if there is none.
-constexpr gen::type4::Profile second_half_sibling(gen::type4::Profile p) {
-  const Shape& a = shape_of(p);
-  if (!a.valid) return gen::type4::Profile::None;
-  for (int i = 0; i < gen::type4::kProfileCount; ++i) {
-    const Shape& b = kShapes[static_cast<std::size_t>(i)];
-    if (b.valid && b.s1 == a.s1 && b.s2 == a.s2 && b.ramp == a.ramp && b.trap1 == a.trap1 &&
-        b.trap2 != a.trap2 && b.zero == a.zero && b.dip == a.dip && b.end_zero == a.end_zero)
-      return static_cast<gen::type4::Profile>(i);
+// The profile of the same shape with the other second half (Tri <-> Trap), None if there is none;
+// a table indexed by Profile, found at compile time.
+inline constexpr auto kSecondHalfSiblings = [] {
+  std::array<gen::type4::Profile, gen::type4::kProfileCount> t{};
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const Shape& a = kShapes[i];
+    t[i] = gen::type4::Profile::None;
+    for (std::size_t k = 0; a.valid && k < t.size(); ++k) {
+      const Shape& b = kShapes[k];
+      if (b.valid && b.s1 == a.s1 && b.s2 == a.s2 && b.ramp == a.ramp && b.trap1 == a.trap1 &&
+          b.trap2 != a.trap2 && b.zero == a.zero && b.dip == a.dip && b.end_zero == a.end_zero)
+        t[i] = static_cast<gen::type4::Profile>(k);
+    }
   }
-  return gen::type4::Profile::None;
+  return t;
+}();
+
+constexpr gen::type4::Profile second_half_sibling(gen::type4::Profile p) {
+  return kSecondHalfSiblings[static_cast<std::size_t>(p)];
 }
 
 }  // namespace otg::type4
