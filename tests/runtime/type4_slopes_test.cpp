@@ -1,6 +1,6 @@
 // The closed forms behind the Type IV solvers (half.hpp, ramp.hpp, pair.hpp) against what they
 // replace: the slopes of a half and of a ramp against forward-mode dual numbers (the derivative of
-// the very expression that is integrated), the dip against a dense grid, the junction family in
+// the very expression that is integrated), the ramp's extrema and the dip against a dense grid, the junction family in
 // the vanishing half's peak against the junction family in vj, and the monotone cruise family of
 // Step 2. Random inputs with a fixed seed, of the magnitudes of ../shared/reference.
 //
@@ -8,6 +8,7 @@
 // dual numbers differentiate sqrt(x^2) and the integration's products, so near a small peak x
 // (x ~ 1e-3 amax is drawn) their rounding grows like 1/x; positions 1e-12 — two integrations of
 // the same phases in a different order (a few dozen roundings of quantities <= 1e3).
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -76,6 +77,66 @@ TEST(Type4Slopes, RampSlopesAreTheDualDerivatives) {
     ++checked;
   }
   EXPECT_GT(checked, 5000);
+}
+
+// ramp_cuts: every extremum of a ramp's position (and of Step 2's ramp then cruise, X - vt T)
+// over [a, 0] lies at one of its points. A dense scan of 4000 steps finds the extrema (a rise then
+// a fall, or the reverse, each by more than 1e-13 relative to the scale of the positions) of the
+// formulas of ramp() wherever they are real, also where the phases are not all >= 0 (the searches'
+// pieces must not straddle an extremum there either: u' = -amax ends the admissible trapezoids
+// with one); each must lie within two steps of a cut. A missing or wrong root of the
+// closed forms leaves an extremum far from every cut.
+TEST(Type4Slopes, RampExtremaAreAtTheCuts) {
+  Draw g;
+  int extrema = 0, dips = 0;
+  for (int i = 0; i < 12000; ++i) {
+    g.limits();
+    // a beyond amax too (states outside the limits): there u' = -amax lies inside [a', 0]
+    const double v = g.uniform(-g.vmax, g.vmax), a = g.uniform(-1.5 * g.amax, 1.5 * g.amax);
+    const double vt = g.uniform(-g.vmax, g.vmax);
+    for (const bool cruise : {false, true}) {
+      double cuts[otg::type4::kRampCuts];
+      const int nc = otg::type4::ramp_cuts(v, a, vt, g.amax, g.jmax, cruise, cuts);
+      ASSERT_LE(nc, otg::type4::kRampCuts);
+      const double m = a < 0 ? 1 : -1;  // cuts are in the frame u' = m u
+      const int n = 4000;
+      const double step = std::abs(a) / n;
+      const double scale = 1e-13 * (1 + (std::abs(v) + std::abs(vt)) * g.amax / g.jmax +
+                                    std::pow(g.amax, 3) / (g.jmax * g.jmax));
+      auto at = [&](int k, bool& ok) {
+        const double u = a * (1 - double(k) / n);
+        const auto r = otg::type4::ramp(v, a, u, vt, g.amax, g.jmax);
+        ok = r.duration() > 0;  // w^2 >= 0: the formulas of ramp(), also beyond the admissible ramps
+        return cruise ? r.dist - vt * r.duration() : r.dist;
+      };
+      int seen = 0;
+      double x[3];
+      bool ok[3];
+      x[0] = at(0, ok[0]);
+      x[1] = at(1, ok[1]);
+      for (int k = 2; k <= n; ++k) {
+        x[2] = at(k, ok[2]);
+        const bool all_ok = ok[0] && ok[1] && ok[2];
+        const bool peak = x[1] > x[0] + scale && x[1] > x[2] + scale;
+        const bool pit = x[1] < x[0] - scale && x[1] < x[2] - scale;
+        if (all_ok && (peak || pit)) {
+          const double u1 = m * a * (1 - double(k - 1) / n);
+          double nearest = 1e300;
+          for (int c = 0; c < nc; ++c) nearest = std::min(nearest, std::abs(cuts[c] - u1));
+          ASSERT_LE(nearest, 2 * step) << (cruise ? "cruise " : "") << "v " << v << " a " << a << " vt " << vt
+                                       << " amax " << g.amax << " jmax " << g.jmax << " extremum u' " << u1;
+          ++extrema;
+          ++seen;
+        }
+        x[0] = x[1], ok[0] = ok[1];
+        x[1] = x[2], ok[1] = ok[2];
+      }
+      dips += seen >= 2;
+    }
+  }
+  // measured: 8214 extrema, 209 scans with two or more
+  EXPECT_GT(extrema, 4000);
+  EXPECT_GT(dips, 100);
 }
 
 // The frame of an up-then-down junction: half 1 from (v, a) up to vj >= max(o, vt), half 2 down.

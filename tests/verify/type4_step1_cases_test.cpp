@@ -126,7 +126,7 @@ const std::vector<Case> kCases = {
   // solutions"): the ramp position rises, dips and rises again.
   {"a dip narrower than an eighth of [a, 0]: the equal pieces of the ramp's search held the first "
    "maximum and the dip in one, ramp_first_peak returned 0 and no interval was found (the pieces "
-   "are graded towards both ends now, kGradedCuts)",
+   "are graded towards both ends now; today the searches cut at the ramp's extrema, ramp_cuts)",
    {0, -0.054373598809471908, 0.54413396705987926, -0.0034113872189290356, 0.0049838509464864506,
     0.054928522028520596, 2.0155519265921882, 2.7239773760459212}},
   {"the first ramp to reach the target is a trapezoid on the first rise while the farthest ramp "
@@ -308,10 +308,12 @@ bool takes(const t4::Draw& d, int edge) {
   return std::find(tr.edges.begin(), tr.edges.end(), edge) != tr.edges.end();
 }
 
-// Open (issue 3): ramp bands whose dip is so shallow that its two extrema lie within one piece of
-// the graded ramp search (a ratio of 1.22 between their distances to u = 0 in the first, the dip
-// 5e-8 m deep): no interval is found where the oracle has one of about 0.01 s. 1 of the 1200
-// problems of RampBandEdges, 3 of 4000 kind-0 problems of another seed.
+// Shallow ramp dips (trees/type4/README.md, "Three ramp solutions"): ramp bands whose maximum
+// and minimum lie so close (a ratio of 1.22 between their distances to u = 0 in the first, the dip
+// 5e-8 m deep) that they shared one piece of the graded grid the ramp searches used before, which
+// found no interval where the oracle has one of about 0.01 s. 1 of the 1200 problems of
+// RampBandEdges, 3 of 4000 kind-0 problems of another seed. The searches now cut at the ramp's
+// extrema in closed form (ramp_cuts).
 const std::vector<t4::Draw> kShallowDips = {
     {0, -0.16636740306584191, 0.6570295503315513, -0.026112454049681568, 0.018794704313027932,
      0.2832392041710784, 1.485909788965698, 1.307898354024601},
@@ -322,16 +324,7 @@ const std::vector<t4::Draw> kShallowDips = {
     {0, 0.43729537599977414, -1.7078573880649215, 0.061048778333380786, -0.091574339201551558,
      0.43729537599977414, 1.7078573880649215, 3.3849645373079795}};
 
-bool is_shallow_dip(const t4::Draw& d) {
-  for (const auto& k : kShallowDips)
-    if (k.p == d.p && k.v == d.v && k.a == d.a && k.pt == d.pt && k.vt == d.vt && k.vmax == d.vmax &&
-        k.amax == d.amax && k.jmax == d.jmax)
-      return true;
-  return false;
-}
-
-// Enable when the ramp search resolves such dips.
-TEST(Type4Step1Cases, DISABLED_ShallowRampDipsPassTheOracleCheck) {
+TEST(Type4Step1Cases, ShallowRampDipsPassTheOracleCheck) {
   t4::Probes probes;
   t4::Step1Stats stats;
   for (const auto& d : kShallowDips) {
@@ -369,8 +362,8 @@ TEST(Type4Step1Cases, RampBandEdges) {
     return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1p-53;
   };
   // every problem passes the oracle check (the three ramp solutions of the bands: before the
-  // graded ramp pieces, 1A.043 by u_p1 and 1C's ramp siblings, about 11% of kind 0 failed), but
-  // for the listed shallow dips (kShallowDips, open)
+  // finer ramp searches, 1A.043 by u_p1 and 1C's ramp siblings, about 11% of kind 0 failed; with
+  // a graded grid in place of ramp_cuts, one shallow dip, kShallowDips)
   t4::Probes all_probes;
   t4::Step1Stats all_stats;
   int failed = 0, checked = 0;
@@ -382,7 +375,7 @@ TEST(Type4Step1Cases, RampBandEdges) {
       bool applicable = true;
       const auto f = t4::check_step1(draws.back(), all_probes, all_stats, applicable);
       checked += applicable;
-      if (f && !is_shallow_dip(draws.back()) && ++failed <= 5)
+      if (f && ++failed <= 5)
         ADD_FAILURE() << "kind " << kind << ": " << t4::to_json(draws.back()) << ": " << *f;
     }
     for (std::size_t k = 0; k < std::size(edges); ++k) {

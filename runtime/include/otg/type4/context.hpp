@@ -104,29 +104,42 @@ struct Context : PhaseLog<T> {
     return h.h1.dist + h.h2.dist + vj * (t - (h.h1.duration() + h.h2.duration()));
   }
   // The first-arc end acceleration between u0 and 0 where the ramp profile reaches farthest (its
-  // position may have two interior extrema: see kRampPieces).
+  // position may have two interior extrema, in closed form: ramp_cuts).
   T ramp_peak(const T& u0) const {
     T r;
     if (memo != nullptr && memo->ramp_peak.find(*this, u0, r)) return r;
     auto x = [this](const Dual<T>& u) { return ramp_dist_slope(v, a, u.x, vt, amax, jmax, u.d); };
     const T lo = u0 < T(0) ? u0 : T(0), hi = u0 < T(0) ? T(0) : u0;
-    r = argmax_pieces<kRampPieces>(x, lo, hi);
+    T cuts[kRampCuts];
+    const int nc = ramp_cuts_here(cuts);
+    r = argmax_pieces<kRampCuts>(x, lo, hi, cuts, nc);
     return memo != nullptr ? memo->ramp_peak.store(*this, u0, r) : r;
   }
   // The first-arc end acceleration between u0 and 0 where the ramp profile falls shortest, and
   // the first one, walking from u0 towards 0, where it has a local maximum: the ramp's position
-  // may rise, dip and rise again (kRampPieces), so a target can be reached three times by ramps.
+  // may rise, dip and rise again (ramp_cuts), so a target can be reached three times by ramps.
   T ramp_low(const T& u0) const {
     auto x = [this](const Dual<T>& u) { return -ramp_dist_slope(v, a, u.x, vt, amax, jmax, u.d); };
     const T lo = u0 < T(0) ? u0 : T(0), hi = u0 < T(0) ? T(0) : u0;
-    return argmax_pieces<kRampPieces>(x, lo, hi);
+    T cuts[kRampCuts];
+    const int nc = ramp_cuts_here(cuts);
+    return argmax_pieces<kRampCuts>(x, lo, hi, cuts, nc);
   }
   T ramp_first_peak(const T& u0) const {
     T r;
     if (memo != nullptr && memo->ramp_first_peak.find(*this, u0, r)) return r;
     auto x = [this](const Dual<T>& u) { return ramp_dist_slope(v, a, u.x, vt, amax, jmax, u.d); };
-    r = first_max_pieces<kRampPieces>(x, u0, T(0));
+    T cuts[kRampCuts];
+    const int nc = ramp_cuts_here(cuts);
+    r = first_max_pieces<kRampCuts>(x, u0, T(0), cuts, nc);
     return memo != nullptr ? memo->ramp_first_peak.store(*this, u0, r) : r;
+  }
+  // ramp_cuts in this frame (u = s u', s = -sign(a) as in ramp())
+  int ramp_cuts_here(T out[kRampCuts]) const {
+    const int n = ramp_cuts(v, a, vt, amax, jmax, false, out);
+    if (!(a < T(0)))
+      for (int i = 0; i < n; ++i) out[i] = -out[i];
+    return n;
   }
   // The junction velocity in [vlo, vmax] where the up-then-down profile falls shortest (closed
   // form, pair.hpp).

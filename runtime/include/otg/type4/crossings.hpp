@@ -114,111 +114,88 @@ int crossings(const X& x, const T& lo, const T& hi, const T& d, const T& ftol, T
 // X monotone on [lo, hi]: no extremum to look for.
 inline constexpr auto kMonotone = [](auto&) { return false; };
 
-// The cuts of a PieceGrid, as fractions of [lo, hi] from the end nearer to 0 (the ramps' u = 0,
-// ramp.hpp): geometric there, where a ramp's position can dip and rise again within a small part
-// of its range, at a scale set by o (a fixed ratio between the cuts holds such a dip at any
-// scale where its extrema lie a factor 2 to 3 apart; a shallow dip whose extrema nearly merge is
-// still missed: trees/type4/README.md, "Three ramp solutions"), then equal parts of 1/8 as far as the other end
-// (an end on the direct change, u = a, where cuts next to it find rounding-level roots of the
-// family's solution there).
-inline constexpr double kGradedCuts[] = {0,    1e-6, 1e-5, 1e-4, 1e-3,  0.004, 0.01, 0.02,
-                                         0.035, 0.055, 0.08, 0.11, 0.15,  0.2,   0.27, 0.35,
-                                         0.45,  0.55,  0.65, 0.75, 0.875, 1};
-inline constexpr int kGradedPieces = sizeof(kGradedCuts) / sizeof(kGradedCuts[0]) - 1;
-
-// X with a few extrema: [lo, hi] is cut into `Pieces` parts (kGradedCuts), each assumed to hold at
-// most one extremum (the ramps of ramp.hpp have up to two). X and X' are evaluated once at every
-// cut; a piece holds an extremum where X' changes sign over it (at lo and hi X' is taken just
-// inside, slope_nudge).
-template <int Pieces, class T>
+// X with a few extrema at known places: [lo, hi] is cut at the given interior points (the ramps of
+// ramp.hpp give theirs in closed form, ramp_cuts) into up to `MaxCuts + 1` pieces, on each of
+// which X is monotone. X (with X') is evaluated once at every cut. The slope at a cut tells
+// nothing about its piece: at an extremum it vanishes with a sign left to rounding; a piece's
+// direction is X' at its midpoint (where the cut misses its extremum by rounding, X turns back
+// within that rounding of the cut). Cuts within `merge` of an end or of the cut before are dropped:
+// a dip that narrow is rounding-level deep, and a piece that narrow would give a root twice.
+template <int MaxCuts, class T>
 struct PieceGrid {
-  static_assert(Pieces == kGradedPieces, "the cuts are kGradedCuts");
-  T cut[Pieces + 1];
-  Dual<T> y[Pieces + 1];  // X, X' at the cuts
-  T slope[Pieces + 1];    // X' at the cuts (inside at lo and hi)
-  T nudge;
+  T cut[MaxCuts + 2];
+  Dual<T> y[MaxCuts + 2];  // X, X' at the cuts
+  int pieces = 0;
 
   template <class X>
-  PieceGrid(const X& x, const T& lo, const T& hi) : nudge(slope_nudge(lo, hi) / T(Pieces)) {
-    using std::abs;
-    const bool dense_lo = abs(lo) <= abs(hi);
-    for (int k = 0; k <= Pieces; ++k) {
-      // dense at lo where |lo| <= |hi|, else at hi (the cuts in ascending order either way)
-      cut[k] = k == 0 ? lo
-               : k == Pieces ? hi
-               : dense_lo    ? T(lo + (hi - lo) * T(kGradedCuts[k]))
-                             : T(hi - (hi - lo) * T(kGradedCuts[Pieces - k]));
-      y[k] = x(Dual<T>::variable(cut[k]));
-      slope[k] = y[k].d;
+  PieceGrid(const X& x, const T& lo, const T& hi, const T* inner, int n_inner) {
+    const T merge = (hi - lo) * T(1e-9);
+    cut[0] = lo;
+    int n = 1;
+    for (int i = 0; i < n_inner && i < MaxCuts; ++i) {
+      const T z = inner[i];
+      if (!(z > lo + merge && z < hi - merge)) continue;
+      int k = n;  // insertion, ascending
+      while (k > 1 && cut[k - 1] > z) --k;
+      if (!(z - cut[k - 1] > merge) || (k < n && !(cut[k] - z > merge))) continue;
+      for (int m = n; m > k; --m) cut[m] = cut[m - 1];
+      cut[k] = z;
+      ++n;
     }
-    if (lo < hi) {
-      slope[0] = x(Dual<T>::variable(T(lo + nudge))).d;
-      slope[Pieces] = x(Dual<T>::variable(T(hi - nudge))).d;
-    }
+    cut[n] = hi;
+    pieces = n;
+    for (int k = 0; k <= pieces; ++k) y[k] = x(Dual<T>::variable(cut[k]));
   }
 
-  // The extremum of piece k, if X' changes sign over it.
+  // X' in the middle of piece k: its direction.
   template <class X>
-  bool extremum(const X& x, int k, T& e) const {
-    const T sa = slope[k], sb = slope[k + 1];
-    if (!num::is_finite(sa) || !num::is_finite(sb) || (sa < T(0)) == (sb < T(0))) return false;
-    const T a = k == 0 ? T(cut[0] + nudge) : cut[k];
-    const T b = k + 1 == Pieces ? T(cut[Pieces] - nudge) : cut[k + 1];
-    return a < b && slope_root(x, a, b, sa, sb, e);
+  T direction(const X& x, int k) const {
+    return x(Dual<T>::variable(T(cut[k] + (cut[k + 1] - cut[k]) / 2))).d;
   }
 };
 
-// The roots of X(x) = d on [lo, hi], ascending: up to 2 * Pieces.
-template <int Pieces, class T, class X>
-int crossings_pieces(const X& x, const T& lo, const T& hi, const T& d, const T& ftol, T* out) {
+// The roots of X(x) = d on [lo, hi], ascending: up to MaxCuts + 1, one per piece.
+template <int MaxCuts, class T, class X>
+int crossings_pieces(const X& x, const T& lo, const T& hi, const T* inner, int n_inner, const T& d,
+                     const T& ftol, T* out) {
   if (!(lo <= hi)) return 0;
-  const PieceGrid<Pieces, T> g(x, lo, hi);
+  const PieceGrid<MaxCuts, T> g(x, lo, hi, inner, n_inner);
   auto f = [&x, &d](const Dual<T>& z) { return x(z) - Dual<T>(d); };
   int n = 0;
-  for (int k = 0; k < Pieces; ++k) {
+  for (int k = 0; k < g.pieces; ++k) {
     T r[2];
-    auto extremum = [&](T& e) { return g.extremum(x, k, e); };
     const int m = crossings_from(f, g.cut[k], g.cut[k + 1], g.y[k] - Dual<T>(d), g.y[k + 1] - Dual<T>(d),
-                                 ftol, extremum, r);
+                                 ftol, kMonotone, r);
     for (int i = 0; i < m; ++i)
       if (n == 0 || r[i] > out[n - 1]) out[n++] = r[i];  // a root on a cut is found twice
   }
   return n;
 }
 
-// The largest value of X on [lo, hi] (argument), with the same pieces.
-template <int Pieces, class T, class X>
-T argmax_pieces(const X& x, const T& lo, const T& hi) {
+// The largest value of X on [lo, hi] (argument): at a cut, the pieces being monotone.
+template <int MaxCuts, class T, class X>
+T argmax_pieces(const X& x, const T& lo, const T& hi, const T* inner, int n_inner) {
   if (!(lo < hi)) return lo;
-  const PieceGrid<Pieces, T> g(x, lo, hi);
-  T best = lo;
-  T vbest = g.y[0].x;
-  for (int k = 0; k < Pieces; ++k) {
-    T e;
-    if (g.extremum(x, k, e)) {
-      const T ve = value_of(x(Dual<T>(e)));
-      if (ve > vbest) { best = e; vbest = ve; }
-    }
-    if (g.y[k + 1].x > vbest) { best = g.cut[k + 1]; vbest = g.y[k + 1].x; }
-  }
-  return best;
+  const PieceGrid<MaxCuts, T> g(x, lo, hi, inner, n_inner);
+  int best = 0;
+  for (int k = 1; k <= g.pieces; ++k)
+    if (g.y[k].x > g.y[best].x) best = k;
+  return g.cut[best];
 }
 
 // The first local maximum of X met walking from `from` towards `to` (either order), with the
-// same pieces: `from` itself when X falls from there, `to` when X rises all the way.
-template <int Pieces, class T, class X>
-T first_max_pieces(const X& x, const T& from, const T& to) {
+// same pieces: `from` itself when X falls (or stays) from there, `to` when X rises all the way.
+template <int MaxCuts, class T, class X>
+T first_max_pieces(const X& x, const T& from, const T& to, const T* inner, int n_inner) {
   if (from == to) return from;
   const bool up = from < to;
   const T lo = up ? from : to, hi = up ? to : from;
-  const PieceGrid<Pieces, T> g(x, lo, hi);
-  // rising in the walking direction: X' > 0 walking up, X' < 0 walking down
-  auto rising = [up](const T& slope) { return up ? slope > T(0) : slope < T(0); };
-  if (!rising(g.slope[up ? 0 : Pieces])) return from;
-  for (int i = 0; i < Pieces; ++i) {
-    const int k = up ? i : Pieces - 1 - i;
-    T e;
-    if (g.extremum(x, k, e)) return e;  // the first sign change of X' after rising is a maximum
+  const PieceGrid<MaxCuts, T> g(x, lo, hi, inner, n_inner);
+  for (int i = 0; i < g.pieces; ++i) {
+    const int k = up ? i : g.pieces - 1 - i;
+    const T slope = g.direction(x, k);
+    // rising in the walking direction: X' > 0 walking up, X' < 0 walking down
+    if (!(up ? slope > T(0) : slope < T(0))) return g.cut[up ? k : k + 1];
   }
   return to;
 }

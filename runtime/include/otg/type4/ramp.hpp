@@ -18,11 +18,24 @@
 
 namespace otg::type4 {
 
-// The position of a ramp as a function of u may have a maximum and, close to u = 0 where the ramp
-// meets the two-half profiles, a shallow minimum. Root and extremum searches cut [a, 0] into this
-// many parts, each with at most one extremum, geometrically finer towards u = 0 (crossings.hpp,
-// kGradedCuts: with 8 equal parts a dip within 1/8 of the range had both extrema in one part).
-inline constexpr int kRampPieces = 21;
+// The ramp's position X(u) has its extrema where the slope of ramp_slope vanishes, in closed form
+// (mirrored frame, c = jmax (v' - vt') - a'^2 / 2 so that w^2 = u'^2 + c, q = a'^2 - 2 jmax v'):
+//   Tri:  X' w = P + Q w,  P = u' (6 u'^2 - 3 a'^2 + 6 jmax v' - 2 jmax vt') / (2 jmax^2),
+//         Q = (3 u'^2 - a'^2 + 2 jmax v') / jmax^2,  and with U = u'^2
+//         P^2 - Q^2 w^2 = -c (3 U^2 - (4 q + c) U + q^2) / jmax^4,
+//         so the Tri branch has at most two extrema, at u' = -sqrt(U) for the roots U of that
+//         quadratic (a shallow dip is the pair of them close together);
+//   Trap: X' = (amax + u') (2 u'^2 + amax u' - q) / (amax jmax^2).
+// Step 2's ramp then cruise at vt (step2_solvers.hpp) has X(u) - vt T(u) in place of X, with
+//   Tri:  P^2 - Q^2 w^2 = -c (3 U + 4 c) (U + c) / jmax^4 for its P and Q: an extremum at
+//         U = -4 c / 3 only (U = -c is w = 0, where the ramp ends);
+//   Trap: (amax + u') (2 u'^2 + amax u' + 2 c) / (amax jmax^2).
+// (Derived by integrating the phases of ramp(); tests/runtime/type4_slopes_test.cpp finds every
+// extremum of a dense scan at one of them.) These hold for the formulas wherever w is real, also
+// where a phase is negative (u' < -amax, or c < 0 on the Tri branch): a search's piece must not
+// straddle an extremum there either. kRampCuts bounds the points ramp_cuts returns: these roots,
+// u' = -amax, and u' = u* (w = amax), where the Tri and Trap formulas meet.
+inline constexpr int kRampCuts = 6;
 
 template <class S>
 struct Ramp {
@@ -159,6 +172,53 @@ bool ramp_bracket(const T& v, const T& a, const T& vt, const T& amax, const T& j
     return true;
   }
   return !trap2;
+}
+
+// The points of the ramp parameter (frame of ramp(): u' = s u) where the position (cruise: the
+// position of Step 2's ramp then cruise at vt) may have an extremum or a kink, in no order; some
+// may lie outside [a', 0] or on the other branch (the searches drop or tolerate them: one more
+// cut costs one evaluation). Where the Tri quadratic has no real root, its vertex is a cut all the
+// same: two extrema that merge within rounding leave a dip of rounding depth there.
+template <class T>
+int ramp_cuts(const T& v, const T& a, const T& vt, const T& amax, const T& jmax, bool cruise,
+              T out[kRampCuts]) {
+  using std::abs;
+  using std::sqrt;
+  const T m(a < T(0) ? 1 : -1);
+  const T am = m * a, vm = m * v, vtm = m * vt;
+  const T c = jmax * (vm - vtm) - am * am / 2;  // w^2 = u'^2 + c
+  int n = 0;
+  auto add_u2 = [&](const T& u2) {  // a root U = u'^2 >= 0 of the Tri branch
+    if (u2 >= T(0)) out[n++] = -sqrt(u2);
+  };
+  // the roots of A x^2 + B x + C = 0 (A != 0) without cancellation; the vertex when none is real
+  auto quadratic = [](const T& qa, const T& qb, const T& qc, T r[2]) {
+    const T disc = qb * qb - 4 * qa * qc;
+    if (!(disc > T(0))) {
+      r[0] = -qb / (2 * qa);
+      return 1;
+    }
+    const T h = -(qb + (qb < T(0) ? T(-sqrt(disc)) : T(sqrt(disc)))) / 2;
+    r[0] = h / qa;
+    if (h == T(0)) return 1;
+    r[1] = qc / h;
+    return 2;
+  };
+  T r[2];
+  if (!cruise) {
+    const T q = am * am - 2 * jmax * vm;
+    const int k = quadratic(T(3), T(-(4 * q + c)), T(q * q), r);  // Tri: 3 U^2 - (4 q + c) U + q^2
+    for (int i = 0; i < k; ++i) add_u2(r[i]);
+    const int l = quadratic(T(2), amax, T(-q), r);  // Trap: 2 u'^2 + amax u' - q
+    for (int i = 0; i < l; ++i) out[n++] = r[i];
+  } else {
+    if (c < T(0)) add_u2(T(T(-4) * c / 3));  // Tri
+    const int l = quadratic(T(2), amax, T(2 * c), r);  // Trap: 2 u'^2 + amax u' + 2 c
+    for (int i = 0; i < l; ++i) out[n++] = r[i];
+  }
+  out[n++] = -amax;
+  if (amax * amax - c > T(0)) out[n++] = -sqrt(T(amax * amax - c));  // u*, w = amax
+  return n;
 }
 
 }  // namespace otg::type4

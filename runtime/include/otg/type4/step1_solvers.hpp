@@ -128,8 +128,10 @@ bool solve_ramp(const Context<T>& c, const Shape& sh, const T& after, T& time) {
   auto x = [&c, m](const Dual<T>& um) {
     return ramp_dist_slope(c.v, c.a, T(m * um.x), c.vt, c.amax, c.jmax, T(m * um.d));
   };
-  T xs[2 * kRampPieces];
-  const int n = crossings_pieces<kRampPieces>(x, lo, hi, T(c.pt - c.p), c.eps_p, xs);
+  T cuts[kRampCuts];
+  const int nc = ramp_cuts(c.v, c.a, c.vt, c.amax, c.jmax, false, cuts);
+  T xs[2 * (kRampCuts + 1)];
+  const int n = crossings_pieces<kRampCuts>(x, lo, hi, cuts, nc, T(c.pt - c.p), c.eps_p, xs);
   return earliest(xs, n, after, [&](const T& um) {
     const Ramp<T> r = ramp(c.v, c.a, T(m * um), c.vt, c.amax, c.jmax);
     return r.ok ? r.duration() : std::numeric_limits<T>::quiet_NaN();

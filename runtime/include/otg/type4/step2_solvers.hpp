@@ -288,9 +288,12 @@ bool solve_ramp_cruise(Context<T>& c, const Shape& sh) {
   for (const T& root_tol : {ttol, num::tol(T(1 + t))}) {
   T pieces[2][2];
   const int np = admissible(time, lo, hi, t, ttol, root_tol, time_extremum, pieces);
+  T cuts[kRampCuts];
+  const int nc = ramp_cuts(c.v, c.a, c.vt, c.amax, c.jmax, true, cuts);
   for (int k = 0; k < np; ++k) {
-    T r[2 * kRampPieces];
-    const int n = crossings_pieces<kRampPieces>(x, pieces[k][0], pieces[k][1], T(c.pt - c.p), c.eps_p, r);
+    T r[2 * (kRampCuts + 1)];
+    const int n = crossings_pieces<kRampCuts>(x, pieces[k][0], pieces[k][1], cuts, nc, T(c.pt - c.p),
+                                              c.eps_p, r);
     for (int i = 0; i < n; ++i) {
       r[i] = onto_time(time, x, T(c.pt - c.p), c.eps_p, r[i], t, pieces[k][0], pieces[k][1]);
       const Ramp<T> rp = ramp(c.v, c.a, T(m * r[i]), c.vt, c.amax, c.jmax);
