@@ -139,6 +139,49 @@ TEST(Type4Slopes, RampExtremaAreAtTheCuts) {
   EXPECT_GT(dips, 100);
 }
 
+// Trees 1B and 1C take a down-first ramp (1B.033, 1C.034: a > 0, vt > o, in the frame where the
+// target lies beyond the direct velocity change, p_d = X(a')) as reaching the target at most twice:
+// its position has no dip after its farthest point. Down-first ramp positions do have two extrema
+// (a dip) about as often as up-first ones, but then no ramp passes beyond the direct change, so
+// those states never enter 1B.033's region. Checked on states inside the limits, a often at amax
+// (the end of a brake, 1B.001/1B.006); a ramp "passes beyond" by more than 1e-12 relative.
+TEST(Type4Slopes, DownFirstRampsWithADipStayShortOfTheDirectChange) {
+  Draw g;
+  int dips = 0, beyond = 0;
+  for (int i = 0; i < 3000000; ++i) {
+    g.limits();
+    const double v = g.uniform(-g.vmax, g.vmax);
+    const double a = g.uniform(0, 1) < 0.3 ? g.amax : g.uniform(0, g.amax);
+    const double vt = g.uniform(-g.vmax, g.vmax);
+    if (!(vt > v + a * a / (2 * g.jmax))) continue;  // vt > o: down-first ramps exist
+    double cuts[otg::type4::kRampCuts];
+    const int nc = otg::type4::ramp_cuts(v, a, vt, g.amax, g.jmax, false, cuts);
+    auto at = [&](double um) { return otg::type4::ramp(v, a, -um, vt, g.amax, g.jmax); };  // u' = -u
+    const double p_d = at(-a).dist;
+    double farthest = at(0.0).dist;
+    int extrema = 0;
+    for (int k = 0; k < nc; ++k) {
+      const double u = cuts[k];
+      if (!(u > -a && u < 0)) continue;
+      const double h = 1e-7 * a;
+      const auto r0 = at(u - h), r1 = at(u), r2 = at(u + h);
+      if (!(r0.ok && r1.ok && r2.ok)) continue;
+      farthest = std::max(farthest, r1.dist);
+      const double tol = 1e-14 * (1 + std::abs(r1.dist));
+      extrema += (r1.dist > r0.dist + tol && r1.dist > r2.dist + tol) ||
+                 (r1.dist < r0.dist - tol && r1.dist < r2.dist - tol);
+    }
+    const bool passes = farthest > p_d + 1e-12 * (1 + std::abs(p_d));
+    beyond += passes;
+    if (extrema < 2) continue;
+    ++dips;
+    ASSERT_FALSE(passes) << "v " << v << " a " << a << " vt " << vt << " amax " << g.amax << " jmax " << g.jmax;
+  }
+  // measured: 241 dips, 302126 states with a ramp beyond the direct change
+  EXPECT_GT(dips, 100);
+  EXPECT_GT(beyond, 100000);
+}
+
 // The frame of an up-then-down junction: half 1 from (v, a) up to vj >= max(o, vt), half 2 down.
 otg::type4::Frame<double> frame(Draw& g) {
   g.limits();

@@ -20,6 +20,7 @@
 #include <otg/calculator.hpp>
 #include <otg/verify/type4_reach.hpp>
 #include <otg/verify/type4_step2_checks.hpp>
+#include <otg/type4/ramp.hpp>
 
 namespace {
 
@@ -300,6 +301,17 @@ struct EdgeTrace {
   void leaf(int) {}
 };
 
+// splitmix64, uniform in [0, 1): the same draws on every platform
+struct SplitMix {
+  std::uint64_t x;
+  double unit() {
+    std::uint64_t z = (x += 0x9e3779b97f4a7c15u);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9u;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebu;
+    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1p-53;
+  }
+};
+
 template <class Tree>
 bool takes(const t4::Draw& d, int edge) {
   EdgeTrace tr;
@@ -354,13 +366,8 @@ TEST(Type4Step1Cases, RampBandEdges) {
   // 26%, 4%, 9%)
   const double share[] = {0.1, 0.1, 0.01, 0.1, 0.1, 0.01, 0.03};
   constexpr int n = 400;
-  std::uint64_t x = 0x9e3779b97f4a7c15u;  // splitmix64: the same draws on every platform
-  auto unit = [&x] {
-    std::uint64_t z = (x += 0x9e3779b97f4a7c15u);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9u;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebu;
-    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1p-53;
-  };
+  SplitMix rng{0x9e3779b97f4a7c15u};
+  auto unit = [&rng] { return rng.unit(); };
   // every problem passes the oracle check (the three ramp solutions of the bands: before the
   // finer ramp searches, 1A.043 by u_p1 and 1C's ramp siblings, about 11% of kind 0 failed; with
   // a graded grid in place of ramp_cuts, one shallow dip, kShallowDips)
@@ -412,6 +419,53 @@ TEST(Type4Step1Cases, RampBandEdges) {
 // (fourth, precision case 180392). Solved in the triangle's peak (pair.hpp), the times are those of
 // the cpp_bin_float_50 oracle within the runtime's time precision (otg::time_precision: the slack
 // by which Step 2 retries at a t_min).
+// Random states (inside the limits, either sign of a) whose ramp position has two extrema in
+// [a, 0] (found in closed form, ramp_cuts, and confirmed by the position on both sides), with
+// targets in every band between the sorted positions at a, at the extrema and at 0: at the middle
+// of each band and 1% from either end. Each problem passes the oracle check. About 1 state in
+// 7800 of the draws has a dip: 3e6 draws give 191 such states (1719 problems). With the ramp
+// searches' cuts at the extrema removed, it fails.
+TEST(Type4Step1Cases, RampDipBandsPassTheOracleCheck) {
+  SplitMix rng{0x2545f4914f6cdd1du};
+  auto unit = [&rng] { return rng.unit(); };
+  t4::Probes probes;
+  t4::Step1Stats stats;
+  int states = 0, problems = 0, failed = 0;
+  for (int i = 0; i < 3000000; ++i) {
+    const double vmax = 0.1 + 12 * unit(), amax = 0.1 + 12 * unit(), jmax = 0.1 + 12 * unit();
+    const double v = (2 * unit() - 1) * vmax, a = (2 * unit() - 1) * amax, vt = (2 * unit() - 1) * vmax;
+    const double o = v + a * std::abs(a) / (2 * jmax);
+    if (a == 0 || (a < 0) != (vt < o)) continue;  // ramps exist: vt - o and a of opposite signs
+    double cuts[otg::type4::kRampCuts];
+    const int nc = otg::type4::ramp_cuts(v, a, vt, amax, jmax, false, cuts);
+    const double m = a < 0 ? 1 : -1, am = m * a;  // the frame of the cuts: u' = m u
+    auto at = [&](double um) { return otg::type4::ramp(v, a, m * um, vt, amax, jmax); };
+    std::vector<double> ends = {at(am).dist, at(0.0).dist};
+    for (int k = 0; k < nc; ++k) {
+      const double u = cuts[k], h = 1e-7 * std::abs(am);
+      if (!(u > am && u < 0)) continue;
+      const auto r0 = at(u - h), r1 = at(u), r2 = at(u + h);
+      const double tol = 1e-14 * (1 + std::abs(r1.dist));
+      if (r0.ok && r1.ok && r2.ok &&
+          ((r1.dist > r0.dist + tol && r1.dist > r2.dist + tol) || (r1.dist < r0.dist - tol && r1.dist < r2.dist - tol)))
+        ends.push_back(r1.dist);
+    }
+    if (ends.size() < 4) continue;
+    ++states;
+    std::sort(ends.begin(), ends.end());
+    for (std::size_t k = 0; k + 1 < ends.size(); ++k)
+      for (const double f : {0.5, 0.01, 0.99}) {
+        const t4::Draw d{0, v, a, ends[k] + (ends[k + 1] - ends[k]) * f, vt, vmax, amax, jmax};
+        bool applicable = true;
+        const auto fail = t4::check_step1(d, probes, stats, applicable);
+        ++problems;
+        if (fail && ++failed <= 5) ADD_FAILURE() << t4::to_json(d) << ": " << *fail;
+      }
+  }
+  EXPECT_EQ(failed, 0);
+  EXPECT_GT(states, 100);  // measured: 191 states, 1719 problems
+}
+
 TEST(Type4Step1Cases, JunctionJustAboveTheRampEnd) {
   using Big = boost::multiprecision::cpp_bin_float_50;
   const t4::Draw draws[] = {
