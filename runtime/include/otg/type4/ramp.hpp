@@ -182,7 +182,6 @@ bool ramp_bracket(const T& v, const T& a, const T& vt, const T& amax, const T& j
 template <class T>
 int ramp_cuts(const T& v, const T& a, const T& vt, const T& amax, const T& jmax, bool cruise,
               T out[kRampCuts]) {
-  using std::abs;
   using std::sqrt;
   const T m(a < T(0) ? 1 : -1);
   const T am = m * a, vm = m * v, vtm = m * vt;

@@ -285,11 +285,11 @@ bool solve_ramp_cruise(Context<T>& c, const Shape& sh) {
   const T ttol = num::loose_tol(T(1 + t));
   auto time_extremum = [&](T& e) { return stationary_point(time, lo, hi, ttol, e); };
   const T p_scale = scale_p(c), v_scale = c.vmax + abs(c.v) + abs(c.vt) + c.amax * c.t;
+  T cuts[kRampCuts];
+  const int nc = ramp_cuts(c.v, c.a, c.vt, c.amax, c.jmax, true, cuts);
   for (const T& root_tol : {ttol, num::tol(T(1 + t))}) {
   T pieces[2][2];
   const int np = admissible(time, lo, hi, t, ttol, root_tol, time_extremum, pieces);
-  T cuts[kRampCuts];
-  const int nc = ramp_cuts(c.v, c.a, c.vt, c.amax, c.jmax, true, cuts);
   for (int k = 0; k < np; ++k) {
     T r[2 * (kRampCuts + 1)];
     const int n = crossings_pieces<kRampCuts>(x, pieces[k][0], pieces[k][1], cuts, nc, T(c.pt - c.p),
