@@ -1,8 +1,9 @@
 // The closed forms behind the Type IV solvers (half.hpp, ramp.hpp, pair.hpp) against what they
 // replace: the slopes of a half and of a ramp against forward-mode dual numbers (the derivative of
-// the very expression that is integrated), the ramp's extrema and the dip against a dense grid, the junction family in
-// the vanishing half's peak against the junction family in vj, and the monotone cruise family of
-// Step 2. Random inputs with a fixed seed, of the magnitudes of ../shared/reference.
+// the very expression that is integrated), the ramp's extrema and the dip against a dense grid,
+// the junction family in the vanishing half's peak against the junction family in vj, and the
+// monotone cruise family of Step 2. Random inputs with a fixed seed, of the magnitudes of
+// ../shared/reference.
 //
 // Tolerances (relative to 1 + |value|): slopes 1e-9 — both sides are exact to rounding, but the
 // dual numbers differentiate sqrt(x^2) and the integration's products, so near a small peak x

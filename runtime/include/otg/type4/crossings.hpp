@@ -1,8 +1,9 @@
 // Where a one-parameter profile family reaches the target: the roots of F(x) = X(x) - d on a
 // bracket on which the position X has at most one interior extremum (a junction's dip, pair.hpp),
-// or on pieces cut at its extrema (a ramp's, in closed form: ramp.hpp, PieceGrid). X is a callable evaluated in Dual<T>: its value and slope at a
-// variable (d = 1), its value at a constant (d = 0). The families give their slopes in closed form
-// (half.hpp, ramp.hpp); Newton's method finds the roots, the extremum is the root of X'.
+// or on pieces cut at its extrema (a ramp's, in closed form: ramp.hpp, PieceGrid). X is a
+// callable evaluated in Dual<T>: its value and slope at a variable (d = 1), its value at a
+// constant (d = 0). The families give their slopes in closed form (half.hpp, ramp.hpp); Newton's
+// method finds the roots, the extremum is the root of X'.
 #pragma once
 
 #include <otg/numeric.hpp>
