@@ -494,16 +494,16 @@ TEST(Type4Step1Cases, JunctionJustAboveTheRampEnd) {
   }
 }
 
-// Open (seed 20261222 of the 1.01e6 run, the one step1_oracle failure there, "[imprecise]"; the
-// same at 6a87734): after a 460 s brake from a = 2.5 amax with jmax = 0.048, the target lies
-// 2.2e-8 m short of the direct change's distance p_d, within eps_p = 2.1e-7 m, and the
-// down-then-up profiles reach only 5.5e-8 m beyond it (p_max). The trees take the target as on the
-// direct change (t_min its time, 1A.012) and the band [p_d, p_max) as narrower than eps_p: no
-// interval (1B.035: d >= p_max - eps_p). The oracle has, on the surface, an interval of 0.017 s
-// (the band's positions are that far apart in time at this jerk), and 2.2e-8 m short of it a t_min
-// 0.018 s later and none. What the trees claim holds at the position precision: tree 2 reaches the
-// target within it at every time from t_min on, also inside the oracle's interval. This test
-// asserts that; the oracle check of the case fails (trees/type4/README.md, "Known limits").
+// Seed 20261222 of the 1.01e6 run (the same at 6a87734): after a 460 s brake from a = 2.5 amax with
+// jmax = 0.048, the target lies 2.2e-8 m short of the direct change's distance p_d, within
+// eps_p = 2.1e-7 m, and the down-then-up profiles reach only 5.5e-8 m beyond it (p_max). The trees
+// take the target as on the direct change (t_min its time, 1A.012) and the band [p_d, p_max) as
+// narrower than eps_p: no interval (1B.035: d >= p_max - eps_p). The oracle has, on the surface,
+// an interval of 0.017 s (the band's positions are that far apart in time at this jerk), and
+// 2.2e-8 m short of it a t_min 0.018 s later and none. What the trees claim holds at the position
+// precision: tree 2 reaches the target within it at every time from t_min on, also inside the
+// oracle's interval, and the oracle check passes it as a hole narrower than the position slack
+// (hole_within_slack, verify/TYPE4_INPUTS.md), which it failed as [imprecise] before.
 TEST(Type4Step1Cases, SubPrecisionBandAtTheDirectChangeIsReachedThroughout) {
   const t4::Draw d{19.869505989275126, -8.587327398756322e-05, 9.948065387961053, 312989.044702608,
                    -1.2734944433773937e-05, 0.0006764551383073372, 4.0066831534987175, 0.04838993068340487};
@@ -511,6 +511,12 @@ TEST(Type4Step1Cases, SubPrecisionBandAtTheDirectChangeIsReachedThroughout) {
   const auto r = otg::type4::step1(q);
   ASSERT_EQ(r.status, otg::Status::ok);
   EXPECT_FALSE(r.has_interval);
+  t4::Probes probes;
+  t4::Step1Stats stats;
+  bool applicable = true;
+  const auto f = t4::check_step1(d, probes, stats, applicable);
+  EXPECT_FALSE(f) << f.value_or("");
+  EXPECT_EQ(stats.sub_precision_holes, 1u);
   // the oracle's interval on the surface: (543.83125, 543.84807); its t_min 2.2e-8 m short: 543.84957
   for (const double dt : {0.0, 1e-6, 1e-3, 0.005, 0.01, 0.017, 0.0183, 0.03}) {
     otg::DofTrajectory<double> traj;

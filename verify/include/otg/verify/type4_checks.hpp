@@ -56,6 +56,7 @@
 #include <otg/verify/type4_inputs.hpp>
 #include <otg/verify/type4_oracle.hpp>
 #include <otg/verify/type4_oracle_refs.hpp>
+#include <otg/verify/type4_reach.hpp>
 
 namespace otg::verify::type4 {
 
@@ -80,6 +81,7 @@ struct Step1Stats {
   std::uint64_t backward = 0;      // cases that needed the nearby targets to pass
   std::uint64_t even = 0;          // cases equal to a reading of an even boundary list
   std::uint64_t inconclusive = 0;  // cases where no oracle was conclusive (discarded)
+  std::uint64_t sub_precision_holes = 0;  // cases passed by hole_within_slack (below)
   std::vector<std::string> inconclusive_examples;  // the first 20: problem and reason
 };
 
@@ -147,6 +149,26 @@ std::string compare(const R& r, const std::vector<Ref>& o, double tol) {
                  "; oracle:", all());
 }
 
+// A hole of a reference that the trees do not report, read at the position precision: the trees'
+// "no interval" claims every duration from t_min on; the claim holds at that precision where the
+// fixed-duration oracle (type4_reach.hpp) finds pt within the position slack of the reachable
+// positions [pmin(t), pmax(t)] at 7 durations evenly inside the hole (t_begin, t_end). A hole
+// that deep in position only (narrower than the slack: a target on a switching surface, within
+// eps_p of a band that the trees take as none) is accepted; a real one has pt outside by far more
+// than the slack in its middle (TYPE4_INPUTS.md, "Holes narrower than the position slack").
+inline bool hole_within_slack(const Draw& d, const Ref& x) {
+  if (!x.has_interval || !(x.t_end > x.t_begin)) return false;
+  const Type4Reach<LD> reach(oracle_problem<LD>(d));
+  const LD pt(d.pt);
+  for (int k = 1; k < 8; ++k) {
+    const double t = x.t_begin + (x.t_end - x.t_begin) * k / 8;
+    const Reach<LD> r = reach.at(LD(t));
+    const LD m(position_slack(d, t));
+    if (!r.ok || pt < r.pmin - m || pt > r.pmax + m) return false;
+  }
+  return true;
+}
+
 // (a)-(d) on one problem, with the trees of `trees` (members t1a, t1b, t1c; steps.hpp) and the
 // probes `pr` (members of the same names). The oracle runs in long double; when the trees'
 // result differs or the oracle is not conclusive (no profile, an even boundary count), the
@@ -204,6 +226,15 @@ Failure check_step1(const Trees& trees, const Draw& d, P& pr, Step1Stats& stats,
     f.append(fk);
     close = close || compare(r, sets[k], loose_time_tol(t)).empty();
   }
+  // no interval where a reference with the trees' t_min has one that is a hole at the position
+  // precision only
+  if (!r.has_interval)
+    for (const auto& set : sets)
+      for (const Ref& x : set)
+        if (x.has_interval && std::fabs(x.t_min - r.t_min) <= time_tol(t) && hole_within_slack(d, x)) {
+          ++stats.sub_precision_holes;
+          return {};
+        }
   return message(close ? "[imprecise] " : "[wrong] ", f, " (position slack ", s, ")");
 }
 
