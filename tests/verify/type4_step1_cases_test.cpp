@@ -517,6 +517,17 @@ TEST(Type4Step1Cases, SubPrecisionBandAtTheDirectChangeIsReachedThroughout) {
   const auto f = t4::check_step1(d, probes, stats, applicable);
   EXPECT_FALSE(f) << f.value_or("");
   EXPECT_EQ(stats.sub_precision_holes, 1u);
+  // the rule itself: the oracle's hole on the surface (the target 2.2e-8 m further) is one at the
+  // position precision only, while a shallow ramp dip's hole (0.01 s, 5e-8 m deep at a slack of
+  // ~1e-12 m), which the trees missed before the closed-form ramp cuts, is a real one
+  const auto surface = t4::solve_ref<long double>(d, 312989.04470258579L, "long double");
+  ASSERT_TRUE(surface.has_interval);
+  EXPECT_TRUE(t4::hole_within_slack(d, surface));
+  for (const auto& dip : kShallowDips) {
+    const auto ref = t4::solve_ref<long double>(dip, static_cast<long double>(dip.pt), "long double");
+    ASSERT_TRUE(ref.has_interval) << t4::to_json(dip);
+    EXPECT_FALSE(t4::hole_within_slack(dip, ref)) << t4::to_json(dip);
+  }
   // the oracle's interval on the surface: (543.83125, 543.84807); its t_min 2.2e-8 m short: 543.84957
   for (const double dt : {0.0, 1e-6, 1e-3, 0.005, 0.01, 0.017, 0.0183, 0.03}) {
     otg::DofTrajectory<double> traj;
