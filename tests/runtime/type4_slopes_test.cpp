@@ -2,7 +2,7 @@
 // replace: the slopes of a half and of a ramp against forward-mode dual numbers (the derivative of
 // the very expression that is integrated), the ramp's extrema and the dip against a dense grid,
 // the junction family in the vanishing half's peak against the junction family in vj, and the
-// monotone cruise family of Step 2. Random inputs with a fixed seed, of the magnitudes of
+// monotone cruise family of Step 2 with its closed form (cruise.hpp) and Newton climb. Random inputs with a fixed seed, of the magnitudes of
 // ../shared/reference.
 //
 // Tolerances (relative to 1 + |value|): slopes 1e-9 — both sides are exact to rounding, but the
@@ -15,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include <otg/type4/cruise.hpp>
 #include <otg/type4/pair.hpp>
 #include <otg/type4/ramp.hpp>
 
@@ -268,6 +269,114 @@ TEST(Type4Slopes, CruiseFamilyRisesWithTheJunction) {
     }
   }
   EXPECT_GT(checked, 10000);
+}
+
+// The cruise family with halves of opposite signs in closed form (cruise.hpp: X = vj t - Def1 -
+// Def2) is the family of the halves (X = P + vj tc, X' from half.hpp's slopes, tc = t - T), on
+// every Tri/Trap combination of the halves, and X is concave in vj: the Newton climb of
+// rising_root relies on it. Tolerances relative to the magnitudes summed (|vj| t and the halves'
+// distances and durations, <= ~1e3 here): both sides integrate the same phases, in a different
+// order, to a few dozen roundings (1e-12); the slopes likewise, relative to the terms the halves'
+// slope sums (vj / x1 and vj / x2 cancel in it).
+TEST(Type4Slopes, CruisePointIsTheHalvesInClosedForm) {
+  Draw g;
+  int checked[4] = {0, 0, 0, 0};
+  for (int i = 0; i < 20000; ++i) {
+    const auto f = frame(g);
+    const double t = g.uniform(0.1, 20);
+    const double lo = std::max(otg::type4::reach_velocity(f.v, f.a, f.jmax), f.vt), hi = f.vmax;
+    if (!(lo < hi)) continue;
+    double prev_slope = 0;
+    bool have_prev = false, trap_prev[2] = {false, false};
+    for (int k = 0; k <= 20; ++k) {
+      const double vj = lo + (hi - lo) * k / 20;
+      const auto h1 = otg::type4::half(f.v, f.a, vj, f.amax, f.jmax, 0.0);
+      const auto h2 = otg::type4::half(vj, 0.0, f.vt, f.amax, f.jmax, 0.0);
+      // at vj = o (half 1 the ramp of a to 0) or vt (half 2 vanishes) a half's sign is rounding,
+      // and next to it its peak x = sqrt(x^2) turns a rounding of x^2 into sqrt(1e-16) of time
+      if (h1.sign != 1 || h2.sign != -1) continue;
+      if (h1.peak < 1e-3 * f.amax || h2.peak < 1e-3 * f.amax) continue;
+      const double tc = t - h1.duration() - h2.duration();
+      const double x = h1.dist + h2.dist + vj * tc;
+      const auto s1 = otg::type4::slope_at_end(h1, vj, f.jmax);
+      const auto s2 = otg::type4::slope_at_start(h2, vj, f.jmax);
+      const double slope = s1.dist + s2.dist + tc - vj * (s1.time + s2.time);
+      const auto c = otg::type4::cruise_point(f.v, f.a, f.vt, f.amax, f.jmax, h1.trap, h2.trap, t, vj);
+      const double scale = 1 + std::abs(vj) * (t + h1.duration() + h2.duration()) + std::abs(h1.dist) +
+                           std::abs(h2.dist);
+      ASSERT_NEAR(c.x, x, 1e-12 * scale) << "vj " << vj << " trap " << h1.trap << h2.trap;
+      // the halves' slope sums terms like vj / x that cancel (large next to a small peak x)
+      const double slope_scale = 1 + std::abs(s1.dist) + std::abs(s2.dist) + std::abs(tc) +
+                                 std::abs(vj) * (std::abs(s1.time) + std::abs(s2.time));
+      ASSERT_NEAR(c.slope, slope, 1e-12 * slope_scale) << "vj " << vj;
+      ASSERT_NEAR(c.tc, tc, 1e-12 * (1 + t)) << "vj " << vj;
+      // concave: the slope falls along the grid (within the slopes' rounding)
+      if (have_prev && trap_prev[0] == h1.trap && trap_prev[1] == h2.trap) {
+        ASSERT_LE(c.slope, prev_slope + 1e-9 * (1 + std::abs(prev_slope))) << "vj " << vj;
+      }
+      prev_slope = c.slope;
+      have_prev = true;
+      trap_prev[0] = h1.trap;
+      trap_prev[1] = h2.trap;
+      ++checked[h1.trap * 2 + h2.trap];
+    }
+  }
+  for (int n : checked) EXPECT_GT(n, 2000);
+}
+
+// rising_root finds the junction of the closed form where X = d on every admissible target:
+// targets drawn between X(lo) and X at the end of the admissible piece of one shape's bracket;
+// the root has X within rounding of d (1e-12 of the magnitudes, as above), tc >= 0 within the
+// loose tolerance, and lies where bisection of the same function puts it (1e-9 of the bracket:
+// X' can be as small as ~1e-3 there, so a residual of 1e-12 moves the root by 1e-9).
+TEST(Type4Slopes, RisingRootClimbsToTheCruiseJunction) {
+  Draw g;
+  int found = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const auto f = frame(g);
+    const double t = g.uniform(0.1, 20);
+    const double o = otg::type4::reach_velocity(f.v, f.a, f.jmax);
+    // one shape's bracket, as solve_cruise_family cuts it: half 1 a Tri below v_trap1, half 2 a
+    // Tri below vt + amax^2 / jmax
+    const double v_trap1 = f.v + (f.amax * f.amax - f.a * f.a / 2) / f.jmax;
+    const double v_trap2 = f.vt + f.amax * f.amax / f.jmax;
+    const bool trap1 = g.uniform(0, 1) < 0.5, trap2 = g.uniform(0, 1) < 0.5;
+    double lo = std::max(o, f.vt), hi = f.vmax;
+    if (trap1) lo = std::max(lo, v_trap1); else hi = std::min(hi, v_trap1);
+    if (trap2) lo = std::max(lo, v_trap2); else hi = std::min(hi, v_trap2);
+    if (!(lo < hi)) continue;
+    auto point = [&](double vj) {
+      return otg::type4::cruise_point(f.v, f.a, f.vt, f.amax, f.jmax, trap1, trap2, t, vj);
+    };
+    if (point(lo).tc < 0) continue;
+    // the admissible end: tc = 0 (T rises), by bisection
+    double a = lo, b = hi;
+    if (point(hi).tc < 0) {
+      for (int k = 0; k < 200; ++k) {
+        const double m = a + (b - a) / 2;
+        (point(m).tc >= 0 ? a : b) = m;
+      }
+    } else {
+      a = hi;
+    }
+    const double end = a;
+    const double x_lo = point(lo).x, x_end = point(end).x;
+    if (!(x_end > x_lo)) continue;
+    const double d = x_lo + (x_end - x_lo) * g.uniform(0.001, 0.999);
+    double r = 0;
+    ASSERT_TRUE(otg::type4::rising_root(point, lo, hi, d, 1e-12, r)) << "lo " << lo << " end " << end;
+    const double scale = 1 + std::abs(r) * t + std::abs(d);
+    EXPECT_NEAR(point(r).x, d, 1e-12 * scale) << "r " << r;
+    EXPECT_GE(point(r).tc, -1e-9 * (1 + t));
+    double p = lo, q = end;
+    for (int k = 0; k < 200; ++k) {
+      const double m = p + (q - p) / 2;
+      (point(m).x < d ? p : q) = m;
+    }
+    EXPECT_NEAR(r, p, 1e-9 * (1 + hi - lo)) << "d " << d;
+    ++found;
+  }
+  EXPECT_GT(found, 3000);
 }
 
 }  // namespace

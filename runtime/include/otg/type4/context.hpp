@@ -49,6 +49,28 @@ struct FamilyMemo {
     }
   };
   Entry ramp_peak, ramp_first_peak;
+
+  // The family functions in closed form (reach_dist, change_dist, ramp_dist), for the last
+  // kDists arguments: the three trees of a DOF evaluate the same derived quantities at the same
+  // states (p_d, p_o, the trapezoid thresholds at the root of each tree). Keyed by the function,
+  // the state's (v, a) and the arguments (ramp_dist: vt and u); the limits and the halves'
+  // velocity precision are the DOF's own for the whole of step1, which owns the memo.
+  static constexpr int kDists = 8;
+  struct Dist {
+    int fn = -1;
+    T v, a, x1, x2, value;
+  };
+  Dist dists[kDists];
+  int next_dist = 0;
+  template <class Make>
+  T dist(int fn, const T& v, const T& a, const T& x1, const T& x2, const Make& make) {
+    for (const Dist& e : dists)
+      if (e.fn == fn && e.x1 == x1 && e.v == v && e.a == a && e.x2 == x2) return e.value;
+    Dist& e = dists[next_dist];
+    next_dist = (next_dist + 1) % kDists;
+    e = Dist{fn, v, a, x1, x2, make()};
+    return e.value;
+  }
 };
 
 template <class T>
@@ -89,9 +111,18 @@ struct Context : PhaseLog<T> {
   }
 
   // Family functions (trees/type4/family.json), on the current state.
-  T reach_dist(const T& vc) const { return half(v, a, vc, amax, jmax, vtol).dist; }
-  T change_dist(const T& v1, const T& v2) const { return half_after(v, a, v1, v2, amax, jmax, vtol).dist; }
-  T ramp_dist(const T& u) const { return ramp(v, a, u, vt, amax, jmax).dist; }
+  T reach_dist(const T& vc) const {
+    auto make = [&] { return half(v, a, vc, amax, jmax, vtol).dist; };
+    return memo != nullptr ? memo->dist(0, v, a, vc, T(0), make) : make();
+  }
+  T change_dist(const T& v1, const T& v2) const {
+    auto make = [&] { return half_after(v, a, v1, v2, amax, jmax, vtol).dist; };
+    return memo != nullptr ? memo->dist(1, v, a, v1, v2, make) : make();
+  }
+  T ramp_dist(const T& u) const {
+    auto make = [&] { return ramp(v, a, u, vt, amax, jmax).dist; };
+    return memo != nullptr ? memo->dist(2, v, a, vt, u, make) : make();
+  }
   // Step 2: duration of the two halves meeting at vj, and the position change of the cruise
   // family (step2_solvers.hpp): the halves with a cruise at vj for the rest of the time t.
   T pair_time(const T& vj) const {

@@ -9,6 +9,8 @@
 //        X(u) = R(u) + vt (t - T_ramp(u)).
 // The admissible parameters (tc >= 0) form at most two pieces (T has at most one extremum in a
 // shape's bracket); in each, X is found by the same safeguarded Newton as Step 1 (crossings.hpp).
+// With halves of opposite signs the cruise family is first solved on its closed form, where X is
+// concave over the whole bracket (cruise.hpp): Newton's method climbs from the bracket's start.
 // Step 2 needs any solution, not the fastest: the first one found is applied to the context, which
 // emits the segments, and the final state is checked against the precision contract.
 #pragma once
@@ -20,6 +22,7 @@
 #include <otg/numeric.hpp>
 #include <otg/type4/context.hpp>
 #include <otg/type4/crossings.hpp>
+#include <otg/type4/cruise.hpp>
 #include <otg/type4/dip.hpp>
 #include <otg/type4/half.hpp>
 #include <otg/type4/pair.hpp>
@@ -209,52 +212,69 @@ bool solve_cruise_family(Context<T>& c, const Shape& sh) {
   auto time_extremum = [&](T& e) { e = t_max_at; return s2f > 0; };
   const T p_scale = scale_p(c), v_scale = c.vmax + abs(c.v) + abs(c.vt) + c.amax * c.t;
   const T ttol = num::loose_tol(T(1 + t));
-  for (const T& root_tol : {ttol, num::tol(T(1 + t))}) {
-  T pieces[2][2];
-  const int np = admissible(time, lo, hi, t, ttol, root_tol, time_extremum, pieces);
-  for (int k = 0; k < np; ++k) {
-    T r[2];
-    const int n = crossings_with(x, pieces[k][0], pieces[k][1], f.d, f.eps_p, kMonotone, r);
-    for (int i = 0; i < n; ++i) {
-      r[i] = onto_time(time, x, f.d, f.eps_p, r[i], t, pieces[k][0], pieces[k][1]);
-      Half<T> h1, h2;
-      memo.get(r[i], h1, h2, halves);
-      T tc = t - h1.duration() - h2.duration();
-      // A half next to vanishing (vj within ~1e-11 of vt, or of o): its time ~ 2 sqrt(|dv| /
-      // jmax) moves by more than |tc| per ulp of vj, so onto_time cannot reach T = t. Its peak then
-      // follows from the time left (tc = 0), as in Step 1's z-parametrization (pair.hpp): half 2,
-      // x2 = jmax (t - T1) / 2; half 1 (up, from a'), x1 = (jmax (t - T2) + a') / 2. Taken when the
-      // half's velocity change is the one to vj within the halves' velocity precision.
-      if (tc < T(0) && !h2.trap) {
-        const T x2 = f.jmax * (t - h1.duration()) / 2;
-        const Half<T> g2 = half_peak(s2f, r[i], T(0), x2, f.amax, f.jmax);
-        if (x2 >= T(0) && !g2.trap && abs(r[i] + T(s2f) * x2 * x2 / f.jmax - f.vt) <= f.vtol) {
-          h2 = g2;
-          tc = T(0);
-        }
+  // The profile of a root r of X found in the admissible piece [plo, phi], applied to the
+  // context (true), or the context left as it was (false).
+  auto take = [&](T r, const T& plo, const T& phi) {
+    r = onto_time(time, x, f.d, f.eps_p, r, t, plo, phi);
+    Half<T> h1, h2;
+    memo.get(r, h1, h2, halves);
+    T tc = t - h1.duration() - h2.duration();
+    // A half next to vanishing (vj within ~1e-11 of vt, or of o): its time ~ 2 sqrt(|dv| /
+    // jmax) moves by more than |tc| per ulp of vj, so onto_time cannot reach T = t. Its peak then
+    // follows from the time left (tc = 0), as in Step 1's z-parametrization (pair.hpp): half 2,
+    // x2 = jmax (t - T1) / 2; half 1 (up, from a'), x1 = (jmax (t - T2) + a') / 2. Taken when the
+    // half's velocity change is the one to vj within the halves' velocity precision.
+    if (tc < T(0) && !h2.trap) {
+      const T x2 = f.jmax * (t - h1.duration()) / 2;
+      const Half<T> g2 = half_peak(s2f, r, T(0), x2, f.amax, f.jmax);
+      if (x2 >= T(0) && !g2.trap && abs(r + T(s2f) * x2 * x2 / f.jmax - f.vt) <= f.vtol) {
+        h2 = g2;
+        tc = T(0);
       }
-      if (tc < T(0) && !h1.trap && h1.sign > 0) {
-        const T x1 = (f.jmax * (t - h2.duration()) + f.a) / 2;
-        const Half<T> g1 = half_peak(1, f.v, f.a, x1, f.amax, f.jmax);
-        if (x1 >= f.a && x1 >= T(0) && !g1.trap &&
-            abs(f.v + (x1 * x1 - f.a * f.a / 2) / f.jmax - r[i]) <= f.vtol) {
-          h1 = g1;
-          tc = T(0);
-        }
-      }
-      if (!num::clamp_nonnegative(tc, num::loose_tol(T(1 + t)))) continue;
-      const Context<T> start = c;
-      const int segs = c.sink ? c.sink->count : 0;
-      const T s(sh.s1);
-      // the cruise runs at the junction velocity itself, not at the half's rounded end state:
-      // over a long cruise a rounding of the velocity would carry the position off the target
-      if (apply_half(c, s, h1) && (c.v = s * r[i], c.a = T(0), c.phase(T(0), tc)) &&
-          apply_half(c, s, h2) && finish(c, p_scale, v_scale))
-        return true;
-      c = start;
-      if (c.sink) c.sink->count = segs;
     }
+    if (tc < T(0) && !h1.trap && h1.sign > 0) {
+      const T x1 = (f.jmax * (t - h2.duration()) + f.a) / 2;
+      const Half<T> g1 = half_peak(1, f.v, f.a, x1, f.amax, f.jmax);
+      if (x1 >= f.a && x1 >= T(0) && !g1.trap &&
+          abs(f.v + (x1 * x1 - f.a * f.a / 2) / f.jmax - r) <= f.vtol) {
+        h1 = g1;
+        tc = T(0);
+      }
+    }
+    if (!num::clamp_nonnegative(tc, num::loose_tol(T(1 + t)))) return false;
+    const Context<T> start = c;
+    const int segs = c.sink ? c.sink->count : 0;
+    const T s(sh.s1);
+    // the cruise runs at the junction velocity itself, not at the half's rounded end state:
+    // over a long cruise a rounding of the velocity would carry the position off the target
+    if (apply_half(c, s, h1) && (c.v = s * r, c.a = T(0), c.phase(T(0), tc)) &&
+        apply_half(c, s, h2) && finish(c, p_scale, v_scale))
+      return true;
+    c = start;
+    if (c.sink) c.sink->count = segs;
+    return false;
+  };
+  // Halves of opposite signs: X is concave and T rises over the bracket (cruise.hpp), so Newton's
+  // method on X in closed form climbs from lo to the root; its profile, built from the halves and
+  // checked like every other, is taken when it ends on the target. Otherwise (a root beyond the
+  // admissible piece, a bracket of one point, the roundings next to a vanishing half) the
+  // general search below decides.
+  if (s2f < 0 && lo < hi) {
+    auto point = [&f, &sh, t](const T& vj) {
+      return cruise_point(f.v, f.a, f.vt, f.amax, f.jmax, sh.trap1, sh.trap2, t, vj);
+    };
+    T r;
+    if (rising_root(point, lo, hi, f.d, ttol, r) && take(r, lo, hi)) return true;
   }
+  for (const T& root_tol : {ttol, num::tol(T(1 + t))}) {
+    T pieces[2][2];
+    const int np = admissible(time, lo, hi, t, ttol, root_tol, time_extremum, pieces);
+    for (int k = 0; k < np; ++k) {
+      T r[2];
+      const int n = crossings_with(x, pieces[k][0], pieces[k][1], f.d, f.eps_p, kMonotone, r);
+      for (int i = 0; i < n; ++i)
+        if (take(r[i], pieces[k][0], pieces[k][1])) return true;
+    }
   }
   return false;
 }
