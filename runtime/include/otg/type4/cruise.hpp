@@ -21,7 +21,7 @@
 #include <limits>
 
 #include <otg/numeric.hpp>
-#include <otg/type4/dual.hpp>
+#include <otg/type4/root.hpp>
 
 namespace otg::type4 {
 
@@ -72,13 +72,13 @@ CruisePoint<T> cruise_point(const T& v, const T& a, const T& vt, const T& amax, 
 // (cruise_point): from a point where X < d every tangent lies above X, so each step stays short
 // of the root and the iterates climb to it. The root is admissible only if every iterate is (T
 // rises): an iterate with tc < -ttol ends the search. Stops where the step is below the rounding
-// of the bracket's velocities, or where two steps in a row show it will be (quadratic
-// convergence: after steps dp, dn the next error is ~ (dn / dp^2) dn^2). False (no root taken): X(lo) > d, a slope that is not positive, a
-// step beyond hi, an iterate not admissible; the general search then decides.
+// of the bracket's velocities, or where two steps in a row show it will be (root.hpp,
+// newton_step_is_last). False (no root taken): X(lo) > d, a slope that is not positive, a step
+// beyond hi, an iterate not admissible; the general search then decides.
 template <class T, class X>
 bool rising_root(const X& x, const T& lo, const T& hi, const T& d, const T& ttol, T& r) {
   using std::abs;
-  const T eps = std::numeric_limits<T>::epsilon() * (abs(lo) + abs(hi));
+  const T rounding = std::numeric_limits<T>::epsilon() * (abs(lo) + abs(hi));
   r = lo;
   T dp(0);
   for (int it = 0; it < 40; ++it) {
@@ -90,8 +90,7 @@ bool rising_root(const X& x, const T& lo, const T& hi, const T& d, const T& ttol
     const T next = r - f / y.slope;
     if (!(next <= hi)) return false;
     const T dn = next - r;
-    const bool last = !(abs(dn) > T(2) * eps) ||
-                      (dp != T(0) && abs(dn) < abs(dp) && abs(dn) * (dn / dp) * (dn / dp) <= eps);
+    const bool last = !(abs(dn) > T(2) * rounding) || newton_step_is_last(dn, dp, rounding);
     dp = dn;
     r = next;
     if (last) return true;

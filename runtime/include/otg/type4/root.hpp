@@ -12,6 +12,15 @@
 
 namespace otg::type4 {
 
+// Two Newton steps dp, dn in a row converge quadratically, with the error after dn ~ (dn / dp^2)
+// dn^2: true where that is below `rounding`, so dn is the last step worth taking (dp = 0: there
+// was no Newton step before).
+template <class T>
+bool newton_step_is_last(const T& dn, const T& dp, const T& rounding) {
+  using std::abs;
+  return dp != T(0) && abs(dn) < abs(dp) && abs(dn) * (dn / dp) * (dn / dp) <= rounding;
+}
+
 // Find x in [lo, hi] with f(x) = 0, given that f changes sign over the bracket: f(lo) and f(hi)
 // have opposite signs, or one of them lies within `ftol` of 0 (then that end is taken when no
 // sign change exists). Returns false when neither holds (no crossing in the bracket).
@@ -55,11 +64,9 @@ bool find_root_from(const F& f, T lo, T hi, const Dual<T>& ylo, const Dual<T>& y
       next = lo + (hi - lo) / 2;
       newton_old = T(0);
     } else {
-      // ... or will be after this step: two Newton steps dp, dn in a row converge quadratically
-      // with e_next ~ (dn / dp^2) dn^2; below rounding, the step is the last one
+      // ... or will be after this step (newton_step_is_last)
       const T dn = next - x;
-      if (newton_old != T(0) && abs(dn) < abs(newton_old) &&
-          abs(dn) * (dn / newton_old) * (dn / newton_old) <= eps * abs(next)) {
+      if (newton_step_is_last(dn, newton_old, T(eps * abs(next)))) {
         x = next;
         return true;
       }
