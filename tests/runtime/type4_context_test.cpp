@@ -38,6 +38,7 @@ TEST(Type4Context, NegatedPhasesEmitPhysicalSegments) {
   EXPECT_EQ(tr.segments[0].j, 5.0);   // physical jerk
   EXPECT_EQ(tr.segments[0].a, 0.5);
   EXPECT_EQ(tr.segments[0].v, -2.0);
+  EXPECT_EQ(tr.segments[0].duration, 0.3);  // the phase's own duration
   const auto s = tr.segments[0].at(0.3);
   EXPECT_NEAR(-c.p, s.p, 1e-15);
   EXPECT_NEAR(-c.v, s.v, 1e-15);

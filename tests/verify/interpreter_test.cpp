@@ -58,7 +58,7 @@ std::vector<std::uint64_t> segments(const otg::DofTrajectory<double>& tr) {
   std::vector<std::uint64_t> r;
   for (int k = 0; k < tr.count; ++k) {
     const auto& s = tr.segments[static_cast<std::size_t>(k)];
-    for (double x : {s.t0, s.p, s.v, s.a, s.j}) r.push_back(bits(x));
+    for (double x : {s.t0, s.p, s.v, s.a, s.j, s.duration}) r.push_back(bits(x));
   }
   return r;
 }

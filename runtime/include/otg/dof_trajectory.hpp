@@ -1,5 +1,13 @@
 // The trajectory of one DOF: up to kMaxSegments polynomial segments from time 0 to `duration`,
 // then the target velocity is held (a = 0). Fixed capacity: no allocation.
+//
+// Contract of the segments as data: integrating eq. 5 forward from the initial state, segment k
+// for its own `duration` with its jerk j, gives the start state (p, v, a) of segment k + 1 and,
+// after the last one, the end state, within the precision of the problem (numeric.hpp); Type II
+// segments have j = 0 and their accelerations (the controls) jump between segments, so only p
+// and v join there. The durations add up to `duration` within rounding, and segment k starts at
+// t0 = the sum of the durations before it, rounded to the absolute time scale. Zero-length
+// phases are omitted. verify/include/otg/verify/forward_check.hpp checks all of this.
 #pragma once
 
 #include <array>
@@ -28,6 +36,8 @@ struct DofTrajectory {
   }
 
   // State at time t (clamped to t >= 0); after `duration` the end velocity is held.
+  // at() works on absolute times: segment k spans [t0_k, t0_{k+1}) (the last one up to
+  // `duration`), so a phase shorter than the rounding of t0 takes no time in it.
   // The segments after the last cruise (a = 0, j = 0; all segments when there is none) are
   // evaluated backward from the end state, the target itself: online, the state fed back while
   // the DOF approaches its target is then the target minus the rest of the motion, every cycle

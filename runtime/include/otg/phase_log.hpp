@@ -24,6 +24,7 @@ struct PhaseLog {
     if (sink != nullptr && d > T(0)) {
       Segment<T> s;
       s.t0 = elapsed; s.p = sign * p; s.v = sign * v; s.a = sign * a; s.j = sign * j;
+      s.duration = d;
       if (!sink->push(s)) return false;
     }
     elapsed += d;

@@ -230,7 +230,8 @@ DofStep1<T> step1(const DofProblem<T>& q) {
 // (within the position precision where the shift is within the time precision). Without a
 // cruise that can take the shift (or a point to insert one), its last hold at +-amax takes it
 // (below). Otherwise the last phase is stretched, which moves the end acceleration by
-// jmax |t_sync - at|.
+// jmax |t_sync - at|. The segment that takes the shift has its duration changed by it; the
+// durations of the others stay as solved.
 template <class T>
 void retime(DofTrajectory<T>& traj, const T& at, const T& t_sync, const T& amax) {
   using std::abs;
@@ -246,9 +247,10 @@ void retime(DofTrajectory<T>& traj, const T& at, const T& t_sync, const T& amax)
   };
   auto end_of = [&](int i) { return i + 1 < traj.count ? traj.segments[static_cast<std::size_t>(i + 1)].t0 : at; };
   for (int i = traj.count - 1; i >= 0; --i) {
-    const Segment<T>& s = traj.segments[static_cast<std::size_t>(i)];
+    Segment<T>& s = traj.segments[static_cast<std::size_t>(i)];
     if (s.a != T(0) || s.j != T(0)) continue;
     if (end_of(i) - s.t0 + shift >= T(0)) {
+      s.duration += shift;
       move_after(i + 1, s.v);
       return;
     }
@@ -260,12 +262,13 @@ void retime(DofTrajectory<T>& traj, const T& at, const T& t_sync, const T& amax)
   // segments follow
   auto along_hold = [&]() {
     for (int i = traj.count - 1; i >= 0; --i) {
-      const Segment<T>& s = traj.segments[static_cast<std::size_t>(i)];
+      Segment<T>& s = traj.segments[static_cast<std::size_t>(i)];
       const T d = end_of(i) - s.t0;
       if (s.j != T(0) || s.a == T(0) || !(d + shift >= T(0))) continue;
       const MotionState<T> old_end = s.at(end_of(i)), new_end = s.at(T(end_of(i) + shift));
       const T dv = new_end.v - old_end.v, dp = new_end.p - old_end.p;
       const T t_next = end_of(i);
+      s.duration += shift;
       for (int k = i + 1; k < traj.count; ++k) {
         Segment<T>& n = traj.segments[static_cast<std::size_t>(k)];
         n.p += dp + dv * (n.t0 - t_next);
@@ -276,8 +279,12 @@ void retime(DofTrajectory<T>& traj, const T& at, const T& t_sync, const T& amax)
     }
     return false;
   };
+  // the last phase stretched: it ends at t_sync
+  auto stretch_last = [&]() {
+    if (traj.count > 0) traj.segments[static_cast<std::size_t>(traj.count - 1)].duration += shift;
+  };
   if (shift < T(0) || traj.count >= kMaxSegments || traj.count == 0) {
-    along_hold();
+    if (!along_hold()) stretch_last();
     return;
   }
   for (int i = traj.count; i >= 1; --i) {
@@ -291,11 +298,11 @@ void retime(DofTrajectory<T>& traj, const T& at, const T& t_sync, const T& amax)
     for (int k = traj.count; k > i; --k)
       traj.segments[static_cast<std::size_t>(k)] = traj.segments[static_cast<std::size_t>(k - 1)];
     ++traj.count;
-    traj.segments[static_cast<std::size_t>(i)] = Segment<T>{t0, x.p, x.v, T(0), T(0)};
+    traj.segments[static_cast<std::size_t>(i)] = Segment<T>{t0, x.p, x.v, T(0), T(0), shift};
     move_after(i + 1, x.v);
     return;
   }
-  along_hold();
+  if (!along_hold()) stretch_last();
 }
 
 // Step 2 of one DOF: the profile reaching (pt, vt, 0) exactly at t_sync, written to `traj`. The
