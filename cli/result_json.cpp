@@ -66,11 +66,13 @@ LineError error_of_diagnostic(const DynInput& in, const otg::Diagnostic& d) {
         return {LineErrorCode::out_of_range,
                 "the synchronization time exceeds the supported " + format_number(otg::kMaxDuration) +
                     " s; scale the units"};
-      const double low = is_limit(field) ? otg::kMinLimit : -otg::kMaxMagnitude;
+      const bool state = field == "current_velocity" || field == "current_acceleration";
+      const double high = state ? otg::kMaxStateMagnitude : otg::kMaxMagnitude;
+      const double low = is_limit(field) ? otg::kMinLimit : -high;
       std::string range = "[";
       range += format_number(low);
       range += ", ";
-      range += format_number(otg::kMaxMagnitude);
+      range += format_number(high);
       range += "]";
       return {LineErrorCode::out_of_range,
               what + " is outside the supported range " + range + "; scale the units"};

@@ -37,7 +37,12 @@ Input keys (one entry per DOF; the DOF count is the length of current_position):
 A one-DOF value is still an array: write [5], not 5. Any other key is an error.
 JSON has no NaN or infinity; the strings "nan", "inf" and "-inf" are read as
 numbers only to be rejected (not_finite), except "inf" in max_jerk. Values and
-limits must lie in the supported range: |x| <= 1e6, limits in [1e-6, 1e6].
+limits must lie in the supported range: positions and target velocities
+|x| <= 1e8, limits in [1e-8, 1e8], current velocities and accelerations
+|x| <= 1e11 (also far beyond their limits); durations up to 1e7 s. Each DOF is
+solved in its own units, so the results hold to these tolerances everywhere in
+the range: position 1e-9 max(|p|, |pt|, path travelled), velocity 1e-9 of the
+largest velocity the motion passes, time 1e-9 of the duration.
 
 Output line on success:
   {"result":"ok","duration":T,"min_durations":[...],"inoperative":[...],

@@ -73,16 +73,16 @@ const BadLine kBadLines[] = {
     {"NonPositiveJerk", kBase + R"(,"max_jerk":[0]})", "non_positive_limit", {"max_jerk[0]"}},
     {"TargetVelocityExceedsLimit", kBase + R"(,"target_velocity":[-1.5]})",
      "target_velocity_exceeds_limit", {"target_velocity[0] = -1.5", "max_velocity[0] = 1"}},
-    {"OutOfRangeValue", R"({"current_position":[0],"target_position":[2e6],)"
+    {"OutOfRangeValue", R"({"current_position":[0],"target_position":[2e8],)"
                         R"("max_velocity":[1],"max_acceleration":[1]})",
      "out_of_range", {"target_position[0]"}},
     {"OutOfRangeLimit", R"({"current_position":[0],"target_position":[1],)"
                         R"("max_velocity":[1],"max_acceleration":[1e-9]})",
      "out_of_range", {"max_acceleration[0]"}},
-    {"OutOfRangeJerkLow", kBase + R"(,"max_jerk":[1e-7]})", "out_of_range",
-     {"max_jerk[0] = 1e-07", "[1e-06, 1e+06]"}},
-    {"OutOfRangeJerkHigh", kBase + R"(,"max_jerk":[2e6]})", "out_of_range",
-     {"max_jerk[0] = 2e+06", "[1e-06, 1e+06]"}},
+    {"OutOfRangeJerkLow", kBase + R"(,"max_jerk":[1e-9]})", "out_of_range",
+     {"max_jerk[0] = 1e-09", "[1e-08, 1e+08]"}},
+    {"OutOfRangeJerkHigh", kBase + R"(,"max_jerk":[2e8]})", "out_of_range",
+     {"max_jerk[0] = 2e+08", "[1e-08, 1e+08]"}},
 };
 
 class CliSolveBadLine : public ::testing::TestWithParam<BadLine> {};

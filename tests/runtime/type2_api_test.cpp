@@ -66,8 +66,8 @@ TEST(Validation, ExplicitCodesNameDofAndField) {
   in.max_jerk[0] = 5;  // a finite jerk limit: Type IV, planned
   EXPECT_EQ(diagnose(in, otg::Result::finished).code, otg::ErrorCode::none);
 
-  // the jerk limit's supported range is [1e-6, 1e6], as for the other limits
-  for (const double j : {1e-7, 2e6, 1e300}) {
+  // the jerk limit's supported range is [1e-8, 1e8], as for the other limits
+  for (const double j : {1e-9, 2e8, 1e300}) {
     in = one_dof();
     in.max_jerk[0] = j;
     d = diagnose(in, otg::Result::error_invalid_input);
@@ -75,7 +75,7 @@ TEST(Validation, ExplicitCodesNameDofAndField) {
     EXPECT_EQ(d.dof, 0) << j;
     EXPECT_STREQ(d.field, "max_jerk") << j;
   }
-  for (const double j : {1e-6, 1e6}) {  // the ends are accepted
+  for (const double j : {1e-8, 1e8}) {  // the ends are accepted
     in = one_dof();
     in.max_jerk[0] = j;
     EXPECT_EQ(diagnose(in, otg::Result::finished).code, otg::ErrorCode::none) << j;

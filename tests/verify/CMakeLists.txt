@@ -93,3 +93,10 @@ if(TARGET otg)
   add_test(NAME cli_verify_help_mentions_mutants COMMAND otg verify --help)
   set_tests_properties(cli_verify_help_mentions_mutants PROPERTIES PASS_REGULAR_EXPRESSION "--mutants")
 endif()
+
+# Type II in the DOF's own units: scale invariance and the whole-domain reproducers.
+add_executable(otg_type2_units_test type2_units_test.cpp)
+target_link_libraries(otg_type2_units_test PRIVATE otg::verify rapidcheck_gtest GTest::gtest_main)
+target_compile_options(otg_type2_units_test PRIVATE -Wall -Wextra)
+gtest_discover_tests(otg_type2_units_test
+  PROPERTIES ENVIRONMENT "RC_PARAMS=max_success=${OTG_PROPERTY_SAMPLES} seed=20261224 max_size=100")

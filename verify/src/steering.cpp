@@ -16,13 +16,17 @@ template <class Tree>
 Trace trace(const t2::Draw& d, int choice, double u) {
   Trace tr;
   const auto q = t2::problem(d);
+  // the trees run on the problem in its own units, as the steps run them (units.hpp)
+  const otg::Units units = otg::units_of(q);
+  const auto n = otg::normalized(q, units);
   if constexpr (Tree::computes == TreeKind::profile) {
     const auto r = otg::type2::step1(q);
     if (r.status != Status::ok) return tr;
-    auto c = otg::type2::Context<double>::from(q, step2_time(r, choice, u, otg::time_precision(q)));
+    const double t = step2_time(r, choice, u, otg::time_precision(q));
+    auto c = otg::type2::Context<double>::from(n, otg::to_units(t, units.time));
     (void)Tree::evaluate(c, tr);
   } else {
-    auto c = otg::type2::Context<double>::from(q);
+    auto c = otg::type2::Context<double>::from(n);
     (void)Tree::evaluate(c, tr);
   }
   return tr;
@@ -57,7 +61,7 @@ void steer_tree(Probe& counted, std::uint64_t seed, std::uint64_t budget, Check&
     std::uniform_real_distribution<double> u01(0, 1);
     // a witness: a drawn case that reaches the source node
     std::vector<std::tuple<t2::Draw, int, double>> witnesses;
-    for (std::uint64_t i = 0; i < budget && witnesses.size() < 16; ++i, ++o.attempts) {
+    for (std::uint64_t i = 0; i < budget && witnesses.size() < 64; ++i, ++o.attempts) {
       const t2::Draw d = t2::problems()(random.split(), rc::kNominalSize).value();
       const int choice = static_cast<int>(u01(rng) * 7);
       const double u = u01(rng);

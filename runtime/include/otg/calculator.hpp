@@ -51,16 +51,19 @@ DofProblem<T> problem_of(const Input<N, T>& in, std::size_t k) noexcept {
 // Time precision of a DOF at the begin of its inoperative interval: a duration longer than
 // t_begin by dt moves the end of the motion by up to max(|v|, |vt|) dt, or, where the
 // velocities vanish (a double root), by amax dt^2 / 4; both are kept within the position
-// precision, which Step 2 allows on top of the eps_p a state may lie off a surface.
+// precision, which Step 2 allows on top of the eps_p a state may lie off a surface. Type II is
+// solved in its own units (units.hpp), and so is its precision.
 template <class T>
-T time_precision(const DofProblem<T>& q) noexcept {
+T time_precision(const DofProblem<T>& q_caller) noexcept {
   using std::abs;
   using std::sqrt;
-  const T eps_p = num::is_finite(q.jmax) ? type4::Context<T>::from(q).eps_p
-                                         : type2::Context<T>::from(q).eps_p;
+  const bool type4 = num::is_finite(q_caller.jmax);
+  const Units u = type4 ? Units{} : units_of(q_caller);
+  const DofProblem<T> q = type4 ? q_caller : normalized(q_caller, u);
+  const T eps_p = type4 ? type4::Context<T>::from(q).eps_p : type2::Context<T>::from(q).eps_p;
   const T speed = abs(q.v) > abs(q.vt) ? T(abs(q.v)) : T(abs(q.vt));
   const T at_root = 2 * sqrt(T(eps_p / q.amax));
-  return speed * at_root > eps_p ? T(eps_p / speed) : at_root;
+  return from_units(speed * at_root > eps_p ? T(eps_p / speed) : at_root, u.time);
 }
 
 // Calculate the trajectory for `in`. On success returns Result::finished and fills `out`; on

@@ -14,6 +14,18 @@
 
 namespace otg::num {
 
+// The solvers run in the units of their DOF (units.hpp), where the motion's path, speed and
+// duration are of order 1: the floor of 1 in scale_of, tol, loose_tol and precision is "of order
+// the motion" there. Code that works in the caller's units (synchronization, the online
+// generator) uses rounding(), which has no floor.
+
+// Rounding tolerance relative to |x| alone (256 ulps), for quantities in the caller's units.
+template <class T>
+inline T rounding(const T& x) {
+  using std::abs;
+  return T(256) * std::numeric_limits<T>::epsilon() * T(abs(x));
+}
+
 template <class T>
 inline T scale_of(const T& x) {
   using std::abs;
@@ -49,15 +61,17 @@ inline T precision(const T& scale) {
 }
 
 // Position precision of one DOF: what a state may miss a switching surface or a target by and
-// still count as on it: precision() of the positions and of the distance the longest phase of
-// the family can cover (Type II: 2 vmax / amax). Online, fed-back states travel on a switching
-// surface during the last phase; DofTrajectory::at evaluates that phase from the target
-// backward, so their rounding does not accumulate there.
+// still count as on it. The solvers form every distance from the difference pt - p and the
+// phases' own distances, each at most the path a profile travels (units.hpp, motion_scale), so
+// their rounding is relative to that path; the positions themselves add a few ulps per phase
+// action. Online, fed-back states travel on a switching surface during the last phase;
+// DofTrajectory::at evaluates that phase from the target backward, so their rounding does not
+// accumulate there.
 template <class T>
-inline T position_precision(const T& p, const T& pt, const T& v, const T& vt, const T& vmax,
-                            const T& longest_phase) {
+inline T position_precision(const T& p, const T& pt, const T& path) {
   using std::abs;
-  return precision(T(1 + abs(p) + abs(pt) + (abs(v) + abs(vt) + vmax) * longest_phase));
+  return relative_precision(scale_of(path)) +
+         T(64) * std::numeric_limits<T>::epsilon() * T(abs(p) + abs(pt));
 }
 
 template <class T>

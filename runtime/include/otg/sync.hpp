@@ -45,7 +45,7 @@ SyncTime<T> synchronize(std::size_t dofs, Timing&& timing) {
     moved = false;
     for (std::size_t k = 0; k < dofs; ++k) {
       const DofTiming<T>& d = timing(k);
-      if (d.enabled && d.has_interval && d.t_begin + d.t_precision + s.precision + num::tol(s.t) < s.t &&
+      if (d.enabled && d.has_interval && d.t_begin + d.t_precision + s.precision + num::rounding(s.t) < s.t &&
           s.t < d.t_end) {
         s = {d.t_end, d.t_precision};
         moved = true;

@@ -9,11 +9,13 @@
 
 namespace otg {
 
-// Largest magnitude accepted for positions, velocities, accelerations and finite limits, and the
-// smallest accepted limit. Inside this range the tolerances stated in README hold; scale the
-// units of a problem that lies outside it.
-inline constexpr double kMaxMagnitude = 1e6;
-inline constexpr double kMinLimit = 1e-6;
+// The accepted range (README "Tolerances and numeric range"): positions and finite limits up to
+// kMaxMagnitude, limits from kMinLimit, current velocities and accelerations up to
+// kMaxStateMagnitude (a thousand times the largest limit). Each DOF is solved in its own units
+// (units.hpp), so the tolerances README states hold across the whole range.
+inline constexpr double kMaxMagnitude = 1e8;
+inline constexpr double kMinLimit = 1e-8;
+inline constexpr double kMaxStateMagnitude = 1e11;
 // Longest synchronization time accepted [s]; beyond it times lose the precision README states.
 inline constexpr double kMaxDuration = 1e7;
 
@@ -36,18 +38,18 @@ Diagnostic validate(const Input<N, T>& in) noexcept {
   for (std::size_t k = 0; k < n; ++k) {
     if (!in.enabled[k]) continue;  // not considered by the algorithm (paper Sec. III)
     const int d = static_cast<int>(k);
-    const struct { const char* name; const T& x; bool limit; } values[] = {
-        {"current_position", in.current_position[k], false},
-        {"current_velocity", in.current_velocity[k], false},
-        {"current_acceleration", in.current_acceleration[k], false},
-        {"target_position", in.target_position[k], false},
-        {"target_velocity", in.target_velocity[k], false},
-        {"max_velocity", in.max_velocity[k], true},
-        {"max_acceleration", in.max_acceleration[k], true}};
+    const struct { const char* name; const T& x; bool limit; double max; } values[] = {
+        {"current_position", in.current_position[k], false, kMaxMagnitude},
+        {"current_velocity", in.current_velocity[k], false, kMaxStateMagnitude},
+        {"current_acceleration", in.current_acceleration[k], false, kMaxStateMagnitude},
+        {"target_position", in.target_position[k], false, kMaxMagnitude},
+        {"target_velocity", in.target_velocity[k], false, kMaxMagnitude},
+        {"max_velocity", in.max_velocity[k], true, kMaxMagnitude},
+        {"max_acceleration", in.max_acceleration[k], true, kMaxMagnitude}};
     for (const auto& f : values) {
       if (!num::is_finite(f.x)) return {ErrorCode::not_finite, d, f.name};
       if (f.limit && !(f.x > T(0))) return {ErrorCode::non_positive_limit, d, f.name};
-      if (abs(f.x) > T(kMaxMagnitude) || (f.limit && f.x < T(kMinLimit)))
+      if (abs(f.x) > T(f.max) || (f.limit && f.x < T(kMinLimit)))
         return {ErrorCode::out_of_range, d, f.name};
     }
     const T& j = in.max_jerk[k];

@@ -6,6 +6,7 @@
 #include <otg/numeric.hpp>
 #include <otg/phase_log.hpp>
 #include <otg/problem.hpp>
+#include <otg/units.hpp>
 
 namespace otg::type2 {
 
@@ -13,7 +14,8 @@ template <class T>
 struct Context : PhaseLog<T> {
   using Scalar = T;
 
-  // Tree variables (names as in trees/type2/family.json).
+  // Tree variables (names as in trees/type2/family.json). The steps run them on the problem in
+  // its own units (units.hpp), where the motion's path and speed are of order 1.
   T p{}, v{}, pt{}, vt{}, vmax{}, amax{};
   T t{};  // Step 2: time left until t_sync
   T eps_p{};  // position precision (numeric.hpp), fixed by the original problem
@@ -22,8 +24,7 @@ struct Context : PhaseLog<T> {
     Context c;
     c.p = q.p; c.v = q.v; c.pt = q.pt; c.vt = q.vt; c.vmax = q.vmax; c.amax = q.amax;
     c.t = t_left;
-    using std::abs;
-    c.eps_p = num::position_precision(q.p, q.pt, q.v, q.vt, q.vmax, T(2 * q.vmax / q.amax));
+    c.eps_p = num::position_precision(q.p, q.pt, motion_scale(q).path);
     return c;
   }
 

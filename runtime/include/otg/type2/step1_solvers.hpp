@@ -34,7 +34,9 @@ void offer_two_phase(const Context<T>& c, bool peak_up, TimeChoice<T>& choice) {
   using std::abs;
   using std::sqrt;
   const T dp = c.pt - c.p;
-  const T vscale = c.vmax + abs(c.v) + abs(c.vt);
+  // the velocities of the profile: v, vt and the peak (at most sqrt of s, below); vmax is not
+  // one of them unless the peak reaches it
+  const T vscale = abs(c.v) + abs(c.vt);
   const T vtol = num::tol(vscale);
   T s = peak_up ? T(c.amax * dp + (c.v * c.v + c.vt * c.vt) / 2)
                 : T((c.v * c.v + c.vt * c.vt) / 2 - c.amax * dp);

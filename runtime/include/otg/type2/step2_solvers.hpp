@@ -53,14 +53,17 @@ inline bool apply_cruise_profile(Context<T>& c, const T& vc) {
   }
   const T u1 = vc < c.v ? T(-c.amax) : T(c.amax);
   const T u2 = c.vt < vc ? T(-c.amax) : T(c.amax);
-  // scales of the contract: positions and distances, velocities and velocity changes
-  const T p_scale = abs(c.p) + abs(c.pt) + (abs(c.v) + abs(c.vt) + c.vmax) * c.t;
-  const T v_scale = c.vmax + abs(c.v) + abs(c.vt) + c.amax * c.t;
-  if (!(c.phase(u1, t1) && c.phase(T(0), tc) && c.phase(u2, t2))) return false;
+  // the velocities the phases pass: their rounding is relative to these
+  const T v_scale = abs(c.v) + abs(c.vt) + 2 * abs(vc);
+  // the first phase ends at vc by definition: the cruise runs at vc itself, not at v + u1 t1,
+  // whose rounding (relative to |v|, not to |vc|) the cruise would multiply by its duration
+  if (!c.phase(u1, t1)) return false;
+  c.v = vc;
+  if (!(c.phase(T(0), tc) && c.phase(u2, t2))) return false;
   // a state within eps_p of a surface counts as on it, and a t_sync within the time precision of
-  // t_begin as t_begin (calculator.hpp), each worth up to eps_p of the final position
-  const T p_prec = 2 * c.eps_p > num::precision(p_scale) ? T(2 * c.eps_p) : num::precision(p_scale);
-  return abs(c.p - c.pt) <= p_prec && abs(c.v - c.vt) <= num::precision(v_scale);
+  // t_begin as t_begin (calculator.hpp), each worth up to eps_p of the final position; eps_p
+  // covers the rounding of the phases' distances (numeric.hpp)
+  return abs(c.p - c.pt) <= 2 * c.eps_p && abs(c.v - c.vt) <= num::precision(v_scale);
 }
 
 // The cruise velocity of each Step 2 family (v <= vt, as tree 2 arranges by mirroring), or false
@@ -83,8 +86,7 @@ bool cruise_between(const Context<T>& c, T& vc, T& outside) {
   outside = vc < c.v ? T(c.v - vc) : vc > c.vt ? T(vc - c.vt) : T(0);
   // for a short cruise vc is ill-determined (a rounding of the distance over tau), but so is
   // its effect on the position: allow what moves the end by the position precision
-  const T p_prec = num::precision(T(abs(c.p) + abs(c.pt) + (abs(c.v) + abs(c.vt)) * c.t));
-  return num::clamp_into(vc, c.v, c.vt, T(vtol + p_prec / tau));
+  return num::clamp_into(vc, c.v, c.vt, T(vtol + c.eps_p / tau));
 }
 
 // PosZeroNeg (vc >= vt >= v, `up`) and NegZeroPos (vc <= v <= vt): with tc = t - t1 - t2 the

@@ -76,7 +76,7 @@ struct DofStep1 {
 };
 
 template <class Trees, class T, class P1A, class P1B, class P1C>
-DofStep1<T> step1(const Trees& trees, const DofProblem<T>& q, P1A& pa, P1B& pb, P1C& pc) {
+DofStep1<T> step1_normalized(const Trees& trees, const DofProblem<T>& q, P1A& pa, P1B& pb, P1C& pc) {
   DofStep1<T> r;
   const auto a = run_time_tree(trees.t1a, q, pa);
   if (a.status != Status::ok) { r.status = a.status; return r; }
@@ -106,6 +106,18 @@ DofStep1<T> step1(const Trees& trees, const DofProblem<T>& q, P1A& pa, P1B& pb, 
   return r;
 }
 
+// The trees run on the problem in its own units (units.hpp); the times are converted back.
+template <class Trees, class T, class P1A, class P1B, class P1C>
+DofStep1<T> step1(const Trees& trees, const DofProblem<T>& q_caller, P1A& pa, P1B& pb, P1C& pc) {
+  const Units u = units_of(q_caller);
+  const DofProblem<T> q = normalized(q_caller, u);
+  DofStep1<T> r = step1_normalized(trees, q, pa, pb, pc);
+  r.t_min = from_units(r.t_min, u.time);
+  r.t_begin = from_units(r.t_begin, u.time);
+  r.t_end = from_units(r.t_end, u.time);
+  return r;
+}
+
 template <class T, class P1A = const NoProbe, class P1B = const NoProbe, class P1C = const NoProbe>
 DofStep1<T> step1(const DofProblem<T>& q, P1A& pa, P1B& pb, P1C& pc) {
   return step1(GeneratedTrees{}, q, pa, pb, pc);
@@ -119,8 +131,8 @@ DofStep1<T> step1(const DofProblem<T>& q) {
 
 // Step 2 of one DOF: the profile reaching (pt, vt) exactly at t_sync, written to `traj`.
 template <class Trees, class T, class Probe>
-Status step2(const Trees& trees, const DofProblem<T>& q, const T& t_sync, DofTrajectory<T>& traj,
-             Profile& profile, Probe& probe) {
+Status step2_normalized(const Trees& trees, const DofProblem<T>& q, const T& t_sync,
+                        DofTrajectory<T>& traj, Profile& profile, Probe& probe) {
   traj.clear();
   Context<T> c = Context<T>::from(q, t_sync);
   c.sink = &traj;
@@ -140,6 +152,21 @@ Status step2(const Trees& trees, const DofProblem<T>& q, const T& t_sync, DofTra
     traj.count = segments_before;
   }
   return Status::no_solution;
+}
+
+// Solved in the problem's own units (units.hpp); the segments are converted back exactly.
+template <class Trees, class T, class Probe>
+Status step2(const Trees& trees, const DofProblem<T>& q_caller, const T& t_sync,
+             DofTrajectory<T>& traj, Profile& profile, Probe& probe) {
+  const Units u = units_of(q_caller);
+  const Status s = step2_normalized(trees, normalized(q_caller, u), to_units(t_sync, u.time), traj,
+                                    profile, probe);
+  from_units(traj, u);
+  if (s == Status::ok) {
+    traj.duration = t_sync;
+    traj.end = {q_caller.pt, q_caller.vt, T(0)};
+  }
+  return s;
 }
 
 template <class T, class Probe = const NoProbe>

@@ -19,9 +19,9 @@ namespace otg::verify::type2 {
 // Tolerances of the boundary check: the two sides differ in their inputs by about one ulp of
 // the segment; the worst conditioning of Type II is a square root (a double root), under which
 // such a change moves a velocity by up to ~sqrt(eps S) = 1.5e-8 sqrt(S). So: positions within
-// 1e-7 (1 + |p| + |pt|), velocities within 1e-7 (1 + vmax + |v|).
-inline double boundary_position_tol(const Draw& d) { return 1e-7 * (1 + std::fabs(d.p) + std::fabs(d.pt)); }
-inline double boundary_velocity_tol(const Draw& d) { return 1e-7 * (1 + d.vmax + std::fabs(d.v)); }
+// 1e-7 (path + |p| + |pt|), velocities within 1e-7 (speed + |v|) (the motion's scales).
+inline double boundary_position_tol(const Draw& d) { return 1e-7 * (scales(d).path + std::fabs(d.p) + std::fabs(d.pt)); }
+inline double boundary_velocity_tol(const Draw& d) { return 1e-7 * (scales(d).speed + std::fabs(d.v)); }
 
 struct BoundaryCase {
   Draw a, b;       // segment ends
@@ -37,7 +37,8 @@ inline Draw lerp(const Draw& a, const Draw& b, double s) {
 // (Trees: a tree set, see type2_checks.hpp.)
 template <class Trees>
 int tree2_leaf(const Trees& trees, const Draw& d, double t) {
-  auto c = otg::type2::Context<double>::from(problem(d), t);
+  const otg::Units u = otg::units_of(problem(d));  // as step2 solves it
+  auto c = otg::type2::Context<double>::from(otg::normalized(problem(d), u), otg::to_units(t, u.time));
   NoProbe n;
   return trees.t2.evaluate(c, n).node;
 }
@@ -56,7 +57,7 @@ BoundaryCase boundary_case(const Trees& trees, const Draw& d, int which, double 
   c.b = d;
   c.b.v = d.v + rel * (d.vmax + std::fabs(d.v)) * (u - 0.5);
   c.b.vt = std::clamp(d.vt + rel * d.vmax * (0.5 - u), -d.vmax, d.vmax);
-  c.b.pt = d.pt + rel * (1 + std::fabs(d.pt - d.p)) * (u - 0.3);
+  c.b.pt = d.pt + rel * scales(d).path * (u - 0.3);
   c.tb = c.ta * (1 + rel * (u - 0.5));
   return c;
 }
@@ -68,6 +69,8 @@ inline BoundaryCase boundary_case(const Draw& d, int which, double u, double rel
 template <class Trees, class P>
 Failure check_boundary(const Trees& trees, const BoundaryCase& bc, P& pr, bool& applicable) {
   applicable = false;
+  // durations calculate refuses (out_of_range) are outside the domain
+  if (!(bc.ta <= otg::kMaxDuration && bc.tb <= otg::kMaxDuration)) return {};
   const auto b = solve_boundary<gen::type2::Profile>(
       bc, [&](const Draw& d, double t) { return tree2_leaf(trees, d, t); }, lerp,
       [&](const Draw& d, double t, DofTrajectory<double>& tr, gen::type2::Profile& prof) {
@@ -105,16 +108,21 @@ struct PrecisionStats {
 // agree within time_tol.
 inline Failure check_precision(const Draw& d, PrecisionStats& stats) {
   NoProbe n;
-  const auto qd = problem(d);
-  const DofProblem<Big> qb{Big(d.p), Big(d.v), Big(0), Big(d.pt), Big(d.vt), Big(d.vmax), Big(d.amax),
-                           std::numeric_limits<Big>::infinity()};
+  // both in the DOF's units, as step1 runs them (the units are powers of two: the same in both)
+  const otg::Units u = otg::units_of(problem(d));
+  const auto qd = otg::normalized(problem(d), u);
+  const DofProblem<Big> qb = otg::normalized(
+      DofProblem<Big>{Big(d.p), Big(d.v), Big(0), Big(d.pt), Big(d.vt), Big(d.vmax), Big(d.amax),
+                      std::numeric_limits<Big>::infinity()}, u);
   using namespace otg::type2;
-  const auto a1 = run_time_tree<gen::type2::Tree1A>(qd, n);
-  const auto b1 = run_time_tree<gen::type2::Tree1A>(qb, n);
-  const auto a2 = run_time_tree<gen::type2::Tree1B>(qd, n);
-  const auto b2 = run_time_tree<gen::type2::Tree1B>(qb, n);
-  const auto a3 = run_time_tree<gen::type2::Tree1C>(qd, n);
-  const auto b3 = run_time_tree<gen::type2::Tree1C>(qb, n);
+  auto a1 = run_time_tree<gen::type2::Tree1A>(qd, n);
+  auto b1 = run_time_tree<gen::type2::Tree1A>(qb, n);
+  auto a2 = run_time_tree<gen::type2::Tree1B>(qd, n);
+  auto b2 = run_time_tree<gen::type2::Tree1B>(qb, n);
+  auto a3 = run_time_tree<gen::type2::Tree1C>(qd, n);
+  auto b3 = run_time_tree<gen::type2::Tree1C>(qb, n);
+  for (auto* r : {&a1, &a2, &a3}) r->time = otg::from_units(r->time, u.time);
+  for (auto* r : {&b1, &b2, &b3}) r->time = otg::from_units(r->time, u.time);
   if (a1.leaf != b1.leaf || a2.leaf != b2.leaf || a3.leaf != b3.leaf) {
     ++stats.decisions_differ;
     return {};

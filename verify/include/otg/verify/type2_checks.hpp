@@ -61,11 +61,28 @@ inline std::string to_json(const Draw& d) {
 
 inline std::ostream& operator<<(std::ostream& os, const Draw& d) { return os << to_json(d); }
 
-// Time tolerance: 1e-9 (1 + t) for the rounding of sums of a few terms, plus the loss at a
-// double root, where the time is a square root of the input: sqrt(eps S)/amax per root.
+// The motion's scales (runtime/include/otg/units.hpp): its path bound and speed, and the time
+// scale path / speed. Every tolerance below is relative to these, never to a limit ratio the
+// motion does not use.
+inline otg::MotionScale<double> scales(const Draw& d) { return otg::motion_scale(problem(d)); }
+inline double time_scale(const Draw& d) {
+  const auto m = scales(d);
+  return m.speed > 0 ? m.path / m.speed : 0.0;
+}
+
+// Time tolerance: 1e-9 (time scale + t) for the rounding of sums of a few terms, plus the loss at
+// a double root, where the time is a square root of the input: sqrt(eps S)/amax per root.
+inline double position_slack(const Draw& d, double t);
 inline double time_tol(const Draw& d, double t) {
   const double S = d.v * d.v + d.vt * d.vt + d.amax * std::fabs(d.pt - d.p);
-  return 1e-9 * (1 + t) + 4 * std::sqrt(std::numeric_limits<double>::epsilon() * S) / d.amax;
+  // the rounding of the positions themselves moves a time by the position slack over the speed
+  // at the target (or, at a double root, by 2 sqrt(slack / amax)), as otg::time_precision states
+  const double dp = position_slack(d, t);
+  const double speed = std::fmin(std::fabs(d.v), std::fabs(d.vt));  // the slower end's
+  const double at_root = 2 * std::sqrt(dp / d.amax);
+  const double by_position = speed * at_root > dp ? dp / speed : at_root;
+  return 1e-9 * (time_scale(d) + t) + by_position +
+         4 * std::sqrt(std::numeric_limits<double>::epsilon() * S) / d.amax;
 }
 
 inline Type2Oracle<Big> oracle(const Draw& d) {
@@ -80,21 +97,21 @@ std::string message(const A&... a) {
   return s.str();
 }
 
-// Position slack of the precision contract (runtime/include/otg/numeric.hpp) for a motion of
-// duration t: 1000 eps (1 + |p| + |pt| + (|v| + |vt| + vmax) t).
-// The contract's position precision of the DOF (README "Tolerances"): the distance scale is that
-// of the motion (duration t) or of the longest phase (2 vmax / amax), whichever is larger.
-inline double position_slack(const Draw& d, double t) {
-  const double phase = std::fmax(t, 2 * d.vmax / d.amax);
-  return 1000 * std::numeric_limits<double>::epsilon() *
-         (1 + std::fabs(d.p) + std::fabs(d.pt) + (std::fabs(d.v) + std::fabs(d.vt) + d.vmax) * phase);
+// Position slack of the precision contract (runtime/include/otg/numeric.hpp, position_precision,
+// in the DOF's units): 1000 eps of twice the path bound (the unit of length is at most twice
+// it) and 64 eps of the positions. The duration t is not used: a longer motion travels no
+// farther.
+inline double position_slack(const Draw& d, double /*t*/ = 0) {
+  constexpr double eps = std::numeric_limits<double>::epsilon();
+  return 2000 * eps * scales(d).path + 64 * eps * (std::fabs(d.p) + std::fabs(d.pt));
 }
 
-// Velocity slack of the precision contract for a motion of duration t:
-// 1000 eps (1 + vmax + |v| + |vt| + amax t).
+// Velocity slack of the precision contract: 1000 eps of the velocities the motion passes (four
+// times its speed bounds the unit of velocity and every cruise) and of the velocity changes
+// amax t of a motion of duration t.
 inline double velocity_slack(const Draw& d, double t = 0) {
   return 1000 * std::numeric_limits<double>::epsilon() *
-         (1 + d.vmax + std::fabs(d.v) + std::fabs(d.vt) + d.amax * t);
+         (4 * scales(d).speed + std::fabs(d.v) + std::fabs(d.vt) + d.amax * t);
 }
 
 // 1A equals the oracle's t_min; 1B/1C equal its inoperative interval (or both have none),
@@ -209,16 +226,24 @@ inline Failure check_profile_name(const Draw& d, const DofTrajectory<double>& tr
 
 inline Failure check_trajectory(const Draw& d, const DofTrajectory<double>& tr, double t_sync) {
   const double vlim = d.vmax + velocity_slack(d, t_sync);
+  // relative to the motion: its time scale, path and speed; segments are evaluated at absolute
+  // times, whose rounding (a few ulps of t_sync) moves a position by the speed times that
+  constexpr double eps = std::numeric_limits<double>::epsilon();
+  const auto m = scales(d);
+  const double t_tol = 1e-9 * (time_scale(d) + t_sync);
+  const double v_tol = 1e-9 * (m.speed + std::fabs(d.v));
+  const double p_tol = 1e-9 * (m.path + std::fabs(d.p) + std::fabs(d.pt)) +
+                       8 * eps * (m.speed + std::fabs(d.v)) * t_sync;
   double t = 0;
   MotionState<double> s{d.p, d.v, 0};
   for (int k = 0; k < tr.count; ++k) {
     const auto& g = tr.segments[static_cast<std::size_t>(k)];
-    if (!(std::fabs(g.t0 - t) <= 1e-9 * (1 + t))) return message("segment ", k, " starts at ", g.t0);
-    if (!(std::fabs(g.p - s.p) <= 1e-8) || !(std::fabs(g.v - s.v) <= 1e-9))
+    if (!(std::fabs(g.t0 - t) <= t_tol)) return message("segment ", k, " starts at ", g.t0);
+    if (!(std::fabs(g.p - s.p) <= p_tol) || !(std::fabs(g.v - s.v) <= v_tol))
       return message("segment ", k, " is not contiguous");
     if (!(std::fabs(g.a) <= d.amax) || g.j != 0.0) return message("segment ", k, " exceeds amax");
     const double t1 = k + 1 < tr.count ? tr.segments[static_cast<std::size_t>(k) + 1].t0 : t_sync;
-    if (t1 < g.t0 - 1e-9 * (1 + t1)) return message("segment ", k, " has negative duration");
+    if (t1 < g.t0 - t_tol) return message("segment ", k, " has negative duration");
     s = g.at(t1);
     // velocity is monotone in a segment, so checking its ends suffices; the limit phase that
     // brings an out-of-limit velocity back starts outside by definition
@@ -226,12 +251,11 @@ inline Failure check_trajectory(const Draw& d, const DofTrajectory<double>& tr, 
       return message("segment ", k, " exceeds vmax: ", s.v);
     t = t1;
   }
-  if (!(std::fabs(t - t_sync) <= 1e-9 * (1 + t_sync))) return message("ends at ", t, " not ", t_sync);
-  // 1e-8 / 1e-9 absolute, or the precision contract where it is larger (long phases: large
-  // vmax / amax)
-  if (!(std::fabs(s.p - d.pt) <= std::fmax(1e-8, 2 * position_slack(d, t_sync))))
+  if (!(std::fabs(t - t_sync) <= t_tol)) return message("ends at ", t, " not ", t_sync);
+  // the precision contract, and the rounding of the absolute times
+  if (!(std::fabs(s.p - d.pt) <= 2 * position_slack(d, t_sync) + p_tol))
     return message("final position error ", s.p - d.pt);
-  if (!(std::fabs(s.v - d.vt) <= std::fmax(1e-9, velocity_slack(d, t_sync))))
+  if (!(std::fabs(s.v - d.vt) <= velocity_slack(d, t_sync) + v_tol))
     return message("final velocity error ", s.v - d.vt);
   return {};
 }
@@ -244,6 +268,7 @@ Failure check_step2_outside(const Trees& trees, const Draw& d, int which, double
   const auto r = otg::type2::step1(trees, q, n, n, n);
   if (r.status != Status::ok) return message("step 1 failed: ", status_name(r.status));
   const double t = step2_time(r, which, u, otg::time_precision(q));
+  if (t > otg::kMaxDuration) return {};  // refused by calculate (out_of_range on duration)
   DofTrajectory<double> tr;
   gen::type2::Profile prof{};
   const Status s = otg::type2::step2(trees, q, t, tr, prof, pr.t2);
@@ -259,13 +284,14 @@ inline Failure check_step2_outside(const Draw& d, int which, double u, Probes& p
 
 // Strictly inside the interval Step 2 has no profile, and the oracle agrees that no motion
 // exists. Returns "discard" through `applicable` when the problem has no interval of length
-// > 1e-6 (1 + t_end).
+// > 1e-6 (time scale + t_end), or one beyond the longest duration calculate accepts.
 template <class Trees, class P>
 Failure check_step2_inside(const Trees& trees, const Draw& d, double u, P& pr, bool& applicable) {
   const auto q = problem(d);
   const NoProbe n;
   const auto r = otg::type2::step1(trees, q, n, n, n);
-  applicable = r.status == Status::ok && r.has_interval && r.t_end - r.t_begin > 1e-6 * (1 + r.t_end);
+  applicable = r.status == Status::ok && r.has_interval && r.t_end <= otg::kMaxDuration &&
+               r.t_end - r.t_begin > 1e-6 * (time_scale(d) + r.t_end);
   if (!applicable) return {};
   const double t = r.t_begin + (0.001 + 0.998 * u) * (r.t_end - r.t_begin);
   DofTrajectory<double> tr;
@@ -286,8 +312,8 @@ Failure check_step2_inside(const Trees& trees, const Draw& d, double u, P& pr, b
   if (s == Status::no_solution) return {};
   if (s != Status::ok) return message("step 2 inside the interval returned ", status_name(s));
   // A profile was returned: allowed only where it is one by the precision contract
-  // (runtime/include/otg/numeric.hpp), i.e. the oracle reaches the target within the position
-  // precision 1000 eps (1 + |p| + |pt| + (|v| + |vt| + vmax) t); then check that profile.
+  // (runtime/include/otg/numeric.hpp), i.e. the oracle reaches the target within twice the
+  // position precision (position_slack); then check that profile.
   const double slack = 2 * position_slack(d, t);  // Step 2's acceptance (step2_solvers.hpp)
   if (!o.feasible(Big(t), Big(slack), Big(velocity_slack(d))))
     return message("step 2 returned a profile at t = ", t, " strictly inside (", r.t_begin, ", ",

@@ -134,7 +134,8 @@ class Type2Oracle {
     using std::min;
     const T A = q_.amax, V = q_.vmax, v = q_.v, vt = q_.vt;
     const T dp = q_.pt - q_.p;
-    const T scale = T(1) + abs(dp) + (V + abs(v)) * (abs(T_in) + V / A);
+    // the motion's own distances: the velocities within T_in stay within |v| + |vt| + A |T_in|
+    const T scale = abs(dp) + (abs(v) + abs(vt) + A * abs(T_in)) * abs(T_in);
     T Tn = T_in;
     T slack = slack_p;
     if (Tn < T(0)) {

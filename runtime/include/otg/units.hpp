@@ -1,0 +1,170 @@
+// The units a DOF is solved in (README "Tolerances and numeric range"): lengths in 2^len and
+// times in 2^time of the caller's units, chosen from the motion itself, so that the motion's
+// path and duration are of order 1 there. The solvers' rounding tolerances, stated relative to
+// magnitude 1 (numeric.hpp), then mean "relative to the motion", whatever the caller's units.
+//
+// Both units are powers of two, so converting is exact: a problem given in units scaled by
+// powers of two has the same normalized problem bit for bit, and the same trajectory. A limit
+// that no profile of the problem can reach is lowered, in the normalized units, to a bound that
+// is still out of reach (effective_limits): the trees decide the same, and the solvers' scales
+// follow the motion rather than a limit ratio it does not use.
+#pragma once
+
+#include <cmath>
+
+#include <otg/dof_trajectory.hpp>
+#include <otg/problem.hpp>
+
+namespace otg {
+
+struct Units {
+  int len = 0;   // a normalized length of 1 is 2^len caller lengths
+  int time = 0;  // a normalized time of 1 is 2^time caller times
+};
+
+namespace units_detail {
+// The exponent e with x = m 2^e, m in [0.5, 1) (x > 0 finite); 0 for 0, infinity or NaN.
+template <class T>
+int exponent_of(const T& x) {
+  using std::frexp;
+  using std::isfinite;
+  if (!(x > T(0)) || !static_cast<bool>(isfinite(x))) return 0;
+  int e = 0;
+  (void)frexp(T(x), &e);
+  return e;
+}
+inline int floor_div(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+}  // namespace units_detail
+
+template <class T>
+T to_units(const T& x, int e) {
+  using std::ldexp;
+  return ldexp(T(x), -e);
+}
+template <class T>
+T from_units(const T& x, int e) {
+  using std::ldexp;
+  return ldexp(T(x), e);
+}
+
+// Time to stop from speed w (>= 0) at rest acceleration: Type II w / amax; Type IV a triangle
+// of jerk 2 sqrt(w / jmax), or a trapezoid w / amax + amax / jmax once it reaches amax.
+template <class T>
+T stop_time(const T& w, const T& amax, const T& jmax) {
+  using std::isfinite;
+  using std::sqrt;
+  if (!static_cast<bool>(isfinite(jmax))) return w / amax;
+  return w * jmax >= amax * amax ? T(w / amax + amax / jmax) : T(2 * sqrt(T(w / jmax)));
+}
+
+// Motion scales of one DOF (caller units, homogeneous): `path` bounds the distance to the target
+// plus the distances over which the current velocity (and acceleration) is taken down and the
+// target velocity built up; every profile of the problem, Step 1's and Step 2's at any duration,
+// travels at most a small multiple of it. `speed` is a velocity the motion reaches up to a small
+// factor: the current or target speed, or the peak of a rest-to-rest motion over `path`.
+template <class T>
+struct MotionScale {
+  T path{}, speed{};
+};
+
+template <class T>
+MotionScale<T> motion_scale(const DofProblem<T>& q) {
+  using std::abs;
+  using std::cbrt;
+  using std::isfinite;
+  using std::sqrt;
+  const bool jerk = static_cast<bool>(isfinite(q.jmax));
+  // a current acceleration adds a^2 / (2 jmax) to the speed and takes |a| / jmax to remove
+  const T w = jerk ? T(abs(q.v) + q.a * q.a / (2 * q.jmax)) : T(abs(q.v));
+  const T ta = jerk ? T(abs(q.a) / q.jmax) : T(0);
+  const T wt = abs(q.vt);
+  MotionScale<T> m;
+  m.path = abs(T(q.pt - q.p)) + w * (ta + stop_time(w, q.amax, q.jmax)) / 2 +
+           wt * stop_time(wt, q.amax, q.jmax) / 2;
+  // the peak speed of a rest-to-rest motion over the path: at most vmax, sqrt(amax path) and
+  // (jerk) cbrt(jmax path^2)
+  T travel = sqrt(T(q.amax * m.path));
+  if (jerk) {
+    const T by_jerk = cbrt(T(q.jmax * m.path * m.path));
+    if (by_jerk < travel) travel = by_jerk;
+  }
+  if (q.vmax < travel) travel = q.vmax;
+  m.speed = w > wt ? w : wt;
+  if (m.speed < travel) m.speed = travel;
+  return m;
+}
+
+// The DOF's units: length the path, time the path over the speed (both rounded to a power of
+// two), so that in them the path and the speed are of order 1. Every velocity the motion passes
+// is then at most about 2, and the typical time, velocity and acceleration of the motion are at
+// most its largest ones: a tolerance relative to magnitude 1 is relative to the motion.
+template <class T>
+Units units_of(const DofProblem<T>& q) {
+  using units_detail::exponent_of;
+  const MotionScale<T> m = motion_scale(q);
+  Units u;
+  if (!(m.path > T(0)) || !(m.speed > T(0))) return u;  // at rest at the target
+  u.len = exponent_of(m.path);
+  u.time = exponent_of(T(m.path / m.speed));
+  return u;
+}
+
+// Bound of the velocities (normalized units) and factor of the accelerations that count as out
+// of reach: a limit beyond is never active.
+inline constexpr double kReachBound = 64;
+
+// q in the units u, with the limits no profile of it reaches lowered. In normalized units every
+// profile's velocities stay below about 4 (twice the speed scale over twice the path), so a
+// velocity limit above kReachBound is never reached; its accelerations stay below |a| and
+// sqrt(jmax 16) (the largest velocity change at the jerk limit), so an acceleration limit above
+// kReachBound times that is never reached. Lowered there, the trees decide the same and the
+// solvers' scales follow the motion.
+template <class T>
+DofProblem<T> normalized(const DofProblem<T>& q, const Units& u) {
+  const int v_e = u.len - u.time, a_e = u.len - 2 * u.time, j_e = u.len - 3 * u.time;
+  DofProblem<T> n;
+  n.p = to_units(q.p, u.len);
+  n.pt = to_units(q.pt, u.len);
+  n.v = to_units(q.v, v_e);
+  n.vt = to_units(q.vt, v_e);
+  n.a = to_units(q.a, a_e);
+  n.vmax = to_units(q.vmax, v_e);
+  n.amax = to_units(q.amax, a_e);
+  n.jmax = to_units(q.jmax, j_e);
+  using std::abs;
+  using std::isfinite;
+  using std::sqrt;
+  const T bound(kReachBound);
+  if (n.vmax > bound) n.vmax = bound;
+  if (static_cast<bool>(isfinite(n.jmax))) {
+    const T a_bound = bound * (abs(n.a) + 4 * sqrt(n.jmax));
+    if (n.amax > a_bound) n.amax = a_bound;
+  }
+  return n;
+}
+
+template <class T>
+DofProblem<T> normalized(const DofProblem<T>& q) {
+  return normalized(q, units_of(q));
+}
+
+// Segments solved in units u, in the caller's units (exact: powers of two).
+template <class T>
+void from_units(DofTrajectory<T>& tr, const Units& u) {
+  const int v_e = u.len - u.time, a_e = u.len - 2 * u.time, j_e = u.len - 3 * u.time;
+  for (int k = 0; k < tr.count; ++k) {
+    Segment<T>& s = tr.segments[static_cast<std::size_t>(k)];
+    s.t0 = from_units(s.t0, u.time);
+    s.duration = from_units(s.duration, u.time);
+    s.p = from_units(s.p, u.len);
+    s.v = from_units(s.v, v_e);
+    s.a = from_units(s.a, a_e);
+    s.j = from_units(s.j, j_e);
+  }
+  tr.duration = from_units(tr.duration, u.time);
+  tr.end.p = from_units(tr.end.p, u.len);
+  tr.end.v = from_units(tr.end.v, v_e);
+  tr.end.a = from_units(tr.end.a, a_e);
+}
+
+}  // namespace otg
