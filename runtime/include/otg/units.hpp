@@ -33,7 +33,6 @@ int exponent_of(const T& x) {
   (void)frexp(T(x), &e);
   return e;
 }
-inline int floor_div(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 }  // namespace units_detail
 
 template <class T>
