@@ -26,7 +26,8 @@ otg::DofProblem<double> scaled(const otg::DofProblem<double>& q, double lambda, 
 }
 
 RC_GTEST_PROP(Type2Units, PowerOfTwoUnitsGiveTheScaledTrajectoryBitForBit, ()) {
-  const t2::Draw d = *t2::hard_cases();
+  // the whole accepted domain too: the invariance holds wherever no value under- or overflows
+  const t2::Draw d = *rc::gen::oneOf(t2::problems(), t2::whole_domain());
   const int k = *rc::gen::inRange(-20, 21), m = *rc::gen::inRange(-20, 21);
   const double lambda = std::ldexp(1.0, k), tau = std::ldexp(1.0, m);
   const auto q = t2::problem(d), s = scaled(q, lambda, tau);

@@ -6,7 +6,7 @@
 // Both units are powers of two, so converting is exact: a problem given in units scaled by
 // powers of two has the same normalized problem bit for bit, and the same trajectory. A limit
 // that no profile of the problem can reach is lowered, in the normalized units, to a bound that
-// is still out of reach (effective_limits): the trees decide the same, and the solvers' scales
+// is still out of reach (normalized): the trees decide the same, and the solvers' scales
 // follow the motion rather than a limit ratio it does not use.
 #pragma once
 

@@ -107,11 +107,11 @@ inline double position_slack(const Draw& d, double /*t*/ = 0) {
 }
 
 // Velocity slack of the precision contract: 1000 eps of the velocities the motion passes (four
-// times its speed bounds the unit of velocity and every cruise) and of the velocity changes
-// amax t of a motion of duration t.
-inline double velocity_slack(const Draw& d, double t = 0) {
+// times its speed bounds the unit of velocity and every cruise velocity). The duration t is not
+// used: a longer motion passes no faster velocities.
+inline double velocity_slack(const Draw& d, double /*t*/ = 0) {
   return 1000 * std::numeric_limits<double>::epsilon() *
-         (4 * scales(d).speed + std::fabs(d.v) + std::fabs(d.vt) + d.amax * t);
+         (4 * scales(d).speed + std::fabs(d.v) + std::fabs(d.vt));
 }
 
 // 1A equals the oracle's t_min; 1B/1C equal its inoperative interval (or both have none),
@@ -225,15 +225,16 @@ inline Failure check_profile_name(const Draw& d, const DofTrajectory<double>& tr
 }
 
 inline Failure check_trajectory(const Draw& d, const DofTrajectory<double>& tr, double t_sync) {
-  const double vlim = d.vmax + velocity_slack(d, t_sync);
   // relative to the motion: its time scale, path and speed; segments are evaluated at absolute
-  // times, whose rounding (a few ulps of t_sync) moves a position by the speed times that
+  // times, whose rounding (a few ulps of t_sync) moves a position by the speed times that and a
+  // velocity by amax times that
   constexpr double eps = std::numeric_limits<double>::epsilon();
   const auto m = scales(d);
   const double t_tol = 1e-9 * (time_scale(d) + t_sync);
-  const double v_tol = 1e-9 * (m.speed + std::fabs(d.v));
+  const double v_tol = 1e-9 * (m.speed + std::fabs(d.v)) + 8 * eps * d.amax * t_sync;
   const double p_tol = 1e-9 * (m.path + std::fabs(d.p) + std::fabs(d.pt)) +
                        8 * eps * (m.speed + std::fabs(d.v)) * t_sync;
+  const double vlim = d.vmax + velocity_slack(d, t_sync) + v_tol;
   double t = 0;
   MotionState<double> s{d.p, d.v, 0};
   for (int k = 0; k < tr.count; ++k) {
