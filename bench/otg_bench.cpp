@@ -1,14 +1,18 @@
 // Benchmarks of a complete calculation (Steps 1-3) per call: the decision trees (otg::Generator)
 // against the enumerate-all-profiles baselines (baseline.hpp), on the same inputs (inputs.hpp),
 // for K = 1, 3, 6 and 7 DOFs, and the online case (one update() per 1 ms cycle along whole
-// trajectories, recomputed every cycle as in the paper). Every call is timed on its own (steady
-// clock) for the mean, median, p99, p99.9 and max; a table with the ratios closes the run.
+// trajectories: recomputed every cycle as in the paper, Replanning::every_cycle, against the
+// baseline; and continued while nothing changes, Replanning::on_change, the generator's default,
+// rows online-cont-*). Every call is timed on its own (steady clock) for the mean, median, p99,
+// p99.9 and max; a table with the ratios closes the run.
 //
-//  * Type II (no jerk limit): tree/K, baseline/K, online-tree/K, online-baseline/K.
+//  * Type II (no jerk limit): tree/K, baseline/K, online-tree/K, online-baseline/K,
+//    online-cont-tree/K.
 //  * Type IV (finite jerk limit on every DOF): t4-tree/K (Generator<K>, 10^6 calls),
 //    t4-baseline/K (10^5 calls), t4-online-tree/K and t4-online-baseline/K (the same 10 whole
 //    trajectories; an error ends a trajectory and is counted), t4-online0-* (the same problems
-//    with target velocity 0), and t4-tree-dyn/6 (Generator<0>: the DOF count chosen at run time).
+//    with target velocity 0), t4-online-cont-tree/K (continued), and t4-tree-dyn/6
+//    (Generator<0>: the DOF count chosen at run time).
 //    t4-baseline: Step 1 by the enumerate-all oracle Type4Oracle<double> for every DOF, the same
 //    otg::synchronize and the same Step 2 (tree 2) and Step 3 as the tree version (baseline.hpp).
 //
@@ -93,7 +97,7 @@ std::string key(Family f, const char* kind, std::size_t k) {
 template <Family F, std::size_t K, bool Tree, std::size_t S = K>
 void BM_Calculation(benchmark::State& state) {
   const auto inputs = pool<F, S>(F == Family::type2 ? 1000 : kType4Pool, K, 0);
-  otg::Generator<S> gen(kCycle, K);
+  otg::Generator<S> gen(kCycle, K, otg::Replanning::every_cycle);  // every call calculates
   otg::Trajectory<S> traj(K);
   otg::Output<S> out(K);
   otg::Input<S> in = inputs[0];
@@ -114,13 +118,14 @@ void BM_Calculation(benchmark::State& state) {
 
 // Whole trajectories online: each problem is driven to its target, one update per cycle; an error
 // ends the trajectory (counted in `errors`). AtRest: the same problems with target velocity 0.
-template <Family F, std::size_t K, bool Tree, bool AtRest = false>
+template <Family F, std::size_t K, bool Tree, bool AtRest = false,
+          otg::Replanning Mode = otg::Replanning::every_cycle>
 void BM_Online(benchmark::State& state) {
   auto inputs = pool<F, K>(50, K, 100);
   if (AtRest)
     for (auto& in : inputs)
       for (std::size_t k = 0; k < K; ++k) in.target_velocity[k] = 0;
-  otg::Generator<K> gen(kCycle);
+  otg::Generator<K> gen(kCycle, Mode);
   otg::Trajectory<K> traj;
   otg::Output<K> out;
   std::vector<double> ns;
@@ -139,14 +144,18 @@ void BM_Online(benchmark::State& state) {
     }
   }
   state.counters["cycles"] = static_cast<double>(cycles);
-  publish(state, key(F, AtRest ? (Tree ? "online0-tree" : "online0-baseline") : (Tree ? "online-tree" : "online-baseline"), K), ns, errors);
+  const char* kind = Mode == otg::Replanning::on_change ? "online-cont-tree"
+                     : AtRest ? (Tree ? "online0-tree" : "online0-baseline")
+                              : (Tree ? "online-tree" : "online-baseline");
+  publish(state, key(F, kind, K), ns, errors);
 }
 
 #define OTG_BENCH_K(K)                                                                          \
   BENCHMARK(BM_Calculation<Family::type2, K, true>)->Name("tree/" #K)->Iterations(1000000)->Unit(benchmark::kMicrosecond);       \
   BENCHMARK(BM_Calculation<Family::type2, K, false>)->Name("baseline/" #K)->Iterations(200000)->Unit(benchmark::kMicrosecond);   \
   BENCHMARK(BM_Online<Family::type2, K, true>)->Name("online-tree/" #K)->Iterations(50)->Unit(benchmark::kMillisecond);        \
-  BENCHMARK(BM_Online<Family::type2, K, false>)->Name("online-baseline/" #K)->Iterations(50)->Unit(benchmark::kMillisecond);
+  BENCHMARK(BM_Online<Family::type2, K, false>)->Name("online-baseline/" #K)->Iterations(50)->Unit(benchmark::kMillisecond);   \
+  BENCHMARK(BM_Online<Family::type2, K, true, false, otg::Replanning::on_change>)->Name("online-cont-tree/" #K)->Iterations(50)->Unit(benchmark::kMillisecond);
 
 #define OTG_BENCH_T4_K(K)                                                                       \
   BENCHMARK(BM_Calculation<Family::type4, K, true>)->Name("t4-tree/" #K)->Iterations(1000000)->Unit(benchmark::kMicrosecond);    \
@@ -154,7 +163,8 @@ void BM_Online(benchmark::State& state) {
   BENCHMARK(BM_Online<Family::type4, K, true>)->Name("t4-online-tree/" #K)->Iterations(kType4Trajectories)->Unit(benchmark::kMillisecond);     \
   BENCHMARK(BM_Online<Family::type4, K, false>)->Name("t4-online-baseline/" #K)->Iterations(kType4Trajectories)->Unit(benchmark::kMillisecond); \
   BENCHMARK(BM_Online<Family::type4, K, true, true>)->Name("t4-online0-tree/" #K)->Iterations(kType4Trajectories)->Unit(benchmark::kMillisecond);    \
-  BENCHMARK(BM_Online<Family::type4, K, false, true>)->Name("t4-online0-baseline/" #K)->Iterations(kType4Trajectories)->Unit(benchmark::kMillisecond);
+  BENCHMARK(BM_Online<Family::type4, K, false, true>)->Name("t4-online0-baseline/" #K)->Iterations(kType4Trajectories)->Unit(benchmark::kMillisecond); \
+  BENCHMARK(BM_Online<Family::type4, K, true, false, otg::Replanning::on_change>)->Name("t4-online-cont-tree/" #K)->Iterations(kType4Trajectories)->Unit(benchmark::kMillisecond);
 
 OTG_BENCH_K(1)
 OTG_BENCH_K(3)
@@ -194,6 +204,8 @@ void print_ratios() {
         print_row(b, "");
       }
     }
+    for (std::size_t k : {1, 3, 6, 7})  // continued cycles, against recalculating every cycle
+      print_row(key(f, "online-cont-tree", k), key(f, "online-tree", k));
   }
   print_row("t4-tree-dyn/6", "t4-baseline/6");
   std::printf(

@@ -65,8 +65,10 @@ struct Row {
   double t = 0;
   std::vector<double> p, v, a;       // the cycle's current state (after the events it fired)
   std::vector<double> target_p, target_v;
-  double duration = 0;               // t_sync calculated in the cycle (NaN on error)
+  double duration = 0;               // time left to the target (NaN on error)
   otg::Result result = otg::Result::working;
+  bool calculated = false;           // Steps 1 and 2 ran in the cycle
+  double since = 0;                  // time since that calculation (NaN on error)
 };
 
 struct FiredEvent {
@@ -108,12 +110,14 @@ struct Run {
   bool target_reached = false;  // at the end: the generator had reached the current target
   Row last;
   std::vector<Row> rows;  // every row, kept only for the plot
+  std::size_t calculations = 0;  // cycles that ran Steps 1 and 2
+  std::string replanning;        // on_change or every_cycle (--recompute)
 };
 
 void write_csv_header(std::ostream& csv, std::size_t dofs) {
   csv << "t";
   for (std::size_t k = 0; k < dofs; ++k) csv << ",p" << k << ",v" << k << ",a" << k;
-  csv << ",duration,result\n";
+  csv << ",duration,result,calculated,time_since_calculation\n";
 }
 
 void write_csv_row(std::ostream& csv, const Row& r) {
@@ -123,18 +127,21 @@ void write_csv_row(std::ostream& csv, const Row& r) {
         << format_number(r.a[k]);
   csv << ',';
   if (!is_error(r.result)) csv << format_number(r.duration);
-  csv << ',' << result_name(r.result) << '\n';
+  csv << ',' << result_name(r.result) << ',' << (r.calculated ? 1 : 0) << ',';
+  if (!is_error(r.result)) csv << format_number(r.since);
+  csv << '\n';
 }
 
 // The online loop. Cycle i at time t_i: fire the events that are due, call the generator with
 // the current state, write the row, feed the output back.
-Run simulate(const Scenario& s, std::ostream& csv, bool keep_rows) {
+Run simulate(const Scenario& s, std::ostream& csv, bool keep_rows, otg::Replanning mode) {
   const std::size_t n = s.input.dofs();
   const Clock clock(s.cycle_time);
-  otg::Generator<0> gen(s.cycle_time, n);
+  otg::Generator<0> gen(s.cycle_time, n, mode);
   DynInput in = s.input;
   otg::Output<0> out(n);
   Run run;
+  run.replanning = mode == otg::Replanning::on_change ? "on_change" : "every_cycle";
   run.events.resize(s.events.size());
   std::size_t next = 0;     // the next event to fire
   bool reached = false;     // the generator returned finished since the last event fired
@@ -161,7 +168,10 @@ Run simulate(const Scenario& s, std::ostream& csv, bool keep_rows) {
     const otg::Result r = gen.update(in, out);
     Row row{t, in.current_position, in.current_velocity, in.current_acceleration,
             in.target_position, in.target_velocity,
-            is_error(r) ? std::nan("") : out.duration, r};
+            is_error(r) ? std::nan("") : out.duration, r,
+            !is_error(r) && out.new_calculation,
+            is_error(r) ? std::nan("") : out.time_since_calculation};
+    run.calculations += row.calculated;
     write_csv_row(csv, row);
     run.cycles = i + 1;
     if (keep_rows) run.rows.push_back(row);
@@ -180,7 +190,7 @@ Run simulate(const Scenario& s, std::ostream& csv, bool keep_rows) {
       Reached rec{last_event, i, t + out.duration, in.target_position, in.target_velocity,
                   {}, {}, {}};
       for (std::size_t k = 0; k < n; ++k) {
-        const auto x = gen.trajectory().at(k, out.duration);
+        const auto x = gen.trajectory().at(k, gen.trajectory().duration);  // its end
         rec.p.push_back(x.p);
         rec.v.push_back(x.v);
         rec.a.push_back(x.a);
@@ -202,7 +212,9 @@ ordered_json summary_of(const Scenario& s, const std::string& file, const Run& r
   o["cycle_time"] = s.cycle_time;
   o["duration_limit"] = s.duration_limit;
   o["end"] = end_name(run.end);
+  o["replanning"] = run.replanning;
   o["cycles"] = run.cycles;
+  o["calculations"] = run.calculations;
   o["duration"] = run.last.t;
   ordered_json events = ordered_json::array();
   for (std::size_t i = 0; i < s.events.size(); ++i) {
@@ -349,6 +361,7 @@ struct Options {
   std::string csv = "-";
   std::optional<std::string> summary;
   std::optional<std::string> plot;
+  bool recompute = false;
   bool help = false;
 };
 
@@ -403,7 +416,7 @@ int run_simulate(std::span<const std::string_view> args, Streams io) {
   Options o;
   OptionParser parser("simulate", args, io.err);
   constexpr std::string_view with_value[] = {"--csv", "--summary", "--plot"};
-  constexpr std::string_view flags[] = {"-h", "--help"};
+  constexpr std::string_view flags[] = {"-h", "--help", "--recompute"};
   std::vector<std::string> seen;
   const bool parsed = parser.parse(with_value, flags, [&](std::string_view name, std::string_view value) {
     if (name == "-h" || name == "--help") {
@@ -413,6 +426,10 @@ int run_simulate(std::span<const std::string_view> args, Streams io) {
     for (const auto& s : seen)
       if (s == name) return parser.fail(std::string(name) + " given twice");
     seen.emplace_back(name);
+    if (name == "--recompute") {
+      o.recompute = true;
+      return true;
+    }
     if (value.empty()) return parser.fail(std::string(name) + " needs a non-empty file name");
     if (name == "--csv") o.csv = value;
     else if (name == "--summary") o.summary = std::string(value);
@@ -501,7 +518,8 @@ int run_simulate(std::span<const std::string_view> args, Streams io) {
     summary = &summary_file;
   }
 
-  const Run run = simulate(*scenario, *csv, o.plot.has_value());
+  const Run run = simulate(*scenario, *csv, o.plot.has_value(),
+                           o.recompute ? otg::Replanning::every_cycle : otg::Replanning::on_change);
   csv->flush();
   write_pretty(*summary, summary_of(*scenario, file_name, run));
   *summary << '\n';

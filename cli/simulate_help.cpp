@@ -6,6 +6,7 @@ namespace otg::cli {
 
 namespace {
 constexpr std::string_view kSimulateHelp = R"help(Usage: otg simulate SCENARIO.json [--csv FILE] [--summary FILE] [--plot FILE.svg]
+                    [--recompute]
 
 Run the online loop (paper Fig. 3) for a scenario: from its input, call the
 generator once per control cycle, feed its output back, and fire the
@@ -20,6 +21,8 @@ Options:
   --plot FILE.svg   draw position, velocity and acceleration of every DOF over
                     time (event times dashed grey, target-reached times green)
                     and, for 2 DOFs, the path in the plane
+  --recompute       calculate the trajectory anew in every cycle (the paper's
+                    loop) instead of continuing it while nothing changes
   -h, --help        print this help and exit
 
 Scenario (JSON object; full description and examples: cli/SCENARIO_FORMAT.md):
@@ -46,21 +49,32 @@ state and no event is left, or after the cycle at duration_limit.
 
 The loop, cycle i at time t = i * cycle_time: fire the events that are due,
 call the generator with the current state, write a CSV row, feed the output
-back as the next cycle's current state.
+back as the next cycle's current state. The generator calculates (Steps 1
+and 2) in the first cycle and in every cycle an event changed the input;
+in the other cycles it continues the trajectory it calculated last (with
+--recompute: it calculates in every cycle; the time left then drifts by up to
+1e-9 s + cycles * ulp(p) / (2 |v|), README "Online generator").
 
-CSV: one row per cycle, columns t,p0,v0,a0,p1,v1,a1,...,duration,result:
+CSV: one row per cycle, columns
+t,p0,v0,a0,p1,v1,a1,...,duration,result,calculated,time_since_calculation:
   t             the cycle's time
   pK, vK, aK    DOF K's current state at t (after the events fired in the
                 cycle; the generator's output of the cycle before)
-  duration      t_sync calculated in the cycle: the time left to the target
-                (empty on error)
+  duration      the time left to the target from the cycle's state (t_sync
+                when calculated in the cycle; empty on error)
   result        working, finished (the target is reached within this cycle),
                 or error_invalid_input, error_unsupported, error_no_solution
+  calculated    1: the trajectory was calculated in the cycle; 0: continued
+                (or an error)
+  time_since_calculation  the cycle's time on that trajectory: cycles since
+                the calculation times cycle_time (empty on error)
 
 Summary (JSON object, "format": "otg-simulate-summary/1"):
   scenario, file, dofs, cycle_time, duration_limit
   end              completed, duration_limit or error
+  replanning       on_change (the default) or every_cycle (--recompute)
   cycles           the number of cycles (CSV rows); duration: the last row's t
+  calculations     the number of cycles that calculated (CSV calculated = 1)
   events           per event: index, at or when, fired, cycle and time when it
                    fired (null if it did not), set
   targets_reached  per target reached: after_event (null: the input's target),

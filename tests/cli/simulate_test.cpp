@@ -45,6 +45,8 @@ struct CsvRow {
   std::vector<double> p, v, a;
   std::string duration;  // empty on error
   std::string result;
+  bool calculated = false;
+  std::string since;     // time since the calculation; empty on error
 };
 
 std::vector<std::string> split(const std::string& line) {
@@ -63,11 +65,11 @@ std::vector<CsvRow> parse_csv(const std::string& text, std::size_t dofs) {
   std::string header = "t";
   for (std::size_t k = 0; k < dofs; ++k)
     header += ",p" + std::to_string(k) + ",v" + std::to_string(k) + ",a" + std::to_string(k);
-  EXPECT_EQ(line, header + ",duration,result");
+  EXPECT_EQ(line, header + ",duration,result,calculated,time_since_calculation");
   std::vector<CsvRow> rows;
   while (std::getline(s, line)) {
     const auto c = split(line);
-    if (c.size() != 3 * dofs + 3) {
+    if (c.size() != 3 * dofs + 5 || (c[3 * dofs + 3] != "0" && c[3 * dofs + 3] != "1")) {
       ADD_FAILURE() << "bad CSV row: " << line;
       break;
     }
@@ -80,6 +82,8 @@ std::vector<CsvRow> parse_csv(const std::string& text, std::size_t dofs) {
     }
     r.duration = c[3 * dofs + 1];
     r.result = c[3 * dofs + 2];
+    r.calculated = c[3 * dofs + 3] == "1";
+    r.since = c[3 * dofs + 4];
     rows.push_back(std::move(r));
   }
   return rows;
@@ -101,12 +105,14 @@ struct Simulation {
   std::vector<CsvRow> rows;
 };
 
-Simulation simulate(const std::string& scenario, std::size_t dofs) {
+Simulation simulate(const std::string& scenario, std::size_t dofs, bool recompute = false) {
   Simulation s;
   const auto csv = temp_path("run.csv"), summary = temp_path("summary.json"),
              svg = temp_path("plot.svg");
-  s.run = run_otg({"simulate", scenario, "--csv", csv.string(), "--summary", summary.string(),
-                   "--plot", svg.string()});
+  std::vector<std::string> args = {"simulate", scenario, "--csv", csv.string(),
+                                   "--summary", summary.string(), "--plot", svg.string()};
+  if (recompute) args.emplace_back("--recompute");
+  s.run = run_otg(args);
   s.csv_text = read_text(csv);
   const std::string summary_text = read_text(summary);
   if (!summary_text.empty()) s.summary = json::parse(summary_text);
@@ -240,11 +246,24 @@ TEST(CliSimulate, SummaryTimesAgreeWithTheCsv) {
 // doubles of the run) relative 1e-12 for |v|, |a| (rounding of a phase ending on a limit) and
 // |a(t + T) - a(t)| <= jmax T (1 + 1e-9) for the jerk (a finite difference of accelerations of
 // ~300, whose rounding is ~1e-13).
-TEST(CliSimulate, Fig19TypeIV) {
-  const Simulation s = simulate(kFig19, 2);
+// Both replanning modes: by default the trajectory is calculated in cycle 0 and in the two event
+// cycles and continued in between (each row's time_since_calculation is the cycles since then
+// times the cycle time); --recompute calculates in every row.
+void fig19_type4(bool recompute) {
+  const Simulation s = simulate(kFig19, 2, recompute);
   ASSERT_EQ(s.run.status, 0) << s.run.err;
   EXPECT_EQ(s.run.err, "");
   EXPECT_EQ(s.summary.at("end"), "completed");
+  EXPECT_EQ(s.summary.at("replanning"), recompute ? "every_cycle" : "on_change");
+  std::size_t calculated_in = 0, calculations = 0;
+  for (std::size_t i = 0; i < s.rows.size(); ++i) {
+    const bool expected = recompute || i == 0 || i == 1674 || i == 3879;
+    ASSERT_EQ(s.rows[i].calculated, expected) << "row " << i;
+    if (expected) calculated_in = i;
+    calculations += expected;
+    ASSERT_EQ(std::stod(s.rows[i].since), static_cast<double>(i - calculated_in) * kCycle) << "row " << i;
+  }
+  EXPECT_EQ(s.summary.at("calculations").get<std::size_t>(), calculations);
   EXPECT_TRUE(s.summary.at("errors").empty());
   ASSERT_EQ(s.summary.at("cycles").get<std::size_t>(), s.rows.size());
   const json& events = s.summary.at("events");
@@ -314,6 +333,10 @@ TEST(CliSimulate, Fig19TypeIV) {
   }
   EXPECT_EQ(count(s.svg, "class='panel"), 7u);  // 3 quantities x 2 DOFs + the path
 }
+
+TEST(CliSimulate, Fig19TypeIV) { fig19_type4(false); }
+
+TEST(CliSimulate, Fig19TypeIVRecompute) { fig19_type4(true); }
 
 TEST(CliSimulate, PlotHasAPanelPerQuantityAndDofAndThePath) {
   const Simulation& s = fig19_type2();
@@ -478,7 +501,7 @@ TEST(CliSimulate, DefaultStreams) {
   // CSV to stdout, summary to stderr
   const auto r = run_otg({"simulate", file.string()});
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_TRUE(r.out.starts_with("t,p0,v0,a0,duration,result\n0,0,0,0,")) << r.out;
+  EXPECT_TRUE(r.out.starts_with("t,p0,v0,a0,duration,result,calculated,time_since_calculation\n0,0,0,0,")) << r.out;
   EXPECT_EQ(json::parse(r.err).at("scenario"), "tiny");
   // the scenario from stdin
   const auto in = run_otg({"simulate", "-", "--csv", "/dev/null", "--summary", "-"},
@@ -498,6 +521,7 @@ TEST(CliSimulate, UsageErrors) {
   EXPECT_EQ(run_otg({"simulate", kFig19Type2, "--csv"}).status, 2);
   EXPECT_EQ(run_otg({"simulate", kFig19Type2, "--csv", "-", "--summary", "-"}).status, 2);
   EXPECT_EQ(run_otg({"simulate", kFig19Type2, "--csv", "/dev/null", "--csv", "/dev/null"}).status, 2);
+  EXPECT_EQ(run_otg({"simulate", kFig19Type2, "--csv", "/dev/null", "--recompute", "--recompute"}).status, 2);
   const auto unwritable = (temp_path("no-such-dir") / "x.csv").string();
   const auto w = run_otg({"simulate", kFig19Type2, "--csv", unwritable});
   EXPECT_EQ(w.status, 2);
@@ -519,7 +543,8 @@ TEST(CliSimulate, HelpDocumentsEverything) {
   for (std::string_view key : kEventKeys) EXPECT_TRUE(contains(r.out, key)) << key;
   for (std::string_view key : kProblemKeys) EXPECT_TRUE(contains(r.out, key)) << key;
   for (std::string_view word :
-       {"--csv", "--summary", "--plot", "t,p0,v0,a0,p1,v1,a1,...,duration,result", "target_reached",
+       {"--csv", "--summary", "--plot", "--recompute", "t,p0,v0,a0,p1,v1,a1,...,duration,result,calculated,time_since_calculation",
+        "target_reached", "replanning", "calculations",
         "targets_reached", "final_state", "Exit status", "unsupported_type", "duration_limit",
         "SCENARIO_FORMAT.md", "otg-scenario/1", "otg-simulate-summary/1"})
     EXPECT_TRUE(contains(r.out, word)) << word;

@@ -81,10 +81,13 @@ std::string read_text(const std::filesystem::path& p) {
 // (700, 300) at rest; every target is reached in order (each 'when target_reached' event fires
 // in the cycle after), at its position and velocity (1e-9: the summary's state is the trajectory's
 // end).
-TEST(CliType4Paper, Fig15Waypoints) {
+// Both replanning modes (--recompute: every cycle calculates).
+void fig15_waypoints(bool recompute) {
   const auto summary = temp_path("fig15.json"), csv = temp_path("fig15.csv");
-  const auto r = run_otg({"simulate", std::string(OTG_SOURCE_DIR) + "/examples/scenarios/fig15.json",
-                          "--csv", csv.string(), "--summary", summary.string()});
+  std::vector<std::string> args = {"simulate", std::string(OTG_SOURCE_DIR) + "/examples/scenarios/fig15.json",
+                                   "--csv", csv.string(), "--summary", summary.string()};
+  if (recompute) args.emplace_back("--recompute");
+  const auto r = run_otg(args);
   EXPECT_EQ(r.status, 0) << r.err;
   const std::string text = read_text(summary);
   ASSERT_FALSE(text.empty()) << r.err;
@@ -96,6 +99,8 @@ TEST(CliType4Paper, Fig15Waypoints) {
                                               {60, 40}, {120, 0},   {150, -70}, {0, 0}};
   const json& reached = s.at("targets_reached");
   ASSERT_EQ(reached.size(), p.size()) << reached.dump();
+  // on_change: cycle 0 and the cycle of each of the 7 events calculate, no other
+  EXPECT_EQ(s.at("calculations").get<std::size_t>(), recompute ? s.at("cycles").get<std::size_t>() : 8u);
   double last_time = 0;
   for (std::size_t h = 0; h < p.size(); ++h) {
     const json& t = reached[h];
@@ -115,6 +120,10 @@ TEST(CliType4Paper, Fig15Waypoints) {
     EXPECT_NEAR(s.at("final_state").at("velocity")[k].get<double>(), 0, 1e-9);
   }
 }
+
+TEST(CliType4Paper, Fig15Waypoints) { fig15_waypoints(false); }
+
+TEST(CliType4Paper, Fig15WaypointsRecompute) { fig15_waypoints(true); }
 
 }  // namespace
 }  // namespace otg::cli::test

@@ -1,8 +1,8 @@
 // Real-time property: Generator::update() and calculate() allocate nothing on the heap, for a
 // fixed DOF count (std::array storage) and for a run-time DOF count (storage sized at
 // construction), for Type II (no jerk limit), Type IV (finite jerk limits: trees 1A/1B/1C and 2,
-// the dual-number solvers) and both families in one Generator. A counting global operator new sees
-// every allocation of the process.
+// the dual-number solvers) and both families in one Generator, in both replanning modes. A
+// counting global operator new sees every allocation of the process.
 #include <atomic>
 #include <cstdlib>
 #include <limits>
@@ -29,20 +29,29 @@ void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
+// Drives the problem to its target twice: continued (Replanning::on_change, the generator's
+// default) and recalculated in every cycle; `allocations` counts both runs.
 template <std::size_t N>
 void run_online(otg::Input<N>& in, otg::Output<N>& out, otg::Generator<N>& gen, long& allocations) {
+  const otg::Input<N> start = in;
   const long before = g_allocations.load();
-  int cycles = 0;
-  otg::Result r = otg::Result::working;
-  while (r == otg::Result::working && cycles < 100000) {
-    r = gen.update(in, out);
-    out.pass_to_input(in);
-    if (cycles == 1000) in.target_position[0] = -in.target_position[0];  // a target switch
-    ++cycles;
+  for (const auto mode : {otg::Replanning::on_change, otg::Replanning::every_cycle}) {
+    gen.set_replanning(mode);
+    in = start;  // same sizes: no allocation
+    int cycles = 0, calculations = 0;
+    otg::Result r = otg::Result::working;
+    while (r == otg::Result::working && cycles < 100000) {
+      r = gen.update(in, out);
+      calculations += out.new_calculation;
+      out.pass_to_input(in);
+      if (cycles == 1000) in.target_position[0] = -in.target_position[0];  // a target switch
+      ++cycles;
+    }
+    EXPECT_EQ(r, otg::Result::finished);
+    EXPECT_GT(cycles, 1000);
+    EXPECT_EQ(calculations, mode == otg::Replanning::on_change ? 2 : cycles);
   }
   allocations = g_allocations.load() - before;
-  EXPECT_EQ(r, otg::Result::finished);
-  EXPECT_GT(cycles, 1000);
 }
 
 template <class In>

@@ -10,6 +10,11 @@
 // the re-planned cruise velocity absorbs that drift over the remaining cruise time, which can be
 // as short as one cycle, so it may move by drift / cycle = 1e-10 / 1e-3 = 1e-7 (seen: 5e-8);
 // a wrong profile differs by orders of magnitude more. Target within 1e-9.
+// These tolerances are those of Replanning::every_cycle (the paper's loop: every cycle
+// recalculates from the fed-back state). In Replanning::on_change (the default) the trajectory is
+// continued: every output is bitwise the first trajectory's state, no cycle after the first
+// calculates, and elapsed time plus time left equals t_sync to 1e-12 t_sync (the rounding of
+// c * cycle and of one subtraction).
 #include <cmath>
 #include <random>
 #include <vector>
@@ -23,7 +28,8 @@
 namespace {
 
 template <std::size_t K>
-void run_random_online(std::uint64_t seed, int problems, double& worst_sync_drift) {
+void run_random_online(std::uint64_t seed, int problems, double& worst_sync_drift, otg::Replanning mode) {
+  const bool exact = mode == otg::Replanning::on_change;
   std::vector<otg::Input<K>> inputs(static_cast<std::size_t>(problems));
   std::mt19937_64 rng(seed);
   otg::verify::ReferenceDraw draw;
@@ -36,7 +42,7 @@ void run_random_online(std::uint64_t seed, int problems, double& worst_sync_drif
     otg::Input<K> in = inputs[static_cast<std::size_t>(i)];
     for (std::size_t k = 0; k < K; ++k)
       if (u01(rng) < 0.2) in.current_velocity[k] = in.max_velocity[k] * (1 + u01(rng)) * (u01(rng) < 0.5 ? -1 : 1);
-    otg::Generator<K> gen(cycle);
+    otg::Generator<K> gen(cycle, mode);
     otg::Output<K> out;
     otg::Result r = gen.update(in, out);
     ASSERT_TRUE(r == otg::Result::working || r == otg::Result::finished) << "problem " << i;
@@ -50,11 +56,17 @@ void run_random_online(std::uint64_t seed, int problems, double& worst_sync_drif
           << "problem " << i << " cycle " << c << ": " << otg::error_code_name(gen.diagnostic().code)
           << " DOF " << gen.diagnostic().dof;
       const double t_now = c * cycle;
-      const double drift = std::fabs(gen.trajectory().duration + t_now - t_sync);
+      ASSERT_EQ(out.new_calculation, !exact) << "problem " << i << " cycle " << c;
+      const double drift = std::fabs(out.duration + t_now - t_sync);
       worst_sync_drift = std::max(worst_sync_drift, drift);
-      ASSERT_LE(drift, 1e-9 * (1 + t_sync)) << "problem " << i << " cycle " << c;
+      ASSERT_LE(drift, exact ? 1e-12 * t_sync : 1e-9 * (1 + t_sync)) << "problem " << i << " cycle " << c;
       for (std::size_t k = 0; k < K; ++k) {
-        const auto e = first.at(k, t_now + cycle);
+        const auto e = first.at(k, (c + 1) * cycle);
+        if (exact) {
+          ASSERT_EQ(out.new_position[k], e.p) << "problem " << i << " cycle " << c << " DOF " << k;
+          ASSERT_EQ(out.new_velocity[k], e.v) << "problem " << i << " cycle " << c << " DOF " << k;
+          ASSERT_EQ(out.new_acceleration[k], e.a) << "problem " << i << " cycle " << c << " DOF " << k;
+        }
         ASSERT_NEAR(out.new_position[k], e.p, 1e-8 * (1 + std::fabs(e.p))) << "problem " << i << " cycle " << c << " DOF " << k;
         ASSERT_NEAR(out.new_velocity[k], e.v, 1e-6 * (1 + in.max_velocity[k])) << "problem " << i << " cycle " << c << " DOF " << k;
         ASSERT_LE(std::fabs(out.new_acceleration[k]), in.max_acceleration[k]);
@@ -71,15 +83,19 @@ void run_random_online(std::uint64_t seed, int problems, double& worst_sync_drif
 }
 
 TEST(Type2OnlineProperty, RandomThreeDof) {
-  double drift = 0;
-  run_random_online<3>(11, 150, drift);
-  std::printf("largest t_sync drift over all cycles: %.3g s\n", drift);
+  for (const auto mode : {otg::Replanning::on_change, otg::Replanning::every_cycle}) {
+    double drift = 0;
+    run_random_online<3>(11, 150, drift, mode);
+    std::printf("largest t_sync drift over all cycles: %.3g s\n", drift);
+  }
 }
 
 TEST(Type2OnlineProperty, RandomSixDof) {
-  double drift = 0;
-  run_random_online<6>(20261212 + 106, 100, drift);
-  std::printf("largest t_sync drift over all cycles: %.3g s\n", drift);
+  for (const auto mode : {otg::Replanning::on_change, otg::Replanning::every_cycle}) {
+    double drift = 0;
+    run_random_online<6>(20261212 + 106, 100, drift, mode);
+    std::printf("largest t_sync drift over all cycles: %.3g s\n", drift);
+  }
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 // The online generator on Type II problems (paper Sec. III requirements 1-3, Fig. 3): with
 // constant target and limits and the output fed back, the synchronization time stays constant
 // (the remaining duration drops by one cycle per cycle), the states lie on the first cycle's
-// trajectory, the limits hold, and the target is reached.
+// trajectory, the limits hold, and the target is reached; in both replanning modes.
 // Tolerances: time 1e-9 s; position 1e-9, velocity 1e-9 (double rounding over <= 10^5 cycles of
 // re-planning, each exact to ~1e-13 on these magnitudes).
 #include <cmath>
@@ -18,10 +18,9 @@ struct Case {
 
 class Type2Online : public ::testing::TestWithParam<Case> {};
 
-TEST_P(Type2Online, FedBackOutputFollowsTheFirstTrajectory) {
-  const Case c = GetParam();
+void follow_first_trajectory(const Case& c, otg::Replanning mode) {
   const double cycle = 0.001;
-  otg::Generator<1> gen(cycle);
+  otg::Generator<1> gen(cycle, mode);
   otg::Input<1> in;
   in.current_position[0] = c.p0;
   in.current_velocity[0] = c.v0;
@@ -41,7 +40,8 @@ TEST_P(Type2Online, FedBackOutputFollowsTheFirstTrajectory) {
     ASSERT_TRUE(r == otg::Result::working || r == otg::Result::finished);
     ++cycles;
     const double t_now = (cycles - 1) * cycle;
-    EXPECT_NEAR(gen.trajectory().duration + t_now, t_sync, 1e-9) << "cycle " << cycles;
+    EXPECT_NEAR(out.duration + t_now, t_sync, 1e-9) << "cycle " << cycles;
+    EXPECT_EQ(out.new_calculation, mode == otg::Replanning::every_cycle) << "cycle " << cycles;
     const auto expected = first.at(0, t_now + cycle);
     EXPECT_NEAR(out.new_position[0], expected.p, 1e-9) << "cycle " << cycles;
     EXPECT_NEAR(out.new_velocity[0], expected.v, 1e-9) << "cycle " << cycles;
@@ -55,6 +55,16 @@ TEST_P(Type2Online, FedBackOutputFollowsTheFirstTrajectory) {
   EXPECT_EQ(cycles, static_cast<int>(std::ceil(t_sync / cycle - 1e-9)));
   EXPECT_NEAR(out.new_position[0], c.pt + c.vt * (cycles * cycle - t_sync), 1e-9);
   EXPECT_NEAR(out.new_velocity[0], c.vt, 1e-9);
+}
+
+// Both replanning modes: continued (the default) and recalculated in every cycle.
+TEST_P(Type2Online, FedBackOutputFollowsTheFirstTrajectory) {
+  {
+    SCOPED_TRACE("on_change");
+    follow_first_trajectory(GetParam(), otg::Replanning::on_change);
+  }
+  SCOPED_TRACE("every_cycle");
+  follow_first_trajectory(GetParam(), otg::Replanning::every_cycle);
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -74,12 +84,15 @@ TEST(Type2Online, TargetChangeTakesEffectInTheNextCycle) {
   otg::Output<1> out;
   for (int i = 0; i < 500; ++i) {
     ASSERT_EQ(gen.update(in, out), otg::Result::working);
+    ASSERT_EQ(out.new_calculation, i == 0) << i;  // continued while nothing changes
     out.pass_to_input(in);
   }
   const double v_before = in.current_velocity[0];
   EXPECT_GT(v_before, 0.9);
   in.target_position[0] = -10;  // the sensor event
   ASSERT_EQ(gen.update(in, out), otg::Result::working);
+  EXPECT_TRUE(out.new_calculation);
+  EXPECT_EQ(out.time_since_calculation, 0.0);
   EXPECT_LT(out.new_velocity[0], v_before);  // already braking in this cycle
   EXPECT_NEAR(out.new_acceleration[0], -2, 1e-12);
 }

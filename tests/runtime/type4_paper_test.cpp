@@ -68,9 +68,12 @@ TEST(PaperFig19, WithoutEventClosedForms) {
 // at cycle 1674 the target becomes (800, 600) with V = (100, 100); in the cycle after it was
 // reached, (800, 850) at rest again. Paper: reached at 3879 ms (the second switching) and
 // "finally reached at t = 6 s" (the figure: 5998-5999 ms).
-TEST(PaperFig19, OnlineWithSensorEvent) {
+// Both replanning modes: on_change calculates in cycle 0 and in the two event cycles only.
+void fig19_online(otg::Replanning mode) {
   otg::Input<2> in = fig19_input();
-  otg::Generator<2> gen(kCycle);
+  otg::Generator<2> gen(kCycle, mode);
+  otg::Input<2> planned_from = in;
+  int calculations = 0;
   otg::Output<2> out;
   int phase = 0;              // 0: first target, 1: the intermediate, 2: back to the first
   double reached[3] = {-1, -1, -1};
@@ -90,6 +93,12 @@ TEST(PaperFig19, OnlineWithSensorEvent) {
     const otg::Result r = gen.update(in, out);
     ASSERT_TRUE(r == otg::Result::working || r == otg::Result::finished)
         << "cycle " << cycle << ": " << otg::error_code_name(gen.diagnostic().code);
+    calculations += out.new_calculation;
+    if (out.new_calculation) planned_from = in;  // trajectory() starts at this input's state
+    if (mode == otg::Replanning::on_change)
+      EXPECT_EQ(out.new_calculation, cycle == 0 || cycle == 1674 || cycle == 3879) << cycle;
+    else
+      EXPECT_TRUE(out.new_calculation) << cycle;
     for (std::size_t k = 0; k < 2; ++k) {
       ASSERT_LE(std::fabs(out.new_velocity[k]), in.max_velocity[k] * (1 + 1e-12)) << cycle;
       ASSERT_LE(std::fabs(out.new_acceleration[k]), in.max_acceleration[k] * (1 + 1e-12)) << cycle;
@@ -101,7 +110,7 @@ TEST(PaperFig19, OnlineWithSensorEvent) {
       reached_cycle[phase] = cycle;
       reached[phase] = cycle * kCycle + out.duration;
       // both DOFs reach their target at the same instant, the end of the synchronized trajectory
-      expect_reaches_target_within_limits(in, gen.trajectory(), phase == 1 ? "intermediate" : "final");
+      expect_reaches_target_within_limits(planned_from, gen.trajectory(), phase == 1 ? "intermediate" : "final");
       if (phase == 1) {
         for (std::size_t k = 0; k < 2; ++k) {  // both pass their target position in this cycle
           EXPECT_LT(in.current_position[k], in.target_position[k]) << k;
@@ -113,8 +122,10 @@ TEST(PaperFig19, OnlineWithSensorEvent) {
     out.pass_to_input(in);
   }
   EXPECT_EQ(reached_cycle[0], -1) << "the first target is replaced before it is reached";
-  std::printf("Fig. 19 online: intermediate target reached at %.6f s (cycle %d), final at %.6f s (cycle %d)\n",
-              reached[1], reached_cycle[1], reached[2], reached_cycle[2]);
+  std::printf("Fig. 19 online (%s): intermediate target reached at %.6f s (cycle %d), final at %.6f s (cycle %d); "
+              "%d calculations\n", mode == otg::Replanning::on_change ? "on_change" : "every_cycle",
+              reached[1], reached_cycle[1], reached[2], reached_cycle[2], calculations);
+  if (mode == otg::Replanning::on_change) EXPECT_EQ(calculations, 3);
   EXPECT_GT(reached[1], 3.878);
   EXPECT_LE(reached[1], 3.879);
   EXPECT_GE(reached[2], 5.998);
@@ -125,6 +136,10 @@ TEST(PaperFig19, OnlineWithSensorEvent) {
     EXPECT_NEAR(out.new_acceleration[k], 0, otg::verify::trajectory::kEndTolA) << k;
   }
 }
+
+TEST(PaperFig19, OnlineWithSensorEvent) { fig19_online(otg::Replanning::on_change); }
+
+TEST(PaperFig19, OnlineWithSensorEventEveryCycle) { fig19_online(otg::Replanning::every_cycle); }
 
 // Fig. 17 (Sec. VIII-A): t_sync = 5340 ms in the paper, determined by DOF 3 (1-based: index 2);
 // the Step 2 profiles NegTrapZeroPosTri, PosTriZeroNegTri, NegTrapZeroPosTri, NegTriZeroNegTrap.
@@ -149,9 +164,9 @@ TEST(PaperFig17, SynchronizationAndProfiles) {
 
 // "The input parameters remained constant during the whole execution time": online, t_sync stays
 // the same in every cycle (1e-9 s) and the loop finishes at t_sync.
-TEST(PaperFig17, OnlineConstantInputs) {
+void fig17_online(otg::Replanning mode) {
   otg::Input<4> in = fig17_input();
-  otg::Generator<4> gen(kCycle);
+  otg::Generator<4> gen(kCycle, mode);
   otg::Output<4> out;
   otg::Result r = gen.update(in, out);
   ASSERT_EQ(r, otg::Result::working);
@@ -177,6 +192,10 @@ TEST(PaperFig17, OnlineConstantInputs) {
     EXPECT_NEAR(out.new_acceleration[k], 0, otg::verify::trajectory::kEndTolA) << k;
   }
 }
+
+TEST(PaperFig17, OnlineConstantInputs) { fig17_online(otg::Replanning::on_change); }
+
+TEST(PaperFig17, OnlineConstantInputsEveryCycle) { fig17_online(otg::Replanning::every_cycle); }
 
 // The state of DOF 3 (index 3) fed back in cycle 3697 of the online run above (a = -amax exactly:
 // the hold phase of its NegTrap; the target lies on the direct velocity change within eps_p), as

@@ -46,7 +46,12 @@ struct Input {
 template <std::size_t N = 0, class T = double>
 struct Output {
   DofVector<T, N> new_position, new_velocity, new_acceleration;
-  T duration{};  // t_sync of the trajectory calculated in this cycle (time left to the target)
+  T duration{};  // time left to the target from this cycle's input state (t_sync when calculated)
+  bool new_calculation = false;  // Steps 1 and 2 ran in this cycle (else the trajectory continued)
+  // Time of this cycle's input state on Generator::trajectory(): an integer count of cycles since
+  // the calculation times the cycle time (0 when calculated in this cycle). The output state is
+  // the trajectory's state one cycle time later.
+  T time_since_calculation{};
 
   explicit Output(std::size_t dofs = N) {
     for (auto* x : {&new_position, &new_velocity, &new_acceleration})
