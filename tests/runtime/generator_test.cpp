@@ -112,7 +112,8 @@ TEST(Generator, EveryCycleCalculatesEachCycle) {
   EXPECT_EQ(feed_back(gen, in, out, 200), 200);
   EXPECT_EQ(out.time_since_calculation, 0.0);
   EXPECT_EQ(out.duration, gen.trajectory().duration);
-  // switching modes: to every_cycle calculates at once; back to on_change continues from then on
+  // switching modes: to every_cycle calculates at once; back to on_change continues the
+  // trajectory calculated last
   otg::Generator<0> dyn(kCycle, 2);
   otg::Input<0> in0(2);
   otg::Output<0> out0(2);
@@ -128,12 +129,12 @@ TEST(Generator, EveryCycleCalculatesEachCycle) {
   ASSERT_EQ(dyn.update(in0, out0), otg::Result::working);
   EXPECT_TRUE(out0.new_calculation);
   out0.pass_to_input(in0);
+  const double t_left = out0.duration;
   dyn.set_replanning(otg::Replanning::on_change);
   ASSERT_EQ(dyn.update(in0, out0), otg::Result::working);
-  EXPECT_TRUE(out0.new_calculation);  // every_cycle kept no plan to continue
-  out0.pass_to_input(in0);
-  ASSERT_EQ(dyn.update(in0, out0), otg::Result::working);
   EXPECT_FALSE(out0.new_calculation);
+  EXPECT_EQ(out0.time_since_calculation, kCycle);
+  EXPECT_EQ(out0.duration, t_left - kCycle);
   dyn.reset();
   out0.pass_to_input(in0);
   ASSERT_EQ(dyn.update(in0, out0), otg::Result::working);

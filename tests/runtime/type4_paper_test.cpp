@@ -95,10 +95,11 @@ void fig19_online(otg::Replanning mode) {
         << "cycle " << cycle << ": " << otg::error_code_name(gen.diagnostic().code);
     calculations += out.new_calculation;
     if (out.new_calculation) planned_from = in;  // trajectory() starts at this input's state
-    if (mode == otg::Replanning::on_change)
+    if (mode == otg::Replanning::on_change) {
       EXPECT_EQ(out.new_calculation, cycle == 0 || cycle == 1674 || cycle == 3879) << cycle;
-    else
+    } else {
       EXPECT_TRUE(out.new_calculation) << cycle;
+    }
     for (std::size_t k = 0; k < 2; ++k) {
       ASSERT_LE(std::fabs(out.new_velocity[k]), in.max_velocity[k] * (1 + 1e-12)) << cycle;
       ASSERT_LE(std::fabs(out.new_acceleration[k]), in.max_acceleration[k] * (1 + 1e-12)) << cycle;
@@ -125,7 +126,9 @@ void fig19_online(otg::Replanning mode) {
   std::printf("Fig. 19 online (%s): intermediate target reached at %.6f s (cycle %d), final at %.6f s (cycle %d); "
               "%d calculations\n", mode == otg::Replanning::on_change ? "on_change" : "every_cycle",
               reached[1], reached_cycle[1], reached[2], reached_cycle[2], calculations);
-  if (mode == otg::Replanning::on_change) EXPECT_EQ(calculations, 3);
+  if (mode == otg::Replanning::on_change) {
+    EXPECT_EQ(calculations, 3);
+  }
   EXPECT_GT(reached[1], 3.878);
   EXPECT_LE(reached[1], 3.879);
   EXPECT_GE(reached[2], 5.998);

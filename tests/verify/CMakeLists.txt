@@ -100,3 +100,11 @@ target_link_libraries(otg_type2_units_test PRIVATE otg::verify rapidcheck_gtest 
 target_compile_options(otg_type2_units_test PRIVATE -Wall -Wextra)
 gtest_discover_tests(otg_type2_units_test
   PROPERTIES ENVIRONMENT "RC_PARAMS=max_success=${OTG_PROPERTY_SAMPLES} seed=20261224 max_size=100")
+
+# Type IV in the DOF's own units: scale invariance (Step 1, Step 2, the every-cycle online loop)
+# and the reproducers of the jerk-limit ratios.
+add_executable(otg_type4_units_test type4_units_test.cpp)
+target_link_libraries(otg_type4_units_test PRIVATE otg::verify rapidcheck_gtest GTest::gtest_main)
+target_compile_options(otg_type4_units_test PRIVATE -Wall -Wextra)
+gtest_discover_tests(otg_type4_units_test
+  PROPERTIES ENVIRONMENT "RC_PARAMS=max_success=${OTG_PROPERTY_SAMPLES} seed=20261224 max_size=100")

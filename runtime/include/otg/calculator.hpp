@@ -51,25 +51,31 @@ DofProblem<T> problem_of(const Input<N, T>& in, std::size_t k) noexcept {
 // Time precision of a DOF at the begin of its inoperative interval: a duration longer than
 // t_begin by dt moves the end of the motion by up to max(|v|, |vt|) dt, or, where the
 // velocities vanish (a double root), by amax dt^2 / 4; both are kept within the position
-// precision, which Step 2 allows on top of the eps_p a state may lie off a surface. Type II is
+// precision, which Step 2 allows on top of the eps_p a state may lie off a surface. Each DOF is
 // solved in its own units (units.hpp), and so is its precision.
 template <class T>
-T time_precision(const DofProblem<T>& q_caller) noexcept {
+T time_precision(const DofProblem<T>& q_caller, const Units& u) noexcept {
   using std::abs;
   using std::sqrt;
-  const bool type4 = num::is_finite(q_caller.jmax);
-  const Units u = type4 ? Units{} : units_of(q_caller);
-  const DofProblem<T> q = type4 ? q_caller : normalized(q_caller, u);
-  const T eps_p = type4 ? type4::Context<T>::from(q).eps_p : type2::Context<T>::from(q).eps_p;
+  const DofProblem<T> q = normalized(q_caller, u);
+  const T eps_p = num::is_finite(q.jmax) ? type4::Context<T>::from(q).eps_p
+                                         : type2::Context<T>::from(q).eps_p;
   const T speed = abs(q.v) > abs(q.vt) ? T(abs(q.v)) : T(abs(q.vt));
   const T at_root = 2 * sqrt(T(eps_p / q.amax));
   return from_units(speed * at_root > eps_p ? T(eps_p / speed) : at_root, u.time);
 }
 
-// Calculate the trajectory for `in`. On success returns Result::finished and fills `out`; on
-// failure returns an error and describes it in `diag`. Allocates nothing; throws nothing.
+template <class T>
+T time_precision(const DofProblem<T>& q) noexcept {
+  return time_precision(q, units_of(q));
+}
+
+namespace detail {
+// calculate() below; with `chain` (per DOF, the units of the calculation whose output `in`'s state
+// is), each DOF is solved in units_for(q, chain[k]) instead of its own units.
 template <std::size_t N, class T>
-Result calculate(const Input<N, T>& in, Trajectory<N, T>& out, Diagnostic& diag) noexcept {
+Result calculate_in(const Input<N, T>& in, Trajectory<N, T>& out, Diagnostic& diag,
+                    const DofVector<Units, N>* chain) noexcept {
   diag = validate(in);
   if (diag.code == ErrorCode::unsupported_type) return Result::error_unsupported;
   if (diag.code != ErrorCode::none) return Result::error_invalid_input;
@@ -91,9 +97,15 @@ Result calculate(const Input<N, T>& in, Trajectory<N, T>& out, Diagnostic& diag)
       continue;
     }
     const DofProblem<T> q = detail::problem_of(in, k);
-    const Status status = num::is_finite(q.jmax)
-                              ? detail::take_step1(type4::step1(q), tk, out.profile_min[k])
-                              : detail::take_step1(type2::step1(q), tk, out.profile_min[k]);
+    const Units u = chain && k < chain->size() ? units_for(q, (*chain)[k]) : units_of(q);
+    out.units[k] = u;
+    const NoProbe none;
+    const Status status =
+        num::is_finite(q.jmax)
+            ? detail::take_step1(type4::step1_in(type4::GeneratedTrees{}, q, u, none, none, none),
+                                 tk, out.profile_min[k])
+            : detail::take_step1(type2::step1_in(type2::GeneratedTrees{}, q, u, none, none, none),
+                                 tk, out.profile_min[k]);
     if (status != Status::ok) {
       tk = DofTiming<T>{};
       out.profile_min[k] = "";
@@ -101,7 +113,7 @@ Result calculate(const Input<N, T>& in, Trajectory<N, T>& out, Diagnostic& diag)
       return Result::error_no_solution;
     }
     tk.enabled = true;
-    tk.t_precision = time_precision(q);
+    tk.t_precision = time_precision(q, u);
   }
   const SyncTime<T> sync = synchronize<T>(n, [&](std::size_t k) -> const DofTiming<T>& {
     return out.timing[k];
@@ -123,12 +135,13 @@ Result calculate(const Input<N, T>& in, Trajectory<N, T>& out, Diagnostic& diag)
       // with the retry at t_min or t_begin when t_sync lies a few ulps past one (steps.hpp)
       const DofTiming<T>& tk = out.timing[k];
       const NoProbe none;
-      s = type4::step2_synced(type4::GeneratedTrees{}, q, t_sync, tk.t_min, tk.t_begin, tk.t_precision,
-                              sync.precision, out.dof[k], prof, none);
+      s = type4::step2_synced_in(type4::GeneratedTrees{}, q, out.units[k], t_sync, tk.t_min,
+                                 tk.t_begin, tk.t_precision, sync.precision, out.dof[k], prof, none);
       out.profile[k] = gen::type4::profile_name(prof);
     } else {
       gen::type2::Profile prof{};
-      s = type2::step2(q, t_sync, out.dof[k], prof);
+      const NoProbe none;
+      s = type2::step2_in(type2::GeneratedTrees{}, q, out.units[k], t_sync, out.dof[k], prof, none);
       out.profile[k] = gen::type2::profile_name(prof);
     }
     if (s != Status::ok) {
@@ -138,6 +151,14 @@ Result calculate(const Input<N, T>& in, Trajectory<N, T>& out, Diagnostic& diag)
     }
   }
   return Result::finished;
+}
+}  // namespace detail
+
+// Calculate the trajectory for `in`. On success returns Result::finished and fills `out`; on
+// failure returns an error and describes it in `diag`. Allocates nothing; throws nothing.
+template <std::size_t N, class T>
+Result calculate(const Input<N, T>& in, Trajectory<N, T>& out, Diagnostic& diag) noexcept {
+  return detail::calculate_in<N, T>(in, out, diag, nullptr);
 }
 
 }  // namespace otg

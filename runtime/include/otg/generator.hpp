@@ -13,7 +13,9 @@
 // Replanning::every_cycle: Steps 1 and 2 run in every cycle from the fed-back state (the paper's
 // loop). The fed-back position carries its own rounding (up to ulp(p) / 2 per cycle), and the
 // trajectory follows it, so the time left drifts by at most about cycles * ulp(p) / (2 |v|) plus
-// the calculation's own time precision (README, "Online generator").
+// the calculation's own time precision (README, "Online generator"). A fed-back state is solved
+// in the units of the calculation it came from (units_for), so that the tolerances keep the
+// scale of the motion whose rounding the state carries while its remaining path shrinks.
 #pragma once
 
 #include <cstddef>
@@ -32,16 +34,15 @@ class Generator {
  public:
   // N > 0: the DOF count is N. N = 0: pass the DOF count.
   explicit Generator(T cycle_time, std::size_t dofs = N, Replanning mode = Replanning::on_change)
-      : cycle_(cycle_time), mode_(mode), traj_(dofs), expected_(dofs) {}
+      : cycle_(cycle_time), mode_(mode), traj_(dofs), expected_(dofs) {
+    detail::init<Units, N>(chain_, dofs, Units{});
+  }
   Generator(T cycle_time, Replanning mode) requires(N > 0) : Generator(cycle_time, N, mode) {}
 
   T cycle_time() const noexcept { return cycle_; }
   Replanning replanning() const noexcept { return mode_; }
-  // Takes effect from the next update(); switching to every_cycle recalculates in that cycle.
-  void set_replanning(Replanning mode) noexcept {
-    mode_ = mode;
-    if (mode == Replanning::every_cycle) planned_ = false;
-  }
+  // Takes effect from the next update().
+  void set_replanning(Replanning mode) noexcept { mode_ = mode; }
   // The next update() calculates anew whatever its input.
   void reset() noexcept { planned_ = false; }
 
@@ -50,11 +51,13 @@ class Generator {
   // anew). on_change: past the end of the trajectory the state moves on with the target velocity
   // (and the result stays finished) until the input changes.
   Result update(const Input<N, T>& in, Output<N, T>& out) noexcept {
-    if (planned_ && continues(in)) {
+    const bool fed_back = planned_ && continues(in);
+    if (fed_back && mode_ == Replanning::on_change) {
       ++cycles_;
     } else {
+      if (fed_back) chain_ = traj_.units;  // same size: no allocation
       planned_ = false;
-      const Result r = calculate(in, traj_, diag_);
+      const Result r = detail::calculate_in<N, T>(in, traj_, diag_, fed_back ? &chain_ : nullptr);
       if (r != Result::finished) return r;
       cycles_ = 0;
     }
@@ -70,7 +73,7 @@ class Generator {
     if (!(out.duration > T(0))) out.duration = T(0);
     out.new_calculation = cycles_ == 0;
     out.time_since_calculation = elapsed;
-    if (mode_ == Replanning::on_change) remember(in, out);
+    remember(in, out);
     // finished when the target is reached within this cycle; the time left is compared with a
     // rounding tolerance, since in every_cycle mode it is the difference of times accumulated
     // over many cycles
@@ -120,6 +123,7 @@ class Generator {
   Replanning mode_;
   Trajectory<N, T> traj_;
   Input<N, T> expected_;
+  DofVector<Units, N> chain_;  // every_cycle: the units of the calculation fed back
   bool planned_ = false;
   unsigned long long cycles_ = 0;  // cycles since the calculation of traj_
   Diagnostic diag_{};

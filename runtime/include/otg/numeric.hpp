@@ -14,10 +14,10 @@
 
 namespace otg::num {
 
-// Type II's solvers run in the units of their DOF (units.hpp), where the motion's path, speed
-// and duration are of order 1: the floor of 1 in scale_of, tol, loose_tol and precision is "of
-// order the motion" there. (Type IV's still run in the caller's units: README, "Open".) Code
-// that works in the caller's units (synchronization) uses rounding(), which has no floor.
+// The solvers of both families run in the units of their DOF (units.hpp), where the motion's
+// path, speed and duration are of order 1: the floor of 1 in scale_of, tol, loose_tol and
+// precision is "of order the motion" there. Code that works in the caller's units
+// (synchronization) uses rounding(), which has no floor.
 
 // Rounding tolerance relative to |x| alone (256 ulps), for quantities in the caller's units.
 template <class T>

@@ -7,6 +7,7 @@
 #include <otg/dof_trajectory.hpp>
 #include <otg/parameters.hpp>
 #include <otg/sync.hpp>
+#include <otg/units.hpp>
 
 namespace otg {
 
@@ -18,6 +19,7 @@ struct Trajectory {
   DofVector<const char*, N> profile;   // Step 2 profile name per DOF ("" when not selected)
   DofVector<const char*, N> profile_min;  // Step 1 (tree 1A) profile name per DOF
   DofVector<MotionState<T>, N> hold;   // state of a DOF that is not selected (kept as given)
+  DofVector<Units, N> units;           // the units each selected DOF was solved in (units.hpp)
 
   explicit Trajectory(std::size_t dofs = N) {
     detail::init<DofTiming<T>, N>(timing, dofs, DofTiming<T>{});
@@ -25,6 +27,7 @@ struct Trajectory {
     detail::init<const char*, N>(profile, dofs, "");
     detail::init<const char*, N>(profile_min, dofs, "");
     detail::init<MotionState<T>, N>(hold, dofs, MotionState<T>{});
+    detail::init<Units, N>(units, dofs, Units{});
   }
 
   std::size_t dofs() const noexcept { return dof.size(); }

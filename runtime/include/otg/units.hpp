@@ -108,6 +108,18 @@ Units units_of(const DofProblem<T>& q) {
   return u;
 }
 
+// The units to solve q in when its state continues a motion that was solved in `chain` (the
+// online loop's fed-back state, Replanning::every_cycle): the chain's, as long as q's path and
+// speed fit in them (q's own units are then the same or finer), else q's own. The solvers'
+// tolerance floors are of order one unit; the fed-back state carries the rounding of the motion
+// that produced it, on that motion's scale, and in the chain's units its decisions see that
+// rounding as they saw it in the cycles before, as the motion's path shrinks to nothing.
+template <class T>
+Units units_for(const DofProblem<T>& q, const Units& chain) {
+  const Units own = units_of(q);
+  return own.len <= chain.len && own.len - own.time <= chain.len - chain.time ? chain : own;
+}
+
 // Bound of the velocities (normalized units) and factor of the accelerations that count as out
 // of reach: a limit beyond is never active.
 inline constexpr double kReachBound = 64;
@@ -145,6 +157,17 @@ DofProblem<T> normalized(const DofProblem<T>& q, const Units& u) {
 template <class T>
 DofProblem<T> normalized(const DofProblem<T>& q) {
   return normalized(q, units_of(q));
+}
+
+// Step 1 of either family in the units u: `solve` runs the trees on the normalized problem; its
+// times (t_min, t_begin, t_end) are converted back (exact: powers of two).
+template <class T, class Solve>
+auto step1_in_units(const DofProblem<T>& q, const Units& u, const Solve& solve) {
+  auto r = solve(normalized(q, u));
+  r.t_min = from_units(r.t_min, u.time);
+  r.t_begin = from_units(r.t_begin, u.time);
+  r.t_end = from_units(r.t_end, u.time);
+  return r;
 }
 
 // Segments solved in units u, in the caller's units (exact: powers of two).

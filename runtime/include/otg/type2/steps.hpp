@@ -106,16 +106,19 @@ DofStep1<T> step1_normalized(const Trees& trees, const DofProblem<T>& q, P1A& pa
   return r;
 }
 
-// The trees run on the problem in its own units (units.hpp); the times are converted back.
+// The trees run on the problem in the units u (units.hpp: its own, units_of, or coarser ones,
+// units_for); the times are converted back.
 template <class Trees, class T, class P1A, class P1B, class P1C>
-DofStep1<T> step1(const Trees& trees, const DofProblem<T>& q_caller, P1A& pa, P1B& pb, P1C& pc) {
-  const Units u = units_of(q_caller);
-  const DofProblem<T> q = normalized(q_caller, u);
-  DofStep1<T> r = step1_normalized(trees, q, pa, pb, pc);
-  r.t_min = from_units(r.t_min, u.time);
-  r.t_begin = from_units(r.t_begin, u.time);
-  r.t_end = from_units(r.t_end, u.time);
-  return r;
+DofStep1<T> step1_in(const Trees& trees, const DofProblem<T>& q_caller, const Units& u, P1A& pa,
+                     P1B& pb, P1C& pc) {
+  return step1_in_units(q_caller, u, [&](const DofProblem<T>& q) {
+    return step1_normalized(trees, q, pa, pb, pc);
+  });
+}
+
+template <class Trees, class T, class P1A, class P1B, class P1C>
+DofStep1<T> step1(const Trees& trees, const DofProblem<T>& q, P1A& pa, P1B& pb, P1C& pc) {
+  return step1_in(trees, q, units_of(q), pa, pb, pc);
 }
 
 template <class T, class P1A = const NoProbe, class P1B = const NoProbe, class P1C = const NoProbe>
@@ -154,11 +157,10 @@ Status step2_normalized(const Trees& trees, const DofProblem<T>& q, const T& t_s
   return Status::no_solution;
 }
 
-// Solved in the problem's own units (units.hpp); the segments are converted back exactly.
+// Solved in the units u (as step1_in); the segments are converted back exactly.
 template <class Trees, class T, class Probe>
-Status step2(const Trees& trees, const DofProblem<T>& q_caller, const T& t_sync,
-             DofTrajectory<T>& traj, Profile& profile, Probe& probe) {
-  const Units u = units_of(q_caller);
+Status step2_in(const Trees& trees, const DofProblem<T>& q_caller, const Units& u, const T& t_sync,
+                DofTrajectory<T>& traj, Profile& profile, Probe& probe) {
   const Status s = step2_normalized(trees, normalized(q_caller, u), to_units(t_sync, u.time), traj,
                                     profile, probe);
   from_units(traj, u);
@@ -167,6 +169,12 @@ Status step2(const Trees& trees, const DofProblem<T>& q_caller, const T& t_sync,
     traj.end = {q_caller.pt, q_caller.vt, T(0)};
   }
   return s;
+}
+
+template <class Trees, class T, class Probe>
+Status step2(const Trees& trees, const DofProblem<T>& q, const T& t_sync, DofTrajectory<T>& traj,
+             Profile& profile, Probe& probe) {
+  return step2_in(trees, q, units_of(q), t_sync, traj, profile, probe);
 }
 
 template <class T, class Probe = const NoProbe>

@@ -100,8 +100,10 @@ struct Context : PhaseLog<T> {
     // dropped triangles that move t_min by 2.5e-8 s
     c.eps_v = num::relative_precision(T(q.vmax + abs(q.v) + abs(q.vt) + q.a * q.a / q.jmax));
     c.vtol = half_velocity_tol(q.vmax, q.amax, q.jmax, c.eps_v);
-    c.eps_p = num::precision(T(1 + abs(q.p) + abs(q.pt) + (v_peak + abs(q.vt) + q.vmax) *
-                                   (2 * q.vmax / q.amax + 2 * q.amax / q.jmax + brake)));
+    // q is in the DOF's own units (units.hpp), where the limits out of the motion's reach are
+    // lowered: each ratio below is bounded by the motion's own scales, none by an unused limit
+    c.eps_p = num::relative_precision(T(abs(q.p) + abs(q.pt) + (v_peak + abs(q.vt) + q.vmax) *
+                                            (2 * q.vmax / q.amax + 2 * q.amax / q.jmax + brake)));
     return c;
   }
 

@@ -11,6 +11,7 @@
 #include <otg/status.hpp>
 #include <otg/tree_support.hpp>
 #include <otg/type4/context.hpp>
+#include <otg/units.hpp>
 #include <otg/type4/step1_solvers.hpp>
 #include <otg/type4/step2_solvers.hpp>
 
@@ -121,11 +122,12 @@ TreeTime<T> run_time_tree(const TreeT& tree, const DofProblem<T>& q, Probe& prob
   return r;
 }
 
-// Step 2 of one DOF (below); `exact`, if given, tells whether the trajectory returned ends on the
-// target within the precision of the problem (otherwise it is the best inexact one).
+// Step 2 of one DOF in its own units (below); `exact`, if given, tells whether the trajectory
+// returned ends on the target within the precision of the problem (otherwise it is the best
+// inexact one).
 template <class Trees, class T, class Probe>
-Status step2(const Trees& trees, const DofProblem<T>& q, const T& t_sync, DofTrajectory<T>& traj,
-             Profile& profile, Probe& probe, bool* exact = nullptr);
+Status step2_normalized(const Trees& trees, const DofProblem<T>& q, const T& t_sync,
+                        DofTrajectory<T>& traj, Profile& profile, Probe& probe, bool* exact);
 
 template <class T>
 struct DofStep1 {
@@ -139,7 +141,7 @@ struct DofStep1 {
 };
 
 template <class Trees, class T, class P1A, class P1B, class P1C>
-DofStep1<T> step1(const Trees& trees, const DofProblem<T>& q, P1A& pa, P1B& pb, P1C& pc) {
+DofStep1<T> step1_normalized(const Trees& trees, const DofProblem<T>& q, P1A& pa, P1B& pb, P1C& pc) {
   DofStep1<T> r;
   FamilyMemo<T> memo;
   const auto a = run_time_tree(trees.t1a, q, pa, -std::numeric_limits<T>::infinity(), Profile::None, &memo);
@@ -170,7 +172,7 @@ DofStep1<T> step1(const Trees& trees, const DofProblem<T>& q, P1A& pa, P1B& pb, 
     Profile prof{};
     const NoProbe n;
     bool exact = false;
-    return step2(trees, q, T(t0 + (t1 - t0) / 2), traj, prof, n, &exact) == Status::ok && exact;
+    return step2_normalized(trees, q, T(t0 + (t1 - t0) / 2), traj, prof, n, &exact) == Status::ok && exact;
   };
   if (b.status == Status::ok && c.status == Status::ok && b.lone_ramp_root && c.profile != Profile::None &&
       c.time > b.time && reached_midway(b.time, c.time))
@@ -209,6 +211,21 @@ DofStep1<T> step1(const Trees& trees, const DofProblem<T>& q, P1A& pa, P1B& pb, 
     r.profile_end = reopened ? b.profile : c.profile;
   }
   return r;
+}
+
+// The trees run on the problem in the units u (units.hpp: its own, units_of, or coarser ones,
+// units_for); the times are converted back.
+template <class Trees, class T, class P1A, class P1B, class P1C>
+DofStep1<T> step1_in(const Trees& trees, const DofProblem<T>& q_caller, const Units& u, P1A& pa,
+                     P1B& pb, P1C& pc) {
+  return step1_in_units(q_caller, u, [&](const DofProblem<T>& q) {
+    return step1_normalized(trees, q, pa, pb, pc);
+  });
+}
+
+template <class Trees, class T, class P1A, class P1B, class P1C>
+DofStep1<T> step1(const Trees& trees, const DofProblem<T>& q, P1A& pa, P1B& pb, P1C& pc) {
+  return step1_in(trees, q, units_of(q), pa, pb, pc);
 }
 
 template <class T, class P1A = const NoProbe, class P1B = const NoProbe, class P1C = const NoProbe>
@@ -308,8 +325,8 @@ void retime(DofTrajectory<T>& traj, const T& at, const T& t_sync, const T& amax)
 // Step 2 of one DOF: the profile reaching (pt, vt, 0) exactly at t_sync, written to `traj`. The
 // leaf's candidates are tried in order; the first that has a solution is taken.
 template <class Trees, class T, class Probe>
-Status step2(const Trees& trees, const DofProblem<T>& q, const T& t_sync, DofTrajectory<T>& traj,
-             Profile& profile, Probe& probe, bool* exact) {
+Status step2_normalized(const Trees& trees, const DofProblem<T>& q, const T& t_sync,
+                        DofTrajectory<T>& traj, Profile& profile, Probe& probe, bool* exact) {
   traj.clear();
   Context<T> c = Context<T>::from(q, t_sync);
   c.sink = &traj;
@@ -386,26 +403,76 @@ Status step2(const Trees& trees, const DofProblem<T>& q, const T& t_sync, DofTra
 // t_sync), the instants tol(t_sync) and t_precision later, retimed the same way. This is what
 // otg::calculate runs.
 template <class Trees, class T, class Probe>
-Status step2_synced(const Trees& trees, const DofProblem<T>& q, const T& t_sync, const T& t_min,
-                    const T& t_begin, const T& t_precision, const T& sync_precision,
-                    DofTrajectory<T>& traj, Profile& profile, Probe& probe) {
-  Status s = step2(trees, q, t_sync, traj, profile, probe);
+Status step2_synced_normalized(const Trees& trees, const DofProblem<T>& q, const T& t_sync,
+                               const T& t_min, const T& t_begin, const T& t_precision,
+                               const T& sync_precision, DofTrajectory<T>& traj, Profile& profile,
+                               Probe& probe) {
+  Status s = step2_normalized(trees, q, t_sync, traj, profile, probe, nullptr);
   const T slack = t_precision + sync_precision + num::tol(t_sync);
   for (const T& anchor : {t_begin, t_min}) {
     if (!(anchor > T(0)) || t_sync < anchor) continue;
     for (const T& at : {anchor, T(anchor - num::tol(anchor))}) {
       if (s == Status::ok || !(t_sync - at <= slack + num::tol(anchor)) || !(at > T(0))) continue;
-      s = step2(trees, q, at, traj, profile, probe);
+      s = step2_normalized(trees, q, at, traj, profile, probe, nullptr);
       if (s == Status::ok) retime(traj, at, t_sync, q.amax);
     }
   }
   for (const T& later : {num::tol(t_sync), t_precision}) {
     if (s == Status::ok || !(later > T(0))) continue;
     const T at = t_sync + later;
-    s = step2(trees, q, at, traj, profile, probe);
+    s = step2_normalized(trees, q, at, traj, profile, probe, nullptr);
     if (s == Status::ok) retime(traj, at, t_sync, q.amax);
   }
   return s;
+}
+
+// The trajectory of one DOF in the caller's units from the same steps in its own (units.hpp).
+template <class T>
+void to_caller(DofTrajectory<T>& traj, const DofProblem<T>& q_caller, const T& t_sync, const Units& u,
+               Status s) {
+  from_units(traj, u);
+  if (s == Status::ok) {
+    traj.duration = t_sync;
+    traj.end = {q_caller.pt, q_caller.vt, T(0)};
+  }
+}
+
+// Step 2 and step2_synced, solved in the units u (as step1_in); the segments are converted back
+// exactly.
+template <class Trees, class T, class Probe>
+Status step2_in(const Trees& trees, const DofProblem<T>& q_caller, const Units& u, const T& t_sync,
+                DofTrajectory<T>& traj, Profile& profile, Probe& probe, bool* exact = nullptr) {
+  const Status s = step2_normalized(trees, normalized(q_caller, u), to_units(t_sync, u.time), traj,
+                                    profile, probe, exact);
+  to_caller(traj, q_caller, t_sync, u, s);
+  return s;
+}
+
+template <class Trees, class T, class Probe>
+Status step2(const Trees& trees, const DofProblem<T>& q, const T& t_sync, DofTrajectory<T>& traj,
+             Profile& profile, Probe& probe, bool* exact = nullptr) {
+  return step2_in(trees, q, units_of(q), t_sync, traj, profile, probe, exact);
+}
+
+template <class Trees, class T, class Probe>
+Status step2_synced_in(const Trees& trees, const DofProblem<T>& q_caller, const Units& u,
+                       const T& t_sync, const T& t_min, const T& t_begin, const T& t_precision,
+                       const T& sync_precision, DofTrajectory<T>& traj, Profile& profile,
+                       Probe& probe) {
+  const Status s = step2_synced_normalized(
+      trees, normalized(q_caller, u), to_units(t_sync, u.time), to_units(t_min, u.time),
+      to_units(t_begin, u.time), to_units(t_precision, u.time), to_units(sync_precision, u.time),
+      traj, profile, probe);
+  to_caller(traj, q_caller, t_sync, u, s);
+  return s;
+}
+
+template <class Trees, class T, class Probe>
+Status step2_synced(const Trees& trees, const DofProblem<T>& q, const T& t_sync, const T& t_min,
+                    const T& t_begin, const T& t_precision, const T& sync_precision,
+                    DofTrajectory<T>& traj, Profile& profile, Probe& probe) {
+  return step2_synced_in(trees, q, units_of(q), t_sync, t_min, t_begin, t_precision,
+                         sync_precision, traj, profile, probe);
 }
 
 template <class T, class Probe = const NoProbe>

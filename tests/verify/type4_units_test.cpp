@@ -1,0 +1,150 @@
+// Type IV in the DOF's own units (runtime/include/otg/units.hpp), issue 21:
+//  - the answer does not depend on the units: a problem whose lengths and times are scaled by
+//    powers of two gives the scaled result bit for bit (Step 1's times and profiles, Step 2's
+//    segments with their durations), on the verifier's hard problems (type4_inputs.hpp);
+//  - the reproducers of the issue where tolerances built on the limits' ratios (vmax amax / jmax
+//    ~ 1e12 m) took a far target as reached: rest to rest under the jerk limit alone, in closed
+//    form T = (32 d / jmax)^(1/3) (two triangles of jerk-limited acceleration each way);
+//  - the online loop recalculated every cycle (Replanning::every_cycle) solves each fed-back
+//    state in the units of the calculation it came from (units_for): a scaled run gives the
+//    scaled states bit for bit.
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+#include <rapidcheck.h>
+#include <rapidcheck/gtest.h>
+
+#include <otg/otg.hpp>
+#include <otg/verify/type4_inputs.hpp>
+
+namespace {
+
+namespace t4 = otg::verify::type4;
+
+struct Scale {
+  double len, time;
+  double v() const { return len / time; }
+  double a() const { return len / (time * time); }
+  double j() const { return len / (time * time * time); }
+};
+
+otg::DofProblem<double> scaled(const otg::DofProblem<double>& q, const Scale& s) {
+  return {q.p * s.len,  q.v * s.v(),    q.a * s.a(),    q.pt * s.len,
+          q.vt * s.v(), q.vmax * s.v(), q.amax * s.a(), q.jmax * s.j()};
+}
+
+RC_GTEST_PROP(Type4Units, PowerOfTwoUnitsGiveTheScaledResultBitForBit, ()) {
+  const t4::Draw d = *t4::problems();
+  const Scale s{std::ldexp(1.0, *rc::gen::inRange(-20, 21)), std::ldexp(1.0, *rc::gen::inRange(-12, 13))};
+  const otg::DofProblem<double> q{d.p, d.v, d.a, d.pt, d.vt, d.vmax, d.amax, d.jmax};
+  const auto qs = scaled(q, s);
+  const auto r = otg::type4::step1(q), rs = otg::type4::step1(qs);
+  RC_ASSERT(r.status == rs.status);
+  if (r.status != otg::Status::ok) return;
+  RC_ASSERT(rs.t_min == r.t_min * s.time);
+  RC_ASSERT(rs.profile_min == r.profile_min);
+  RC_ASSERT(rs.has_interval == r.has_interval);
+  RC_ASSERT(rs.t_begin == r.t_begin * s.time);
+  RC_ASSERT(rs.t_end == r.t_end * s.time);
+  const double t = r.t_min * (1 + *rc::gen::element(0.0, 0.5, 3.0));
+  otg::DofTrajectory<double> tr, trs;
+  otg::gen::type4::Profile p{}, ps{};
+  const auto st = otg::type4::step2(q, t, tr, p), sts = otg::type4::step2(qs, t * s.time, trs, ps);
+  RC_ASSERT(st == sts);
+  if (st != otg::Status::ok) return;
+  RC_ASSERT(p == ps);
+  RC_ASSERT(tr.count == trs.count);
+  for (int i = 0; i < tr.count; ++i) {
+    const auto& g = tr.segments[static_cast<std::size_t>(i)];
+    const auto& h = trs.segments[static_cast<std::size_t>(i)];
+    RC_ASSERT(h.t0 == g.t0 * s.time);
+    RC_ASSERT(h.duration == g.duration * s.time);
+    RC_ASSERT(h.p == g.p * s.len);
+    RC_ASSERT(h.v == g.v * s.v());
+    RC_ASSERT(h.a == g.a * s.a());
+    RC_ASSERT(h.j == g.j * s.j());
+  }
+}
+
+// Rest to rest over d with limits no profile reaches: T = (32 d / jmax)^(1/3); the velocity peaks
+// at jmax (T/4)^2 and the acceleration at jmax T / 4, both below their limits here.
+void expect_jerk_only_rest_to_rest(double d, double vmax, double amax, double jmax) {
+  otg::Input<1> in;
+  in.target_position[0] = d;
+  in.max_velocity[0] = vmax;
+  in.max_acceleration[0] = amax;
+  in.max_jerk[0] = jmax;
+  otg::Trajectory<1> tr;
+  otg::Diagnostic diag;
+  ASSERT_EQ(otg::calculate(in, tr, diag), otg::Result::finished) << otg::error_code_name(diag.code);
+  const double T = std::cbrt(32 * d / jmax);
+  ASSERT_LT(jmax * T * T / 16, vmax);
+  ASSERT_LT(jmax * T / 4, amax);
+  EXPECT_NEAR(tr.duration, T, 1e-12 * T);
+  EXPECT_FALSE(tr.timing[0].has_interval);
+  // halfway it is halfway, at the peak velocity and zero acceleration (symmetry)
+  const auto mid = tr.at(0, T / 2);
+  EXPECT_NEAR(mid.p, d / 2, 1e-9 * d);
+  EXPECT_NEAR(mid.v, jmax * T * T / 16, 1e-9 * jmax * T * T / 16);
+  EXPECT_NEAR(mid.a, 0, 1e-9 * jmax * T / 4);
+  const auto end = tr.at(0, tr.duration);
+  EXPECT_EQ(end.p, d);
+  EXPECT_EQ(end.v, 0);
+}
+
+TEST(Type4Units, FarTargetUnderATinyJerkLimitIsNotReached) {
+  // issue 21, reproducer 1: 100 km with jmax = 1e-6 took 0 s (eps_p ~ vmax amax / jmax = 1e18)
+  expect_jerk_only_rest_to_rest(100000, 1e6, 1e6, 1e-6);
+}
+
+TEST(Type4Units, ShortTargetUnderATinyJerkLimitIsNotReached) {
+  // issue 21, reproducer 2 (215.16 s)
+  expect_jerk_only_rest_to_rest(0.31125581512172013, 67.309367779600933, 112785.01474611697, 1e-6);
+}
+
+// The online loop, recalculated every cycle, on a 2-DOF problem and the same in units 2^10
+// longer and 2^-3 as fast: the scaled run's outputs are the scaled outputs, bit for bit, in
+// every cycle to the end (each fed-back state solved in the units it came from).
+TEST(Type4Units, EveryCycleLoopIsScaleInvariant) {
+  const Scale s{std::ldexp(1.0, 10), std::ldexp(1.0, 3)};
+  otg::Input<2> in;
+  in.current_position = {0.2, -1.5};
+  in.current_velocity = {0.3, 0.8};
+  in.current_acceleration = {-0.4, 0.2};
+  in.target_position = {1.7, 0.9};
+  in.target_velocity = {0.25, 0.0};
+  in.max_velocity = {1.0, 1.2};
+  in.max_acceleration = {1.5, 0.9};
+  in.max_jerk = {4.0, 2.5};
+  otg::Input<2> ins = in;
+  for (std::size_t k = 0; k < 2; ++k) {
+    const auto q = scaled({in.current_position[k], in.current_velocity[k], in.current_acceleration[k],
+                           in.target_position[k], in.target_velocity[k], in.max_velocity[k],
+                           in.max_acceleration[k], in.max_jerk[k]}, s);
+    ins.current_position[k] = q.p; ins.current_velocity[k] = q.v; ins.current_acceleration[k] = q.a;
+    ins.target_position[k] = q.pt; ins.target_velocity[k] = q.vt; ins.max_velocity[k] = q.vmax;
+    ins.max_acceleration[k] = q.amax; ins.max_jerk[k] = q.jmax;
+  }
+  otg::Generator<2> gen(0.001, otg::Replanning::every_cycle), gens(0.001 * s.time, otg::Replanning::every_cycle);
+  otg::Output<2> out, outs;
+  otg::Result r = otg::Result::working, rs = r;
+  int c = 0;
+  for (; r == otg::Result::working && c < 100000; ++c) {
+    r = gen.update(in, out);
+    rs = gens.update(ins, outs);
+    ASSERT_EQ(r, rs) << c;
+    ASSERT_EQ(outs.duration, out.duration * s.time) << c;
+    for (std::size_t k = 0; k < 2; ++k) {
+      ASSERT_EQ(outs.new_position[k], out.new_position[k] * s.len) << c;
+      ASSERT_EQ(outs.new_velocity[k], out.new_velocity[k] * s.v()) << c;
+      ASSERT_EQ(outs.new_acceleration[k], out.new_acceleration[k] * s.a()) << c;
+    }
+    out.pass_to_input(in);
+    outs.pass_to_input(ins);
+  }
+  EXPECT_EQ(r, otg::Result::finished);
+  EXPECT_GT(c, 1000);
+}
+
+}  // namespace
