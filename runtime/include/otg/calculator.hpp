@@ -53,12 +53,12 @@ DofProblem<T> problem_of(const Input<N, T>& in, std::size_t k) noexcept {
 // velocities vanish (a double root), by amax dt^2 / 4; both are kept within the position
 // precision, which Step 2 allows on top of the eps_p a state may lie off a surface. Each DOF is
 // solved in its own units (units.hpp), and so is its precision.
+// q: the problem in the units u it is solved in (normalized); the precision is in the caller's.
 template <class T>
-T time_precision(const DofProblem<T>& q_caller, const Units& u) noexcept {
+T time_precision_normalized(const DofProblem<T>& q, const Units& u) noexcept {
   using std::abs;
   using std::sqrt;
-  const DofProblem<T> q = normalized(q_caller, u);
-  const T eps_p = num::is_finite(q.jmax) ? type4::Context<T>::from(q).eps_p
+  const T eps_p = num::is_finite(q.jmax) ? type4::Context<T>::position_precision(q)
                                          : type2::Context<T>::from(q).eps_p;
   const T speed = abs(q.v) > abs(q.vt) ? T(abs(q.v)) : T(abs(q.vt));
   const T at_root = 2 * sqrt(T(eps_p / q.amax));
@@ -67,7 +67,8 @@ T time_precision(const DofProblem<T>& q_caller, const Units& u) noexcept {
 
 template <class T>
 T time_precision(const DofProblem<T>& q) noexcept {
-  return time_precision(q, units_of(q));
+  const Units u = units_of(q);
+  return time_precision_normalized(normalized(q, u), u);
 }
 
 namespace detail {
@@ -99,12 +100,15 @@ Result calculate_in(const Input<N, T>& in, Trajectory<N, T>& out, Diagnostic& di
     const DofProblem<T> q = detail::problem_of(in, k);
     const Units u = chain && k < chain->size() ? units_for(q, (*chain)[k]) : units_of(q);
     out.units[k] = u;
+    const DofProblem<T> qn = normalized(q, u);
     const NoProbe none;
     const Status status =
         num::is_finite(q.jmax)
-            ? detail::take_step1(type4::step1_in(type4::GeneratedTrees{}, q, u, none, none, none),
+            ? detail::take_step1(step1_to_caller(type4::step1_normalized(type4::GeneratedTrees{},
+                                                                         qn, none, none, none), u),
                                  tk, out.profile_min[k])
-            : detail::take_step1(type2::step1_in(type2::GeneratedTrees{}, q, u, none, none, none),
+            : detail::take_step1(step1_to_caller(type2::step1_normalized(type2::GeneratedTrees{},
+                                                                         qn, none, none, none), u),
                                  tk, out.profile_min[k]);
     if (status != Status::ok) {
       tk = DofTiming<T>{};
@@ -113,7 +117,7 @@ Result calculate_in(const Input<N, T>& in, Trajectory<N, T>& out, Diagnostic& di
       return Result::error_no_solution;
     }
     tk.enabled = true;
-    tk.t_precision = time_precision(q, u);
+    tk.t_precision = time_precision_normalized(qn, u);
   }
   const SyncTime<T> sync = synchronize<T>(n, [&](std::size_t k) -> const DofTiming<T>& {
     return out.timing[k];

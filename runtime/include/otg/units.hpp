@@ -10,7 +10,10 @@
 // follow the motion rather than a limit ratio it does not use.
 #pragma once
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <type_traits>
 
 #include <otg/dof_trajectory.hpp>
 #include <otg/problem.hpp>
@@ -29,22 +32,50 @@ int exponent_of(const T& x) {
   using std::frexp;
   using std::isfinite;
   if (!(x > T(0)) || !static_cast<bool>(isfinite(x))) return 0;
+  if constexpr (std::is_same_v<T, double>) {  // a normal double: its exponent bits
+    const int biased = static_cast<int>((std::bit_cast<std::uint64_t>(x) >> 52) & 0x7ff);
+    if (biased > 0) return biased - 1022;
+  }
   int e = 0;
   (void)frexp(T(x), &e);
   return e;
 }
 }  // namespace units_detail
 
+// 2^e (exact). For double by its bit pattern, in the normal range: ldexp is a library call.
+template <class T>
+T pow2(int e) {
+  if constexpr (std::is_same_v<T, double>) {
+    if (e >= -1022 && e <= 1023) return std::bit_cast<double>(std::uint64_t(e + 1023) << 52);
+  }
+  using std::ldexp;
+  return ldexp(T(1), e);
+}
+
+// A product with a power of two rounds exactly as ldexp does: exact unless it under- or
+// overflows.
 template <class T>
 T to_units(const T& x, int e) {
-  using std::ldexp;
-  return ldexp(T(x), -e);
+  return x * pow2<T>(-e);
 }
 template <class T>
 T from_units(const T& x, int e) {
-  using std::ldexp;
-  return ldexp(T(x), e);
+  return x * pow2<T>(e);
 }
+
+// The factors 2^e of length, time, velocity, acceleration and jerk of units u (sign +1: from u
+// to the caller's units; -1: to u).
+template <class T>
+struct UnitFactors {
+  T len, time, v, a, j;
+  UnitFactors(const Units& u, int sign) {
+    len = pow2<T>(sign * u.len);
+    time = pow2<T>(sign * u.time);
+    v = pow2<T>(sign * (u.len - u.time));
+    a = pow2<T>(sign * (u.len - 2 * u.time));
+    j = pow2<T>(sign * (u.len - 3 * u.time));
+  }
+};
 
 // Time to stop from speed w (>= 0) at rest acceleration: Type II w / amax; Type IV a triangle
 // of jerk 2 sqrt(w / jmax), or a trapezoid w / amax + amax / jmax once it reaches amax.
@@ -132,22 +163,22 @@ inline constexpr double kReachBound = 64;
 // solvers' scales follow the motion.
 template <class T>
 DofProblem<T> normalized(const DofProblem<T>& q, const Units& u) {
-  const int v_e = u.len - u.time, a_e = u.len - 2 * u.time, j_e = u.len - 3 * u.time;
+  const UnitFactors<T> f(u, -1);
   DofProblem<T> n;
-  n.p = to_units(q.p, u.len);
-  n.pt = to_units(q.pt, u.len);
-  n.v = to_units(q.v, v_e);
-  n.vt = to_units(q.vt, v_e);
-  n.a = to_units(q.a, a_e);
-  n.vmax = to_units(q.vmax, v_e);
-  n.amax = to_units(q.amax, a_e);
-  n.jmax = to_units(q.jmax, j_e);
+  n.p = q.p * f.len;
+  n.pt = q.pt * f.len;
+  n.v = q.v * f.v;
+  n.vt = q.vt * f.v;
+  n.a = q.a * f.a;
+  n.vmax = q.vmax * f.v;
+  n.amax = q.amax * f.a;
+  n.jmax = q.jmax * f.j;
   using std::abs;
   using std::isfinite;
   using std::sqrt;
   const T bound(kReachBound);
   if (n.vmax > bound) n.vmax = bound;
-  if (static_cast<bool>(isfinite(n.jmax))) {
+  if (static_cast<bool>(isfinite(n.jmax)) && n.amax > bound * abs(n.a)) {
     const T a_bound = bound * (abs(n.a) + 4 * sqrt(n.jmax));
     if (n.amax > a_bound) n.amax = a_bound;
   }
@@ -159,11 +190,10 @@ DofProblem<T> normalized(const DofProblem<T>& q) {
   return normalized(q, units_of(q));
 }
 
-// Step 1 of either family in the units u: `solve` runs the trees on the normalized problem; its
-// times (t_min, t_begin, t_end) are converted back (exact: powers of two).
-template <class T, class Solve>
-auto step1_in_units(const DofProblem<T>& q, const Units& u, const Solve& solve) {
-  auto r = solve(normalized(q, u));
+// Step 1's result of either family (t_min, t_begin, t_end) from the units u to the caller's
+// (exact: powers of two).
+template <class Step1>
+Step1 step1_to_caller(Step1 r, const Units& u) {
   r.t_min = from_units(r.t_min, u.time);
   r.t_begin = from_units(r.t_begin, u.time);
   r.t_end = from_units(r.t_end, u.time);
@@ -173,20 +203,20 @@ auto step1_in_units(const DofProblem<T>& q, const Units& u, const Solve& solve) 
 // Segments solved in units u, in the caller's units (exact: powers of two).
 template <class T>
 void from_units(DofTrajectory<T>& tr, const Units& u) {
-  const int v_e = u.len - u.time, a_e = u.len - 2 * u.time, j_e = u.len - 3 * u.time;
+  const UnitFactors<T> f(u, +1);
   for (int k = 0; k < tr.count; ++k) {
     Segment<T>& s = tr.segments[static_cast<std::size_t>(k)];
-    s.t0 = from_units(s.t0, u.time);
-    s.duration = from_units(s.duration, u.time);
-    s.p = from_units(s.p, u.len);
-    s.v = from_units(s.v, v_e);
-    s.a = from_units(s.a, a_e);
-    s.j = from_units(s.j, j_e);
+    s.t0 *= f.time;
+    s.duration *= f.time;
+    s.p *= f.len;
+    s.v *= f.v;
+    s.a *= f.a;
+    s.j *= f.j;
   }
-  tr.duration = from_units(tr.duration, u.time);
-  tr.end.p = from_units(tr.end.p, u.len);
-  tr.end.v = from_units(tr.end.v, v_e);
-  tr.end.a = from_units(tr.end.a, a_e);
+  tr.duration *= f.time;
+  tr.end.p *= f.len;
+  tr.end.v *= f.v;
+  tr.end.a *= f.a;
 }
 
 }  // namespace otg

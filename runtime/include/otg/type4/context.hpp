@@ -90,21 +90,26 @@ struct Context : PhaseLog<T> {
     c.p = q.p; c.v = q.v; c.a = q.a; c.pt = q.pt; c.vt = q.vt;
     c.vmax = q.vmax; c.amax = q.amax; c.jmax = q.jmax;
     c.t = t_left;
-    // the longest phase: a velocity change across the whole range, with the acceleration ramps;
-    // a state outside the limits first travels with the brake (its time and its peak velocity)
     using std::abs;
-    const T v_peak = abs(q.v) + q.a * q.a / (2 * q.jmax);
-    const T brake = abs(q.a) / q.jmax + v_peak / q.amax;
     // relative to the problem's own velocity scale: with the floor of num::precision, tiny limits
     // (jmax 3.9e-4, vmax 4e-3) took velocities 5e-11 relative apart as equal, and the halves
     // dropped triangles that move t_min by 2.5e-8 s
     c.eps_v = num::relative_precision(T(q.vmax + abs(q.v) + abs(q.vt) + q.a * q.a / q.jmax));
     c.vtol = half_velocity_tol(q.vmax, q.amax, q.jmax, c.eps_v);
-    // q is in the DOF's own units (units.hpp), where the limits out of the motion's reach are
-    // lowered: each ratio below is bounded by the motion's own scales, none by an unused limit
-    c.eps_p = num::relative_precision(T(abs(q.p) + abs(q.pt) + (v_peak + abs(q.vt) + q.vmax) *
-                                            (2 * q.vmax / q.amax + 2 * q.amax / q.jmax + brake)));
+    c.eps_p = position_precision(q);
     return c;
+  }
+
+  // The position precision of q: the longest phase, a velocity change across the whole range
+  // with the acceleration ramps, after the brake of a state outside the limits (its time and its
+  // peak velocity). q is in the DOF's own units (units.hpp), where the limits out of the motion's
+  // reach are lowered: each ratio is bounded by the motion's own scales, none by an unused limit.
+  static T position_precision(const DofProblem<T>& q) {
+    using std::abs;
+    const T v_peak = abs(q.v) + q.a * q.a / (2 * q.jmax);
+    const T brake = abs(q.a) / q.jmax + v_peak / q.amax;
+    return num::relative_precision(T(abs(q.p) + abs(q.pt) + (v_peak + abs(q.vt) + q.vmax) *
+                                         (2 * q.vmax / q.amax + 2 * q.amax / q.jmax + brake)));
   }
 
   void negate() noexcept {

@@ -218,9 +218,7 @@ DofStep1<T> step1_normalized(const Trees& trees, const DofProblem<T>& q, P1A& pa
 template <class Trees, class T, class P1A, class P1B, class P1C>
 DofStep1<T> step1_in(const Trees& trees, const DofProblem<T>& q_caller, const Units& u, P1A& pa,
                      P1B& pb, P1C& pc) {
-  return step1_in_units(q_caller, u, [&](const DofProblem<T>& q) {
-    return step1_normalized(trees, q, pa, pb, pc);
-  });
+  return step1_to_caller(step1_normalized(trees, normalized(q_caller, u), pa, pb, pc), u);
 }
 
 template <class Trees, class T, class P1A, class P1B, class P1C>
