@@ -1,13 +1,14 @@
 // The trajectory of one DOF: up to kMaxSegments polynomial segments from time 0 to `duration`,
 // then the target velocity is held (a = 0). Fixed capacity: no allocation.
 //
-// Contract of the segments as data: integrating eq. 5 forward from the initial state, segment k
-// for its own `duration` with its jerk j, gives the start state (p, v, a) of segment k + 1 and,
-// after the last one, the end state, within the precision of the problem (numeric.hpp); Type II
-// segments have j = 0 and their accelerations (the controls) jump between segments, so only p
-// and v join there. The durations add up to `duration` within rounding, and segment k starts at
-// t0 = the sum of the durations before it, rounded to the absolute time scale. Zero-length
-// phases are omitted. verify/include/otg/verify/forward_check.hpp checks all of this.
+// Contract of the segments as data: segment 0 starts at the initial state; segment k, integrated
+// by eq. 5 from its own start (p, v, a) for its own `duration` with its jerk j, ends at the start
+// of segment k + 1, and the last one at the end state, within the precision of the problem
+// (numeric.hpp); Type II segments have j = 0 and their accelerations (the controls) jump between
+// segments, so only p and v join there. The durations add up to `duration` within rounding, and
+// segment k starts at t0 = the sum of the durations before it, rounded to the absolute time
+// scale. Zero-length phases are omitted (a cruise that retiming shortens to nothing stays, of
+// duration 0). verify/include/otg/verify/forward_check.hpp checks all of this.
 #pragma once
 
 #include <array>

@@ -265,7 +265,10 @@ void retime(DofTrajectory<T>& traj, const T& at, const T& t_sync, const T& amax)
     Segment<T>& s = traj.segments[static_cast<std::size_t>(i)];
     if (s.a != T(0) || s.j != T(0)) continue;
     if (end_of(i) - s.t0 + shift >= T(0)) {
+      // a cruise shorter than the rounding of its absolute times may be shortened by more than
+      // its own duration: it ends at 0, the rest of the shift within that rounding
       s.duration += shift;
+      if (s.duration < T(0)) s.duration = T(0);
       move_after(i + 1, s.v);
       return;
     }
