@@ -55,6 +55,13 @@ target_link_libraries(otg_type4_sync_cases_test PRIVATE otg::verify GTest::gtest
 target_compile_options(otg_type4_sync_cases_test PRIVATE -Wall -Wextra)
 add_test(NAME type4_sync_cases COMMAND otg_type4_sync_cases_test)
 
+# The forward-integration checker of the segments as data: it fails on hand-built bad
+# trajectories and passes otg::calculate's on random Type II and Type IV problems.
+add_executable(otg_forward_check_test forward_check_test.cpp)
+target_link_libraries(otg_forward_check_test PRIVATE otg::verify GTest::gtest_main)
+target_compile_options(otg_forward_check_test PRIVATE -Wall -Wextra)
+add_test(NAME forward_check COMMAND otg_forward_check_test)
+
 # The tree interpreter against the generated code (bitwise), and the mutation test machinery.
 add_executable(otg_interpreter_test interpreter_test.cpp)
 target_link_libraries(otg_interpreter_test PRIVATE otg::verify otg_tree_interpreter GTest::gtest_main)
