@@ -22,6 +22,7 @@
 
 #include <otg/calculator.hpp>
 #include <otg/type2/steps.hpp>
+#include <otg/verify/forward_check.hpp>
 #include <otg/verify/probes.hpp>
 #include <otg/verify/step2_times.hpp>
 #include <otg/verify/type2_inputs.hpp>
@@ -197,7 +198,8 @@ inline Failure check_step1(const Draw& d, Probes& pr) {
   return check_step1(otg::type2::GeneratedTrees{}, d, pr);
 }
 
-// Check a Step 2 trajectory: contiguous segments, limits, target reached at t_sync.
+// Check a Step 2 trajectory: contiguous segments, limits, target reached at t_sync (check_trajectory,
+// which also runs forward_check).
 // The reported Step 2 profile is the trajectory's: the signs of the segments' accelerations after
 // the limit phase follow the profile name (Pos +, Zero 0, Neg -), zero-length phases omitted.
 inline Failure check_profile_name(const Draw& d, const DofTrajectory<double>& tr,
@@ -258,6 +260,8 @@ inline Failure check_trajectory(const Draw& d, const DofTrajectory<double>& tr, 
     return message("final position error ", s.p - d.pt);
   if (!(std::fabs(s.v - d.vt) <= velocity_slack(d, t_sync) + v_tol))
     return message("final velocity error ", s.v - d.vt);
+  // the segments as data: each integrated for its own duration (tolerances of the motion's scale)
+  if (auto m = forward_check(problem(d), tr); !m.empty()) return message("forward integration: ", m);
   return {};
 }
 

@@ -29,7 +29,8 @@
 // acceleration 0 (the acceptance of step2_solvers.hpp `finish`); the absolute parts are the
 // issue's 1e-8 / 1e-10 for inputs of the magnitude of the reference files, the relative parts
 // the same contract for the scaled units of the inputs (type4_inputs.hpp). The limits hold to
-// 1e-12 relative (type4_trajectory_checks.hpp). The oracle's verdict needs a margin: a duration
+// 1e-12 relative (type4_trajectory_checks.hpp). The segments as data (forward_check.hpp) have
+// tolerances of the motion's own scale instead. The oracle's verdict needs a margin: a duration
 // at the boundary of the feasible set (t_min, t_begin, t_end) reaches pt only to rounding, so t
 // counts as feasible when pt lies inside [pmin + s, pmax - s] and as infeasible when it lies
 // outside [pmin - s, pmax + s]; between, both answers are right (the precision contract).
@@ -103,12 +104,14 @@ inline trajectory::EndTol end_tol(const Draw& d, double t) {
 }
 
 // One DOF's Step 2 trajectory for duration t: it lasts t, starts at the initial state, joins,
-// reaches the target and keeps the limits from the end of the brake on. "" or the violation.
+// reaches the target and keeps the limits from the end of the brake on, and its segments pass as
+// data (trajectory::segments_as_data). "" or the violation.
 inline std::string check_trajectory(const Draw& d, const DofTrajectory<double>& tr, double t) {
   const auto q = problem(d);
   if (!(std::fabs(tr.duration - t) <= time_tol(t))) return message("lasts ", tr.duration, ", not ", t);
   if (auto m = trajectory::reaches_target(tr, q, nullptr, end_tol(d, t)); !m.empty()) return m;
-  return trajectory::limit_violation(tr, q, trajectory::first_checked_segment(tr, q));
+  if (auto m = trajectory::limit_violation(tr, q, trajectory::first_checked_segment(tr, q)); !m.empty()) return m;
+  return trajectory::segments_as_data(tr, q);
 }
 
 struct Step2Stats {

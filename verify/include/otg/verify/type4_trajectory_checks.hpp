@@ -1,7 +1,8 @@
 // Checks of one DOF's Type IV trajectory (otg::DofTrajectory), shared by the Type IV runtime tests
 // and the Step 2 checks of `otg verify --family type4` (type4_step2_checks.hpp): the segments
 // evaluated forward from the initial state reach the target, at() agrees with them, and velocity,
-// acceleration and jerk stay within the limits (from the end of a brake on). Needs the runtime only.
+// acceleration and jerk stay within the limits (from the end of a brake on); `otg verify` also
+// checks the segments as data (segments_as_data, forward_check.hpp). Needs the runtime only.
 #pragma once
 
 #include <cmath>
@@ -11,6 +12,7 @@
 #include <string>
 
 #include <otg/otg.hpp>
+#include <otg/verify/forward_check.hpp>
 
 namespace otg::verify::trajectory {
 
@@ -124,6 +126,15 @@ inline std::string reaches_target(const DofTrajectory<double>& tr, const DofProb
       return fmt_state(("at(" + std::to_string(t) + ") differs from the forward evaluation").c_str(), b) +
              fmt_state(" vs", f);
   }
+  return "";
+}
+
+// The segments as data (forward_check.hpp): each integrated in long double for its own duration
+// joins the next, the limits hold, the end is the target, with tolerances of the motion's own
+// scale (stricter than the absolute ones above for small motions, and than the precision
+// contract where that scales with vmax^2 / amax). "" or the violation.
+inline std::string segments_as_data(const DofTrajectory<double>& tr, const DofProblem<double>& q) {
+  if (std::string m = forward_check(q, tr); !m.empty()) return "forward integration: " + m;
   return "";
 }
 
