@@ -19,6 +19,7 @@
 
 #include <otg/otg.hpp>
 #include <otg/verify/forward_check.hpp>
+#include <otg/verify/type2_checks.hpp>
 #include <otg/verify/type2_inputs.hpp>
 #include <otg/verify/type4_inputs.hpp>
 
@@ -95,6 +96,33 @@ TEST(ForwardCheck, RejectsAFinalMiss) {
   EXPECT_NE(m.find("end: target p"), std::string::npos) << m;
   // within 1e-9 of the path length (2) it passes
   EXPECT_EQ(check4(good_type4(), 1.0, 1, 2 + 1e-9), "");
+}
+
+// The end may miss by the family's contract when that is larger (EndContract), the joints not.
+TEST(ForwardCheck, EndToTheFamilysContract) {
+  EXPECT_NE(check4(good_type4(), 1.0, 1, 2 + 1e-6), "");
+  EXPECT_EQ(forward_check(kRest, 1.0, 1, 1, 2 + 1e-6, 0, good_type4(), {2e-6, 0}), "");
+  EXPECT_NE(forward_check(kRest, 1.0, 1, 1, 2 + 1e-6, 0, good_type4(), {0.5e-6, 0}), "");
+  DofTrajectory<double> bad = good_type4();
+  bad.segments[1].p += 1e-6;  // a joint off by more than the motion tolerance
+  EXPECT_NE(forward_check(kRest, 1.0, 1, 1, 2, 0, bad, {1, 1}).find("segment 1: starts at p"), std::string::npos);
+}
+
+// A Type II draw of the verifier (type2_properties): cruising at -vmax with the target a few ulps
+// of distance ahead, at a duration 3.4e-17 s past t_min, within the position precision of a
+// feasible one: Step 2's PosZeroNeg misses by 6.9e-16, inside Type II's precision contract (its
+// eps_p counts the stopping distances of v and vt, 3.9e-3 here) but beyond 1e-9 |p|. The
+// verifier's trajectory check holds the forward-integrated end to that contract.
+TEST(ForwardCheck, TypeTwoEndWithinTheContractOfAMotionThatDoesNotStop) {
+  const otg::verify::type2::Draw d{-6.8813953930808408e-07, -20.356776305612559, -6.8814344566574627e-07,
+                                   -20.356776305612559, 20.356776305612559, 106083.05162916775};
+  const double t = 1.9192851308581911e-13;
+  DofTrajectory<double> tr;
+  otg::gen::type2::Profile prof{};
+  ASSERT_EQ(otg::type2::step2(otg::verify::type2::problem(d), t, tr, prof), otg::Status::ok);
+  EXPECT_NE(forward_check(otg::verify::type2::problem(d), tr), "");  // beyond 1e-9 |p| alone
+  const auto f = otg::verify::type2::check_trajectory(d, tr, t);
+  EXPECT_FALSE(f) << *f;
 }
 
 TEST(ForwardCheck, RejectsStartTimesAndTotalsOffTheDurations) {

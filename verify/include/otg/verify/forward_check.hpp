@@ -27,6 +27,10 @@
 //  velocity      1e-9 the largest |v| the motion passes;
 //  acceleration  1e-9 the largest |a| it passes (Type IV);
 //  limits        violated by at most 1e-9 relative;
+//  the end       the same, or the family's precision contract for the final state if that is
+//                larger (`EndContract`, the tolerance the family's own checks hold the end to:
+//                Type II's eps_p counts the stopping distances of v and vt, which a motion that
+//                does not stop, e.g. a cruise of a few ulps at vmax, does not travel);
 //  time          the rounding of the absolute times: (count + 2) ulps of the duration, one
 //                rounding per start time and per retiming.
 // Needs the runtime only.
@@ -127,11 +131,18 @@ inline bool inside_limits(const Wstate& x, double vmax, double amax, double jmax
 
 }  // namespace forward_detail
 
+// The family's precision contract for the final state (position, velocity), in the caller's
+// units: the end may miss the target by the larger of this and the motion tolerances above.
+struct EndContract {
+  double p = 0, v = 0;
+};
+
 // The forward-integration check of `tr` for the initial state `start`, the limits vmax, amax,
 // jmax (jmax = +inf: Type II) and the target (pt, vt). "" when all holds, else the first
 // violation, naming the segment and the quantity.
 inline std::string forward_check(const MotionState<double>& start, double vmax, double amax, double jmax,
-                                 double pt, double vt, const DofTrajectory<double>& tr) {
+                                 double pt, double vt, const DofTrajectory<double>& tr,
+                                 const EndContract& contract = {}) {
   using namespace forward_detail;
   using std::fabs;
   const bool type2 = std::isinf(jmax);
@@ -181,12 +192,14 @@ inline std::string forward_check(const MotionState<double>& start, double vmax, 
   // target) and the limits.
   auto joint = [&](int k, const Wstate& at, const Wstate& want) -> std::string {
     const std::string who = k < n ? message("segment ", k, ": starts at") : std::string("end: target");
-    if (fabs(want.p - at.p) > tol_p)
+    const Wide tp = k < n ? tol_p : std::max(tol_p, Wide(contract.p));
+    const Wide tv = k < n ? tol_v : std::max(tol_v, Wide(contract.v));
+    if (fabs(want.p - at.p) > tp)
       return message(who, " p = ", static_cast<double>(want.p), ", integrated ", static_cast<double>(at.p), " (tol ",
-                     static_cast<double>(tol_p), ")");
-    if (fabs(want.v - at.v) > tol_v)
+                     static_cast<double>(tp), ")");
+    if (fabs(want.v - at.v) > tv)
       return message(who, " v = ", static_cast<double>(want.v), ", integrated ", static_cast<double>(at.v), " (tol ",
-                     static_cast<double>(tol_v), ")");
+                     static_cast<double>(tv), ")");
     if (!type2 && fabs(want.a - at.a) > tol_a)
       return message(who, " a = ", static_cast<double>(want.a), ", integrated ", static_cast<double>(at.a), " (tol ",
                      static_cast<double>(tol_a), ")");
@@ -218,8 +231,9 @@ inline std::string forward_check(const MotionState<double>& start, double vmax, 
   return "";
 }
 
-inline std::string forward_check(const DofProblem<double>& q, const DofTrajectory<double>& tr) {
-  return forward_check({q.p, q.v, q.a}, q.vmax, q.amax, q.jmax, q.pt, q.vt, tr);
+inline std::string forward_check(const DofProblem<double>& q, const DofTrajectory<double>& tr,
+                                 const EndContract& contract = {}) {
+  return forward_check({q.p, q.v, q.a}, q.vmax, q.amax, q.jmax, q.pt, q.vt, tr, contract);
 }
 
 }  // namespace otg::verify

@@ -260,8 +260,10 @@ inline Failure check_trajectory(const Draw& d, const DofTrajectory<double>& tr, 
     return message("final position error ", s.p - d.pt);
   if (!(std::fabs(s.v - d.vt) <= velocity_slack(d, t_sync) + v_tol))
     return message("final velocity error ", s.v - d.vt);
-  // the segments as data: each integrated for its own duration (tolerances of the motion's scale)
-  if (auto m = forward_check(problem(d), tr); !m.empty()) return message("forward integration: ", m);
+  // the segments as data: each integrated for its own duration (tolerances of the motion's scale;
+  // the end to the precision contract above)
+  const EndContract contract{2 * position_slack(d, t_sync), velocity_slack(d, t_sync)};
+  if (auto m = forward_check(problem(d), tr, contract); !m.empty()) return message("forward integration: ", m);
   return {};
 }
 
