@@ -125,6 +125,20 @@ TEST(ForwardCheck, TypeTwoEndWithinTheContractOfAMotionThatDoesNotStop) {
   EXPECT_FALSE(f) << *f;
 }
 
+// A Type IV draw of the verifier: PosTrapZeroNegTri whose second half reaches -amax for a hold of
+// zero, solved as a few ulps below zero and shortened by the retiming's rounding: the hold ends
+// at duration 0, not -1.06e-18 (steps.hpp, retime).
+TEST(ForwardCheck, TypeFourHoldShortenedByTheRoundingKeepsDurationZero) {
+  const otg::DofProblem<double> q{3.3249999999999993, 0.4524390746991326, 0.3926076101429815, 3.348796253515708,
+                                  0.6175318173881802, 1.0757119668544148, 7.0828166575198255, 1519.0917320089563};
+  DofTrajectory<double> tr;
+  otg::gen::type4::Profile prof{};
+  ASSERT_EQ(otg::type4::step2(q, 0.041707760562015639, tr, prof), otg::Status::ok);
+  for (int k = 0; k < tr.count; ++k) EXPECT_GE(tr.segments[static_cast<std::size_t>(k)].duration, 0.0) << k;
+  const std::string m = forward_check(q, tr);
+  EXPECT_EQ(m.find("duration"), std::string::npos) << m;
+}
+
 TEST(ForwardCheck, RejectsStartTimesAndTotalsOffTheDurations) {
   auto tr = good_type4();
   tr.segments[2].t0 += 1e-9;

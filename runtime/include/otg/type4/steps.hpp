@@ -286,7 +286,9 @@ void retime(DofTrajectory<T>& traj, const T& at, const T& t_sync, const T& amax)
       const MotionState<T> old_end = s.at(end_of(i)), new_end = s.at(T(end_of(i) + shift));
       const T dv = new_end.v - old_end.v, dp = new_end.p - old_end.p;
       const T t_next = end_of(i);
+      // as the cruise above: a hold shorter than the rounding of its absolute times ends at 0
       s.duration += shift;
+      if (s.duration < T(0)) s.duration = T(0);
       for (int k = i + 1; k < traj.count; ++k) {
         Segment<T>& n = traj.segments[static_cast<std::size_t>(k)];
         n.p += dp + dv * (n.t0 - t_next);
@@ -299,7 +301,10 @@ void retime(DofTrajectory<T>& traj, const T& at, const T& t_sync, const T& amax)
   };
   // the last phase stretched: it ends at t_sync
   auto stretch_last = [&]() {
-    if (traj.count > 0) traj.segments[static_cast<std::size_t>(traj.count - 1)].duration += shift;
+    if (traj.count == 0) return;
+    T& d = traj.segments[static_cast<std::size_t>(traj.count - 1)].duration;
+    d += shift;
+    if (d < T(0)) d = T(0);
   };
   if (shift < T(0) || traj.count >= kMaxSegments || traj.count == 0) {
     if (!along_hold()) stretch_last();

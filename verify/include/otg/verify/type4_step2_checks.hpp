@@ -111,7 +111,8 @@ inline std::string check_trajectory(const Draw& d, const DofTrajectory<double>& 
   if (!(std::fabs(tr.duration - t) <= time_tol(t))) return message("lasts ", tr.duration, ", not ", t);
   if (auto m = trajectory::reaches_target(tr, q, nullptr, end_tol(d, t)); !m.empty()) return m;
   if (auto m = trajectory::limit_violation(tr, q, trajectory::first_checked_segment(tr, q)); !m.empty()) return m;
-  return trajectory::segments_as_data(tr, q);
+  // the end to the precision contract's relative parts (end_tol without its absolute floors)
+  return trajectory::segments_as_data(tr, q, {2 * position_slack(d, t), velocity_slack(d)});
 }
 
 struct Step2Stats {

@@ -133,8 +133,9 @@ inline std::string reaches_target(const DofTrajectory<double>& tr, const DofProb
 // joins the next, the limits hold, the end is the target, with tolerances of the motion's own
 // scale (stricter than the absolute ones above for small motions, and than the precision
 // contract where that scales with vmax^2 / amax). "" or the violation.
-inline std::string segments_as_data(const DofTrajectory<double>& tr, const DofProblem<double>& q) {
-  if (std::string m = forward_check(q, tr); !m.empty()) return "forward integration: " + m;
+inline std::string segments_as_data(const DofTrajectory<double>& tr, const DofProblem<double>& q,
+                                    const EndContract& contract = {}) {
+  if (std::string m = forward_check(q, tr, contract); !m.empty()) return "forward integration: " + m;
   return "";
 }
 
