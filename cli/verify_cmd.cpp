@@ -22,8 +22,8 @@ bool parse_number(std::string_view s, N& out) {
 }  // namespace
 
 std::string_view verify_help() noexcept {
-  return R"(Usage: otg verify [--family NAME] [--samples N | --time SECONDS] [--seed S]
-                  [--shard I/N] [--output FILE] [--quiet]
+  return R"(Usage: otg verify [--family NAME] [--domain hard|whole] [--samples N | --time SECONDS]
+                  [--seed S] [--shard I/N] [--output FILE] [--quiet]
        otg verify --mutants [--samples N] [--seed S] [--mutant-filter PREFIX] [--trees DIR]
                   [--equivalents FILE] [--jobs N] [--output FILE] [--quiet]
 
@@ -63,6 +63,11 @@ all scales until the edge is taken, and that case is checked too; edges still un
 
 Options:
   --family NAME    tree family (default type2; known: type2, type4)
+  --domain D       the inputs: hard (default: the family's hard-case mixture,
+                   verify/include/otg/verify/type2_inputs.hpp, type4_inputs.hpp) or whole
+                   (the whole documented domain: limits log-uniform in [1e-8, 1e8] each,
+                   states up to 1e3 times beyond their limits, |p| up to 1e8, targets at
+                   +-vmax, zero and few-ulp distances; whole_domain() there)
   --samples N      cases per check over all shards (default 10000)
   --time SECONDS   stop each check after its share of SECONDS (the budget of the whole run)
   --seed S         seed of the random inputs (default 1); the same seed draws the same cases
@@ -193,7 +198,7 @@ int run_verify(std::span<const std::string_view> args, Streams io) {
   bool quiet = false, mutants = false, samples_given = false, time_or_shard = false, mutant_only = false;
   std::string replay, replay_case;
   OptionParser p("verify", args, io.err);
-  const std::string_view with_value[] = {"--family", "--samples", "--time", "--seed", "--shard",
+  const std::string_view with_value[] = {"--family", "--domain", "--samples", "--time", "--seed", "--shard",
                                          "--output", "--mutant-filter", "--trees", "--equivalents",
                                          "--jobs", "--replay", "--case"};
   const std::string_view flags[] = {"--quiet", "--help", "-h", "--mutants"};
@@ -205,6 +210,11 @@ int run_verify(std::span<const std::string_view> args, Streams io) {
     else if (name == "--replay") replay = value;
     else if (name == "--case") replay_case = value;
     else if (name == "--family") o.family = value;
+    else if (name == "--domain") {
+      if (value != "hard" && value != "whole")
+        return p.fail("--domain needs hard or whole, not '" + std::string(value) + "'");
+      o.domain = value;
+    }
     else if (name == "--output") output = value;
     else if (name == "--mutant-filter") { m.filter = value; mutant_only = true; }
     else if (name == "--trees") { m.trees_dir = std::string(value); mutant_only = true; }

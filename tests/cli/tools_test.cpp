@@ -63,9 +63,30 @@ TEST(CliVerify, UsageErrors) {
   EXPECT_EQ(run_otg({"verify", "--shard", "3/3"}).status, 2);
   EXPECT_EQ(run_otg({"verify", "--family", "type9"}).status, 2);
   EXPECT_EQ(run_otg({"verify", "--bogus"}).status, 2);
+  const auto bad = run_otg({"verify", "--domain", "everything"});
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--domain needs hard or whole"), std::string::npos) << bad.err;
   const auto h = run_otg({"verify", "--help"});
   EXPECT_EQ(h.status, 0);
   EXPECT_NE(h.out.find("--shard I/N"), std::string::npos);
+  EXPECT_NE(h.out.find("--domain D"), std::string::npos);
+}
+
+// --domain whole draws the whole documented domain (its failures are README "Open"); the
+// document says which inputs were drawn.
+TEST(CliVerify, WholeDomainRunIsRecorded) {
+  for (const char* family : {"type2", "type4"}) {
+    const auto res = temp_path(std::string("whole-") + family + ".json");
+    const auto r = run_otg({"verify", "--family", family, "--domain", "whole", "--samples", "100", "--seed", "3",
+                            "--quiet", "--output", res.string()});
+    EXPECT_TRUE(r.status == 0 || r.status == 1) << family << ": " << r.err;
+    const nlohmann::json doc = read_json(res);
+    EXPECT_EQ(doc.at("domain"), "whole") << family;
+    EXPECT_FALSE(doc.at("checks").empty()) << family;
+  }
+  const auto res = temp_path("hard.json");
+  ASSERT_EQ(run_otg({"verify", "--samples", "100", "--quiet", "--output", res.string()}).status, 0);
+  EXPECT_EQ(read_json(res).at("domain"), "hard");
 }
 
 TEST(CliReport, HtmlWithEveryTreeDrawn) {

@@ -127,6 +127,33 @@ TEST(Type4Units, TargetAFewUlpsAheadOfAFarCruise) {
   EXPECT_EQ(otg::type4::step2(q, 30.0, tr, p), otg::Status::ok);
 }
 
+// The whole-domain sampler (otg verify --domain whole) draws only valid problems of the documented
+// domain, and reaches its corners: limits below 1e-6 and above 1e6, states far beyond their
+// limits, targets at +-vmax, zero distances, coordinates far from 0.
+TEST(Type4Units, WholeDomainSamplerCoversTheDomain) {
+  int tiny = 0, huge = 0, v_out = 0, a_out = 0, at_vmax = 0, zero = 0, far = 0;
+  const int n = 20000;
+  for (int i = 0; i < n; ++i) {
+    const t4::Draw d = t4::whole_domain()(rc::Random(static_cast<std::uint64_t>(i) + 1), rc::kNominalSize).value();
+    ASSERT_TRUE(t4::detail::in_domain(d)) << t4::to_json(d);
+    otg::Input<1> in;
+    in.current_position = {d.p}; in.current_velocity = {d.v}; in.current_acceleration = {d.a};
+    in.target_position = {d.pt}; in.target_velocity = {d.vt}; in.max_velocity = {d.vmax};
+    in.max_acceleration = {d.amax}; in.max_jerk = {d.jmax};
+    ASSERT_EQ(otg::validate(in).code, otg::ErrorCode::none) << t4::to_json(d);
+    for (double x : {d.vmax, d.amax, d.jmax}) {
+      tiny += x < 1e-6;
+      huge += x > 1e6;
+    }
+    v_out += std::fabs(d.v) > 10 * d.vmax;
+    a_out += std::fabs(d.a) > 10 * d.amax;
+    at_vmax += std::fabs(d.vt) == d.vmax;
+    zero += d.pt == d.p;
+    far += std::fabs(d.p) > 1e6;
+  }
+  for (int count : {tiny, huge, v_out, a_out, at_vmax, zero, far}) EXPECT_GT(count, n / 200);
+}
+
 // The online loop, recalculated every cycle, on a 2-DOF problem and the same in units 2^10
 // longer and 2^-3 as fast: the scaled run's outputs are the scaled outputs, bit for bit, in
 // every cycle to the end (each fed-back state solved in the units it came from).

@@ -173,10 +173,12 @@ nlohmann::json replay_check(const std::string& family, const std::string& check,
 bool known_family(const std::string& family) { return family == "type2" || family == "type4"; }
 
 nlohmann::json run_checks(const RunOptions& o) {
+  sampled_domain() = o.domain == "whole" ? Domain::whole : Domain::hard;
   nlohmann::json body = o.family == "type4" ? type4_run::run(o) : run_type2(o);
   nlohmann::json doc = {{"format", "otg-verify-result/1"},
                         {"family", o.family},
                         {"seed", o.seed},
+                        {"domain", o.domain},
                         {"samples_per_check", o.samples},
                         {"shard", {o.shard, o.shards}}};
   doc["checks"] = body["checks"];

@@ -15,6 +15,7 @@ struct RunOptions {
   std::uint64_t samples = 10000;   // cases per check, over all shards
   double seconds = 0;              // > 0: stop each check after this share of the time budget
   std::uint64_t seed = 1;
+  std::string domain = "hard";       // the inputs drawn: hard (the mixtures) or whole (random_gen.hpp)
   std::uint32_t shard = 0, shards = 1;  // this run draws the cases i with i % shards == shard
   std::function<void(const std::string&)> progress;  // called with a progress line, may be empty
 };

@@ -181,9 +181,12 @@ inline std::string forward_check(const MotionState<double>& start, double vmax, 
   t_before[n] = sum;
 
   const Wide p_scale = std::max(fabs(Wide(start.p)), fabs(Wide(pt)));
+  // (plus the smallest normal double: a DOF at rest may carry subnormal rounding, 1e-315, which
+  // no scale of the motion, 0, covers)
+  const Wide tiny = Wide(std::numeric_limits<double>::min());
   const Wide tol_p = Wide(kForwardRel) * std::max(p_scale, path) +
-                     4 * Wide(std::numeric_limits<double>::epsilon()) * p_scale;
-  const Wide tol_v = Wide(kForwardRel) * v_peak, tol_a = Wide(kForwardRel) * a_peak;
+                     4 * Wide(std::numeric_limits<double>::epsilon()) * p_scale + tiny;
+  const Wide tol_v = Wide(kForwardRel) * v_peak + tiny, tol_a = Wide(kForwardRel) * a_peak + tiny;
   const Wide tol_t = Wide(n + 2) * Wide(std::numeric_limits<double>::epsilon()) *
                      std::max(Wide(tr.duration), sum);
   const Wide lim_v = Wide(vmax) * (1 + Wide(kForwardRel)), lim_a = Wide(amax) * (1 + Wide(kForwardRel));

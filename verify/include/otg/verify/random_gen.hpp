@@ -23,6 +23,14 @@ inline rc::Gen<double> log_uniform(double lo, double hi) {
   });
 }
 
+// Which inputs the families' problems() draw (`otg verify --domain`): their hard-case mixtures,
+// or only the whole documented domain (whole_domain(), README "Tolerances and numeric range").
+enum class Domain { hard, whole };
+inline Domain& sampled_domain() {
+  static Domain d = Domain::hard;
+  return d;
+}
+
 // uniform in [0, 1] (10^6 steps)
 inline rc::Gen<double> unit() {
   return rc::gen::map(uniform_int(0, 1000001), [](int k) { return k / 1000000.0; });

@@ -172,6 +172,7 @@ inline rc::Gen<Draw> whole_domain() {
 #endif
 inline constexpr int kDomainShare = OTG_TYPE2_DOMAIN_SHARE;
 inline rc::Gen<Draw> problems() {
+  if (sampled_domain() == Domain::whole) return whole_domain();
   return rc::gen::exec([] {
     switch (*uniform_int(0, kDomainShare)) {
       case 0: return *hard_cases();

@@ -52,10 +52,12 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 #include <rapidcheck.h>
 
+#include <otg/units.hpp>
 #include <otg/verify/random_gen.hpp>
 #include <otg/verify/type4_brake.hpp>
 #include <otg/verify/type4_oracle.hpp>
@@ -249,9 +251,69 @@ inline Draw scale_units(const Draw& d0, double el, double et) {
   return d0;
 }
 
+// The documented domain (README "Tolerances and numeric range"): limits in [1e-8, 1e8], |p|, |pt|,
+// |vt| <= 1e8, |v|, |a| <= 1e11 and at most 1e3 times their limits, |vt| <= vmax.
+inline bool in_domain(const Draw& d) {
+  auto lim = [](double x) { return std::isfinite(x) && x >= 1e-8 && x <= 1e8; };
+  auto mag = [](double x, double m) { return std::isfinite(x) && std::fabs(x) <= m; };
+  return lim(d.vmax) && lim(d.amax) && lim(d.jmax) && mag(d.p, 1e8) && mag(d.pt, 1e8) &&
+         mag(d.vt, d.vmax) && mag(d.v, std::fmin(1e11, 1e3 * d.vmax)) &&
+         mag(d.a, std::fmin(1e11, 1e3 * d.amax));
+}
+
 }  // namespace detail
 
+// The whole documented domain: vmax, amax, jmax log-uniform in [1e-8, 1e8] independently (every
+// ratio); vt and the state as the constructed component above (inside, interval-friendly,
+// outside, on a threshold), then in 20% of the problems v (10%) or a (10%) 1 to 1e3 times beyond
+// its limit (log-uniform); |p| log-uniform in [1e-8, 1e8] (or 0, 50%); the target as above
+// (bands, thresholds, tiny and few-ulp distances) where that stays in the domain, else the
+// distance log-uniform in [1e-12, 1e3] times the motion's path bound (units.hpp) or a few ulps of
+// p. Every problem drawn is in the domain (detail::in_domain).
+inline rc::Gen<Draw> whole_domain() {
+  return rc::gen::exec([] {
+    Draw d{};
+    d.vmax = *log_uniform(1e-8, 1e8);
+    d.amax = *log_uniform(1e-8, 1e8);
+    d.jmax = *log_uniform(1e-8, 1e8);
+    const double sgn = *rc::gen::element(-1.0, 1.0);
+    d.vt = std::nan("");
+    detail::draw_target_velocity(d, sgn);
+    detail::draw_state(d, sgn);
+    const int kb = *uniform_int(0, 100);
+    if (kb < 10) d.v = sgn * d.vmax * *log_uniform(1, 1e3);
+    else if (kb < 20) d.a = sgn * d.amax * *log_uniform(1, 1e3);
+    if (std::isnan(d.vt)) d.vt = std::clamp(d.v, -d.vmax, d.vmax);
+    d.vt = std::clamp(d.vt, -d.vmax, d.vmax);
+    d.p = *rc::gen::element(-1.0, 1.0) * *rc::gen::element(0.0, 1.0) * *log_uniform(1e-8, 1e8);
+    const double sgn_t = *rc::gen::element(-1.0, 1.0);
+    const int kt = *uniform_int(0, 100);
+    const double u = *unit();
+    const int ulps = *uniform_int(-4, 5);
+    if (kt < 60) detail::draw_target(d, sgn_t);
+    if (kt >= 60 || !detail::in_domain(d)) {
+      const otg::DofProblem<double> q{d.p, d.v, d.a, d.p, d.vt, d.vmax, d.amax, d.jmax};
+      const double path = std::fmax(otg::motion_scale(q).path, std::numeric_limits<double>::min());
+      d.dist = 5;
+      d.pt = u < 0.1 ? d.p + ulps * std::numeric_limits<double>::epsilon() * std::fabs(d.p)
+                     : d.p + sgn_t * *log_uniform(1e-12, 1e3) * path;
+      if (!(std::fabs(d.pt) <= 1e8)) d.pt = d.p;
+    }
+    if (!detail::in_domain(d)) {  // a constructed threshold may leave the domain
+      d.pt = d.p;
+      d.a = std::clamp(d.a, -1e3 * d.amax, 1e3 * d.amax);
+      d.v = std::clamp(d.v, -1e3 * d.vmax, 1e3 * d.vmax);
+      if (!detail::in_domain(d)) {
+        d.vmax = d.amax = d.jmax = 1;
+        d.v = d.a = d.vt = 0;
+      }
+    }
+    return d;
+  });
+}
+
 inline rc::Gen<Draw> problems() {
+  if (sampled_domain() == Domain::whole) return whole_domain();
   return rc::gen::exec([] {
     Draw d{};
     const double sgn = *rc::gen::element(-1.0, 1.0);

@@ -181,7 +181,11 @@ Failure check_step2_outside(const Trees& trees, const Draw& d, int which, double
   // without a Step 1 result there is no duration to check (step1_oracle reports it)
   applicable = r.status == Status::ok;
   if (!applicable) return {};
-  return check_step2_with(trees, d, step2_time(r, which, u, otg::time_precision(q)), r, false, pr, stats);
+  const double t = step2_time(r, which, u, otg::time_precision(q));
+  // a duration beyond otg::kMaxDuration is refused by calculate (out_of_range on duration)
+  applicable = t <= otg::kMaxDuration;
+  if (!applicable) return {};
+  return check_step2_with(trees, d, t, r, false, pr, stats);
 }
 
 // Strictly inside the interval; discarded ("applicable" false) without an interval longer than
@@ -192,7 +196,8 @@ Failure check_step2_inside(const Trees& trees, const Draw& d, double u, P& pr, S
   const auto q = problem(d);
   const NoProbe n;
   const auto r = otg::type4::step1(trees, q, n, n, n);
-  applicable = r.status == Status::ok && r.has_interval && r.t_end - r.t_begin > 1e-6 * (1 + r.t_end);
+  applicable = r.status == Status::ok && r.has_interval && r.t_end - r.t_begin > 1e-6 * (1 + r.t_end) &&
+               r.t_end <= otg::kMaxDuration;
   if (!applicable) return {};
   const double t = r.t_begin + (0.001 + 0.998 * u) * (r.t_end - r.t_begin);
   return check_step2_with(trees, d, t, r, true, pr, stats);
@@ -413,7 +418,8 @@ Failure check_boundary(const Trees& trees, const BoundaryCase& bc, P& pr, bool& 
       [&](const Draw& d, double t, DofTrajectory<double>& tr, gen::type4::Profile& prof) {
         return otg::type4::step2(trees, problem(d), t, tr, prof, pr.t2) == Status::ok;
       });
-  if (!b) return {};
+  // (a duration beyond otg::kMaxDuration is refused by calculate: out_of_range on duration)
+  if (!b || !(b->sides.t_lo <= otg::kMaxDuration && b->sides.t_hi <= otg::kMaxDuration)) return {};
   applicable = true;
   const Draw& dl = b->sides.lo;
   const double tl = b->sides.t_lo;
