@@ -28,8 +28,11 @@ done
 echo "== verification ($samples cases per check)"
 build/cli/otg verify --samples "$samples" --seed 1 --quiet --output "$out/verify-type2.json" || status=$?
 build/cli/otg report html "$out/verify-type2.json" --output "$out" --source-root .
+echo "== verification, Type IV ($samples cases per check)"
+build/cli/otg verify --family type4 --samples "$samples" --seed 1 --quiet --output "$out/verify-type4.json" || status=$?
+build/cli/otg report html "$out/verify-type4.json" --output "$out/type4" --source-root .
 echo "== mutation testing"
 build/cli/otg verify --mutants --seed 1 --output "$out/mutants-type2.json" 2>"$out/mutants-type2.log" || status=$?
 grep -E "^tree|UNEXPLAINED" "$out/mutants-type2.log"
-echo "report: $out/index.html"
+echo "report: $out/index.html (Type II), $out/type4/index.html (Type IV)"
 exit $status

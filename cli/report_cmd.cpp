@@ -1,3 +1,4 @@
+#include <filesystem>
 #include <fstream>
 
 #include <report.hpp>
@@ -12,10 +13,14 @@ namespace {
 bool read_results(const std::vector<std::string>& files, std::vector<nlohmann::json>& out,
                   OptionParser& p) {
   for (const auto& f : files) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(f, ec)) return p.fail("cannot read '" + f + "': it is a folder");
     std::ifstream in(f);
     if (!in) return p.fail("cannot read '" + f + "'");
     nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
     if (j.is_discarded()) return p.fail("'" + f + "' is not valid JSON");
+    if (!j.is_object() || !j.contains("format") || j.at("format") != "otg-verify-result/1")
+      return p.fail("'" + f + "' is not a result document of otg verify (\"format\": \"otg-verify-result/1\")");
     out.push_back(std::move(j));
   }
   return true;
@@ -40,8 +45,9 @@ Options:
   --source-root DIR   the folder the trees' source paths are relative to (default: .)
   -h, --help          print this help
 
-Exit status: 0 written; 1 the inputs do not fit together or a tree cannot be drawn; 2 usage
-error (unreadable input, missing --output).
+Exit status: 0 written; 1 the inputs do not fit together, a result document is malformed, a
+tree cannot be drawn or the output cannot be written; 2 usage error (an input that cannot be
+read, is a folder, is not JSON or is no result document of otg verify; missing --output).
 )";
 }
 
@@ -80,15 +86,17 @@ int run_report(std::span<const std::string_view> args, Streams io) {
   nlohmann::json merged;
   std::string error;
   if (!reports::merge_results(results, merged, error)) {
+    // results that do not fit together (families, trees), or a malformed result document
     io.err << "otg report: " << error << "\n";
     return kExitLineErrors;
   }
   if (pos[0] == "merge") {
-    std::ofstream f(output);
+    std::ofstream f(output, std::ios::binary | std::ios::trunc);
     f << merged.dump(2) << "\n";
+    f.close();
     if (!f) {
-      p.fail("cannot write '" + output + "'");
-      return kExitUsage;
+      io.err << "otg report: cannot write '" << output << "'\n";
+      return kExitLineErrors;
     }
     return kExitOk;
   }

@@ -403,6 +403,12 @@ void write_pretty(std::ostream& os, const ordered_json& v, int indent = 0) {
 
 std::string reason() { return std::strerror(errno); }
 
+// A stream buffer that accepts and drops everything.
+struct NullBuffer : std::streambuf {
+  int overflow(int c) override { return traits_type::not_eof(c); }
+  std::streamsize xsputn(const char*, std::streamsize n) override { return n; }
+};
+
 bool read_all(std::istream& in, std::string& text) {
   std::ostringstream s;
   s << in.rdbuf();
@@ -418,6 +424,7 @@ int run_simulate(std::span<const std::string_view> args, Streams io) {
   constexpr std::string_view with_value[] = {"--csv", "--summary", "--plot"};
   constexpr std::string_view flags[] = {"-h", "--help", "--recompute"};
   std::vector<std::string> seen;
+  bool csv_given = false;
   const bool parsed = parser.parse(with_value, flags, [&](std::string_view name, std::string_view value) {
     if (name == "-h" || name == "--help") {
       o.help = true;
@@ -431,7 +438,10 @@ int run_simulate(std::span<const std::string_view> args, Streams io) {
       return true;
     }
     if (value.empty()) return parser.fail(std::string(name) + " needs a non-empty file name");
-    if (name == "--csv") o.csv = value;
+    if (name == "--csv") {
+      o.csv = value;
+      csv_given = true;
+    }
     else if (name == "--summary") o.summary = std::string(value);
     else o.plot = std::string(value);
     return true;
@@ -449,6 +459,8 @@ int run_simulate(std::span<const std::string_view> args, Streams io) {
     return kExitUsage;
   }
   o.scenario = parser.positional()[0];
+  // with a plot and no --csv, no CSV (the plot is what was asked for); "" = none
+  if (o.plot && !csv_given) o.csv = "";
   if (!o.summary) o.summary = o.csv == "-" ? "" : "-";  // "": standard error
   if (o.csv == "-" && *o.summary == "-") {
     parser.fail("--csv and --summary cannot both be standard output ('-')");
@@ -498,8 +510,10 @@ int run_simulate(std::span<const std::string_view> args, Streams io) {
   }
 
   std::ofstream csv_file, summary_file;
-  std::ostream* csv = &io.out;
-  if (o.csv != "-") {
+  NullBuffer discard;
+  std::ostream no_csv(&discard);  // --plot without --csv: the rows are not written anywhere
+  std::ostream* csv = o.csv.empty() ? &no_csv : &io.out;
+  if (!o.csv.empty() && o.csv != "-") {
     csv_file.open(o.csv, std::ios::binary | std::ios::trunc);
     if (!csv_file) {
       io.err << "otg simulate: cannot open '" << o.csv << "' for writing: " << reason() << "\n";

@@ -15,7 +15,8 @@ current state. Write every cycle's state as CSV, a JSON summary and, with
 --plot, an SVG plot. SCENARIO.json '-' reads the scenario from stdin.
 
 Options:
-  --csv FILE        write the CSV to FILE (default, or '-': stdout)
+  --csv FILE        write the CSV to FILE ('-': stdout; default: stdout, or
+                    none when --plot is given)
   --summary FILE    write the JSON summary to FILE ('-': stdout); default:
                     stdout when --csv names a file, else stderr
   --plot FILE.svg   draw position, velocity and acceleration of every DOF over

@@ -1,5 +1,7 @@
+#include <cerrno>
 #include <charconv>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 
@@ -102,7 +104,7 @@ survivors proven equivalent are listed with the proof in verify/MUTANTS.md.
   --jobs N               worker threads (default: one per core)
 
 Exit status: 0 no failure (and, for an unsharded run, every edge hit); 1 failures or edges never
-hit; 2 usage error. With --mutants: 0 when every valid mutant is killed or listed as equivalent,
+hit; 2 usage error, or the document could not be written. With --mutants: 0 when every valid mutant is killed or listed as equivalent,
 1 otherwise (or when the unmutated trees fail a check), 2 usage error or unreadable trees.
 
 Examples:
@@ -121,6 +123,19 @@ bool open_output(const std::string& output, std::ofstream& file, OptionParser& p
   return file ? true : p.fail("cannot write '" + output + "'");
 }
 
+// Writes the document to `output` (or standard output); false (and a message naming the file)
+// when it could not be written completely, e.g. a full disk.
+bool write_document(const nlohmann::json& doc, const std::string& output, std::ofstream& file, Streams io) {
+  std::ostream& os = output.empty() ? io.out : file;
+  os << doc.dump(2) << "\n";
+  os.flush();
+  if (!output.empty()) file.close();
+  if (os && (output.empty() || file)) return true;
+  io.err << "otg verify: cannot write " << (output.empty() ? std::string("standard output") : "'" + output + "'")
+         << ": " << std::strerror(errno) << "\n";
+  return false;
+}
+
 // `otg verify --mutants`: the summary on `err`, the document on `out`.
 int run_mutants(verify::mutants::Options m, const std::string& output, bool quiet, Streams io,
                 OptionParser& p) {
@@ -136,7 +151,7 @@ int run_mutants(verify::mutants::Options m, const std::string& output, bool quie
     return kExitUsage;
   }
   if (!quiet) io.err << "\n";
-  (output.empty() ? io.out : file) << r.dump(2) << "\n";
+  if (!write_document(r, output, file, io)) return kExitUsage;
 
   const auto& base = r.at("baseline");
   if (!base.at("passed").get<bool>()) {
@@ -196,6 +211,7 @@ int run_verify(std::span<const std::string_view> args, Streams io) {
   verify::mutants::Options m = verify::mutants::default_options();
   std::string output;
   bool quiet = false, mutants = false, samples_given = false, time_or_shard = false, mutant_only = false;
+  bool time_given = false;
   std::string replay, replay_case;
   OptionParser p("verify", args, io.err);
   const std::string_view with_value[] = {"--family", "--domain", "--samples", "--time", "--seed", "--shard",
@@ -229,6 +245,7 @@ int run_verify(std::span<const std::string_view> args, Streams io) {
         return p.fail("--samples needs a positive integer, not '" + std::string(value) + "'");
     } else if (name == "--time") {
       time_or_shard = true;
+      time_given = true;
       if (!parse_number(value, o.seconds) || !(o.seconds > 0))
         return p.fail("--time needs a positive number of seconds, not '" + std::string(value) + "'");
       o.samples = ~std::uint64_t{0} >> 1;  // the time budget decides
@@ -248,6 +265,10 @@ int run_verify(std::span<const std::string_view> args, Streams io) {
   if (help) {
     io.out << verify_help();
     return kExitOk;
+  }
+  if (samples_given && time_given) {
+    p.fail("--samples and --time exclude each other (--time sets the number of cases by the budget)");
+    return kExitUsage;
   }
   if (!p.positional().empty()) {
     p.fail("unexpected argument '" + p.positional().front() + "'");
@@ -304,7 +325,7 @@ int run_verify(std::span<const std::string_view> args, Streams io) {
   if (!quiet) o.progress = [&](const std::string& line) { io.err << "\r" << line << "   " << std::flush; };
   const nlohmann::json result = verify::run_checks(o);
   if (!quiet) io.err << "\n";
-  (output.empty() ? io.out : file) << result.dump(2) << "\n";
+  if (!write_document(result, output, file, io)) return kExitUsage;
 
   std::uint64_t failed = 0, unhit = 0;
   for (const auto& c : result.at("checks")) {

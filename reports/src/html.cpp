@@ -1,5 +1,8 @@
+#include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <system_error>
+#include <utility>
 
 #include <otg/svg_plot.hpp>
 
@@ -28,8 +31,14 @@ img.tree { max-width: 100%; border: 1px solid #ddd; }
 
 bool write_report(const nlohmann::json& merged, const std::filesystem::path& source_root,
                   const std::filesystem::path& out_dir, std::string& error) {
+  // the output folder first: a write error names the output, not the input
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec || !std::filesystem::is_directory(out_dir)) {
+    error = "cannot create the folder " + out_dir.string() + (ec ? ": " + ec.message() : ": not a folder");
+    return false;
+  }
   try {
-    std::filesystem::create_directories(out_dir);
     const std::string family = merged.at("family").get<std::string>();
     std::uint64_t failures = 0, unhit = 0, violations = 0;
     for (const auto& c : merged.at("checks")) failures += c.at("failed").get<std::uint64_t>();
@@ -164,12 +173,19 @@ bool write_report(const nlohmann::json& merged, const std::filesystem::path& sou
     h << "<p><a href=\"result.json\">result.json</a> (format <code>"
       << esc(merged.at("format").get<std::string>()) << "</code>)</p>\n</body></html>\n";
 
-    std::ofstream(out_dir / "index.html") << h.str();
-    std::ofstream(out_dir / "result.json") << merged.dump(2) << "\n";
-    if (!std::ifstream(out_dir / "index.html")) {
-      error = "cannot write " + (out_dir / "index.html").string();
-      return false;
+    for (const auto& [name, text] : {std::pair{std::string("index.html"), h.str()},
+                                     std::pair{std::string("result.json"), merged.dump(2) + "\n"}}) {
+      std::ofstream f(out_dir / name, std::ios::binary | std::ios::trunc);
+      f << text;
+      f.close();
+      if (!f) {
+        error = "cannot write " + (out_dir / name).string();
+        return false;
+      }
     }
+  } catch (const std::filesystem::filesystem_error& e) {
+    error = std::string("cannot write the report: ") + e.what();
+    return false;
   } catch (const std::exception& e) {
     error = std::string("malformed result document: ") + e.what();
     return false;

@@ -1,5 +1,6 @@
 #include <cstdlib>
 #include <fstream>
+#include <system_error>
 #include <map>
 
 #include <otg/codegen/emit_dot.hpp>
@@ -76,7 +77,14 @@ bool plot_tree(const std::filesystem::path& tree_file, const nlohmann::json* cov
     hits_ptr = &hits;
   }
   const std::string dot = codegen::to_dot(*tree, family, hits_ptr);
-  std::filesystem::create_directories(svg_out.parent_path().empty() ? "." : svg_out.parent_path());
+  const std::filesystem::path folder = svg_out.parent_path().empty() ? "." : svg_out.parent_path();
+  std::error_code ec;
+  std::filesystem::create_directories(folder, ec);
+  if (ec || !std::filesystem::is_directory(folder)) {
+    error = "cannot write " + svg_out.string() + ": cannot create the folder " + folder.string() +
+            (ec ? " (" + ec.message() + ")" : " (not a folder)");
+    return false;
+  }
   const std::filesystem::path dot_file = svg_out.string() + ".dot";
   {
     std::ofstream f(dot_file);

@@ -510,6 +510,20 @@ TEST(CliSimulate, DefaultStreams) {
   EXPECT_EQ(json::parse(in.out).at("end"), "completed");
 }
 
+// --plot without --csv writes no CSV to the terminal (the plot was asked for), the summary to
+// standard output; with --csv - as well, the CSV is there.
+TEST(CliSimulate, PlotWithoutCsvPrintsNoRows) {
+  const auto svg = temp_path("quiet.svg");
+  const auto r = run_otg({"simulate", kFig19Type2, "--plot", svg.string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out.find("t,p0,v0,a0"), std::string::npos) << r.out.substr(0, 200);
+  EXPECT_EQ(json::parse(r.out).at("end"), "completed");
+  EXPECT_TRUE(read_text(svg).starts_with("<svg"));
+  const auto both = run_otg({"simulate", kFig19Type2, "--plot", svg.string(), "--csv", "-"});
+  ASSERT_EQ(both.status, 0) << both.err;
+  EXPECT_TRUE(both.out.starts_with("t,p0,v0,a0")) << both.out.substr(0, 200);
+}
+
 TEST(CliSimulate, UsageErrors) {
   EXPECT_EQ(run_otg({"simulate"}).status, 2);
   const auto missing = temp_path("missing.json").string();

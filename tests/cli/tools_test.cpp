@@ -1,4 +1,5 @@
 // otg verify, otg report and otg plot-tree, through the built binary.
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -9,6 +10,7 @@
 namespace {
 
 using otg::cli::test::run_otg;
+using otg::cli::test::write_temp_file;
 using otg::cli::test::temp_path;
 
 nlohmann::json read_json(const std::filesystem::path& p) {
@@ -122,6 +124,46 @@ TEST(CliPlotTree, CoverageColoursAndStaleCoverageIsRefused) {
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("1A.json"), std::string::npos) << r.err;
   EXPECT_EQ(run_otg({"plot-tree", "no-such-tree.json", "--output", svg.string()}).status, 2);
+}
+
+// Bad paths and bad inputs end with a message naming them and an exit status, never an abort
+// (each of these aborted with an uncaught exception, lost the write error or blamed the input).
+TEST(CliReport, BadPathsAndInputsNeverAbort) {
+  const auto res = temp_path("small.json");
+  ASSERT_LE(run_otg({"verify", "--samples", "50", "--quiet", "--output", res.string()}).status, 1);
+  const auto folder = temp_path("a-folder");
+  std::filesystem::create_directories(folder);
+  for (const char* cmd : {"merge", "html"}) {
+    const auto r = run_otg({"report", cmd, folder.string(), "--output", temp_path("out").string()});
+    EXPECT_EQ(r.status, 2) << cmd << ": " << r.err;
+    EXPECT_NE(r.err.find("is a folder"), std::string::npos) << r.err;
+  }
+  // valid JSON that is no result document, and no JSON at all: both input errors
+  const auto empty = write_temp_file("empty.json", "{}"), garbage = write_temp_file("garbage.json", "not json");
+  for (const auto& f : {empty, garbage}) {
+    const auto r = run_otg({"report", "merge", f.string(), "--output", temp_path("m.json").string()});
+    EXPECT_EQ(r.status, 2) << f << ": " << r.err;
+    EXPECT_NE(r.err.find(f.string()), std::string::npos) << r.err;
+  }
+  // outputs that cannot be written: the output is named, not the input
+  auto r = run_otg({"report", "html", res.string(), "--output", "/dev/full"});
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("cannot create the folder /dev/full"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("malformed"), std::string::npos) << r.err;
+  r = run_otg({"report", "merge", res.string(), "--output", "/dev/full"});
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("cannot write '/dev/full'"), std::string::npos) << r.err;
+  r = run_otg({"plot-tree", std::string(OTG_SOURCE_DIR) + "/trees/type2/1A.json", "--output",
+               (res / "x.svg").string()});
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("cannot create the folder"), std::string::npos) << r.err;
+  r = run_otg({"verify", "--samples", "10", "--quiet", "--output", "/dev/full"});
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("cannot write '/dev/full'"), std::string::npos) << r.err;
+  // --samples and --time together: refused, not one silently ignored
+  r = run_otg({"verify", "--samples", "10", "--time", "5"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("exclude each other"), std::string::npos) << r.err;
 }
 
 TEST(CliVerify, SteeringHitsTheEdgesATinyBudgetMisses) {

@@ -5,6 +5,7 @@
 // `edges` array) is passed through to the check and counted on the progress line.
 #pragma once
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <map>
@@ -132,6 +133,15 @@ CheckCounts run_one(const std::string& name, const RunOptions& o, const rc::Gen<
       std::ostringstream s;
       s << name << ": " << c.cases << " cases, " << c.failed << " failed, edges hit " << hit << "/"
         << total;
+      // how far: the share of the samples (or of the time budget) and the time left at this rate
+      const double elapsed = std::chrono::duration<double>(now - start).count();
+      const double done = budget > 0 ? std::min(1.0, elapsed / budget)
+                                     : static_cast<double>(index + 1) / static_cast<double>(o.samples);
+      if (budget > 0 || o.samples > 0) {
+        s << "; " << (budget > 0 ? "" : std::to_string(index + 1) + "/" + std::to_string(o.samples) + ", ")
+          << static_cast<int>(100 * done) << "%";
+        if (done > 0) s << ", about " << static_cast<long long>(elapsed * (1 - done) / done + 0.5) << " s left in this check";
+      }
       o.progress(s.str());
     }
     if (budget > 0 && std::chrono::duration<double>(now - start).count() > budget) break;
