@@ -56,7 +56,9 @@ std::string g17(double x) {
 
 void check_file(const char* file, std::size_t expected_rows, int expected_intervals) {
   std::string err;
-  const Csv c = otg::test::read_csv(std::string(OTG_TYPE4_REFERENCE_DIR) + "/" + file, err);
+  const std::string path = std::string(OTG_TYPE4_REFERENCE_DIR) + "/" + file;
+  if (const auto skip = otg::test::reference_skip_reason(path); !skip.empty()) GTEST_SKIP() << skip;
+  const Csv c = otg::test::read_csv(path, err);
   ASSERT_TRUE(err.empty()) << err;
   ASSERT_EQ(c.rows.size(), expected_rows);
   const std::size_t K = c.dofs();

@@ -38,6 +38,17 @@ struct Csv {
   }
 };
 
+// A clone of the project alone has no ../shared beside it: the tests that read these files are
+// skipped then, with this message (empty when the file is there). OTG_REQUIRE_REFERENCE=1 in the
+// environment makes a missing file a failure instead (the message is empty then too, and reading
+// fails with its own message).
+inline std::string reference_skip_reason(const std::string& path) {
+  if (std::ifstream(path)) return "";
+  if (const char* r = std::getenv("OTG_REQUIRE_REFERENCE"); r != nullptr && std::string(r) == "1") return "";
+  return path + " is not there (the reference results of ../shared/reference, beside the clone); "
+         "skipped. Set OTG_REQUIRE_REFERENCE=1 to make this a failure.";
+}
+
 // Reads the whole file; an empty `rows` with a message in `error` when it cannot.
 inline Csv read_csv(const std::string& path, std::string& error) {
   Csv c;

@@ -6,8 +6,9 @@ foreach(name type2_paper_test type2_online_test type2_api_test no_allocation_tes
   gtest_discover_tests(otg_${name})
 endforeach()
 
-# Type IV: the reference durations of ../shared/reference (beside the clone; the test fails, with a
-# message, when the files are missing), the paper's examples, the online property.
+# Type IV: the reference durations of ../shared/reference (beside the clone; without the files the
+# test is skipped with a message, or fails with OTG_REQUIRE_REFERENCE=1), the paper's examples, the
+# online property.
 foreach(name type4_reference_test type4_paper_test type4_online_property_test)
   add_executable(otg_${name} ${name}.cpp)
   # otg::verify: the trajectory checks (otg/verify/type4_trajectory_checks.hpp)

@@ -143,6 +143,7 @@ void check_trajectory(Summary& s, const otg::Trajectory<N>& tr, const otg::DofPr
 template <std::size_t N>
 void check_file(const char* file, std::size_t expected_rows, int expected_intervals) {
   std::string err;
+  if (const auto skip = otg::test::reference_skip_reason(kDir + "/" + file); !skip.empty()) GTEST_SKIP() << skip;
   const Csv c = otg::test::read_csv(kDir + "/" + file, err);
   ASSERT_TRUE(err.empty()) << err;
   ASSERT_EQ(c.rows.size(), expected_rows);

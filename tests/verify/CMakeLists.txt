@@ -8,8 +8,8 @@ set_tests_properties(type2_properties PROPERTIES
   ENVIRONMENT "RC_PARAMS=max_success=${OTG_PROPERTY_SAMPLES} seed=20261212 max_size=100"
   TIMEOUT 1200)
 
-# Type IV oracle against the reference durations in shared/reference (beside the clone; the test
-# fails, with a message, when the files are missing).
+# Type IV oracle against the reference durations in shared/reference (beside the clone; without the
+# files the reference tests are skipped with a message, or fail with OTG_REQUIRE_REFERENCE=1).
 add_executable(otg_type4_oracle_test type4_oracle_test.cpp)
 target_link_libraries(otg_type4_oracle_test PRIVATE otg::verify GTest::gtest_main)
 target_compile_definitions(otg_type4_oracle_test PRIVATE

@@ -169,6 +169,8 @@ const std::string kDir = OTG_TYPE4_REFERENCE_DIR;
 
 TEST(Type4Oracle, ReferenceK1) {
   std::string err;
+  if (const auto skip = otg::test::reference_skip_reason(kDir + "/ruckig-0.17.3-type4-k1.csv"); !skip.empty())
+    GTEST_SKIP() << skip;
   const Csv c = read_csv(kDir + "/ruckig-0.17.3-type4-k1.csv", err);
   ASSERT_TRUE(err.empty()) << err;
   ASSERT_EQ(c.rows.size(), 20000u);
@@ -181,6 +183,8 @@ TEST(Type4Oracle, ReferenceK1) {
 
 TEST(Type4Oracle, ReferenceK6) {
   std::string err;
+  if (const auto skip = otg::test::reference_skip_reason(kDir + "/ruckig-0.17.3-type4-k6.csv"); !skip.empty())
+    GTEST_SKIP() << skip;
   const Csv c = read_csv(kDir + "/ruckig-0.17.3-type4-k6.csv", err);
   ASSERT_TRUE(err.empty()) << err;
   ASSERT_EQ(c.rows.size(), 10000u);
@@ -223,6 +227,8 @@ TEST(Type4Oracle, ReferenceK6) {
 // precision-generic and its long double answers are converged.
 TEST(Type4Oracle, PrecisionCrossCheck) {
   std::string err;
+  if (const auto skip = otg::test::reference_skip_reason(kDir + "/ruckig-0.17.3-type4-k1.csv"); !skip.empty())
+    GTEST_SKIP() << skip;
   const Csv c = read_csv(kDir + "/ruckig-0.17.3-type4-k1.csv", err);
   ASSERT_TRUE(err.empty()) << err;
   double max_dd = 0, max_mp = 0;
@@ -336,6 +342,8 @@ TEST(Type4Oracle, FeasibleAndSimpleCases) {
   EXPECT_NEAR(static_cast<double>(z.solve().t_min), 0.0, 1e-15);
   // an interval row of k1: durations strictly inside are infeasible, the ends feasible
   std::string err;
+  if (const auto skip = otg::test::reference_skip_reason(kDir + "/ruckig-0.17.3-type4-k1.csv"); !skip.empty())
+    GTEST_SKIP() << skip;
   const Csv c = read_csv(kDir + "/ruckig-0.17.3-type4-k1.csv", err);
   ASSERT_TRUE(err.empty()) << err;
   int seen = 0;
