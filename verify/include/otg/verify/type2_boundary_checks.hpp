@@ -82,8 +82,19 @@ Failure check_boundary(const Trees& trees, const BoundaryCase& bc, P& pr, bool& 
   const double tl = b->sides.t_lo;
   const DofTrajectory<double>&ra = b->lo, &rb = b->hi;
   // (a cruise velocity is fixed only up to the position precision over the time it lasts, at
-  // most t_sync: for very short motions the velocities may differ by ptol / t_sync)
-  const double ptol = boundary_position_tol(dl), vtol = boundary_velocity_tol(dl) + ptol / tl;
+  // most t_sync: for very short motions the velocities may differ by ptol / t_sync; and both are
+  // compared at the same absolute times, whose rounding, 8 eps t_sync as in check_trajectory, and
+  // the sides' own end times, t_hi - t_lo apart, shift a phase at +-amax by amax dt in velocity
+  // and by the speed times dt in position: amax 1.3e5 at t_sync 1.5e4 s makes that 2.4e-7)
+  constexpr double eps = std::numeric_limits<double>::epsilon();
+  // The sides' inputs differ too (one ulp of the segment parameter times the segment, whose
+  // velocity part is scaled by vmax): by that much their states may differ from the start.
+  const Draw& dh = b->sides.hi;
+  const double dt = std::fabs(b->sides.t_hi - tl) + 8 * eps * tl;
+  const double ptol = boundary_position_tol(dl) + (scales(dl).speed + std::fabs(dl.v)) * dt +
+                      std::fabs(dh.p - dl.p) + std::fabs(dh.pt - dl.pt) + std::fabs(dh.v - dl.v) * tl;
+  const double vtol = boundary_velocity_tol(dl) + ptol / tl + dl.amax * dt + std::fabs(dh.v - dl.v) +
+                      std::fabs(dh.vt - dl.vt);
   if (const auto t = first_difference(ra, rb, tl, ptol, vtol, std::numeric_limits<double>::infinity())) {
     const auto sa = ra.at(*t), sb = rb.at(*t);
     return message("boundary ", trees.t2.nodes[b->where.leaf_lo].id, " | ", trees.t2.nodes[b->where.leaf_hi].id, " (",

@@ -78,10 +78,13 @@ inline double time_tol(const Draw& d, double t) {
   const double S = d.v * d.v + d.vt * d.vt + d.amax * std::fabs(d.pt - d.p);
   // the rounding of the positions themselves moves a time by the position slack over the speed
   // at the target (or, at a double root, by 2 sqrt(slack / amax)), as otg::time_precision states
+  // ... and a profile that cruises at vmax moves its end by dp / vmax (the cruise lasts longer),
+  // however it arrives: at a tiny vmax (5.7e-6 at a coordinate of 1.1e7, dp 3.1e-7) that is the
+  // larger one (0.055 s against 2 sqrt(dp / amax) = 4.4e-5 s)
   const double dp = position_slack(d, t);
   const double speed = std::fmin(std::fabs(d.v), std::fabs(d.vt));  // the slower end's
   const double at_root = 2 * std::sqrt(dp / d.amax);
-  const double by_position = speed * at_root > dp ? dp / speed : at_root;
+  const double by_position = std::fmax(dp / d.vmax, speed * at_root > dp ? dp / speed : at_root);
   return 1e-9 * (time_scale(d) + t) + by_position +
          4 * std::sqrt(std::numeric_limits<double>::epsilon() * S) / d.amax;
 }
