@@ -40,11 +40,11 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
-#include <sstream>
 #include <string>
 
 #include <otg/dof_trajectory.hpp>
 #include <otg/problem.hpp>
+#include <otg/verify/message.hpp>
 
 namespace otg::verify {
 
@@ -53,14 +53,6 @@ inline constexpr double kForwardRel = 1e-9;
 namespace forward_detail {
 
 using Wide = long double;
-
-template <class... A>
-std::string message(const A&... a) {
-  std::ostringstream s;
-  s.precision(17);
-  (s << ... << a);
-  return s.str();
-}
 
 struct Wstate {
   Wide p{}, v{}, a{};

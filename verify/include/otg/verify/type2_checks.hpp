@@ -14,7 +14,6 @@
 #include <cstdio>
 #include <limits>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -23,6 +22,7 @@
 #include <otg/calculator.hpp>
 #include <otg/type2/steps.hpp>
 #include <otg/verify/forward_check.hpp>
+#include <otg/verify/message.hpp>
 #include <otg/verify/probes.hpp>
 #include <otg/verify/step2_times.hpp>
 #include <otg/verify/type2_inputs.hpp>
@@ -91,14 +91,6 @@ inline double time_tol(const Draw& d, double t) {
 
 inline Type2Oracle<Big> oracle(const Draw& d) {
   return Type2Oracle<Big>(oracle_problem<Big>(d), Big(1e-30));
-}
-
-template <class... A>
-std::string message(const A&... a) {
-  std::ostringstream s;
-  s.precision(17);
-  (s << ... << a);
-  return s.str();
 }
 
 // Position slack of the precision contract (runtime/include/otg/numeric.hpp, position_precision,

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <otg/problem.hpp>
+#include <otg/verify/message.hpp>
 #include <otg/verify/type4_inputs.hpp>
 #include <otg/verify/type4_oracle.hpp>
 #include <otg/verify/type4_reach.hpp>
@@ -18,14 +19,6 @@ namespace otg::verify::type4 {
 
 inline DofProblem<double> problem(const Draw& d) {
   return {d.p, d.v, d.a, d.pt, d.vt, d.vmax, d.amax, d.jmax};
-}
-
-template <class... A>
-std::string message(const A&... a) {
-  std::ostringstream s;
-  s.precision(17);
-  (s << ... << a);
-  return s.str();
 }
 
 inline double time_tol(double t) { return 1e-9 * (1 + std::fabs(t)); }
