@@ -69,6 +69,7 @@ struct Row {
   otg::Result result = otg::Result::working;
   bool calculated = false;           // Steps 1 and 2 ran in the cycle
   double since = 0;                  // time since that calculation (NaN on error)
+  std::vector<double> vmax, amax;    // the cycle's limits (kept for the plot only)
 };
 
 struct FiredEvent {
@@ -170,8 +171,12 @@ Run simulate(const Scenario& s, std::ostream& csv, bool keep_rows, otg::Replanni
             in.target_position, in.target_velocity,
             is_error(r) ? std::nan("") : out.duration, r,
             !is_error(r) && out.new_calculation,
-            is_error(r) ? std::nan("") : out.time_since_calculation};
+            is_error(r) ? std::nan("") : out.time_since_calculation, {}, {}};
     run.calculations += row.calculated;
+    if (keep_rows) {
+      row.vmax = in.max_velocity;
+      row.amax = in.max_acceleration;
+    }
     write_csv_row(csv, row);
     run.cycles = i + 1;
     if (keep_rows) run.rows.push_back(row);
@@ -296,6 +301,17 @@ otg::svg::Figure figure_of(const Scenario& s, const Run& run) {
     }
     p.series.push_back(std::move(actual));
     if (q < 2) p.series.push_back(std::move(target));
+    if (q > 0) {  // the limits as the input had them in each cycle (events may change them)
+      const char* name = q == 1 ? "vmax" : "amax";
+      otg::svg::Series up{std::string("+") + name, {}, true}, down{std::string("-") + name, {}, true};
+      for (const Row& r : run.rows) {
+        const double m = (q == 1 ? r.vmax : r.amax)[k];
+        up.y.push_back(m);
+        down.y.push_back(-m);
+      }
+      p.series.push_back(std::move(up));
+      p.series.push_back(std::move(down));
+    }
     p.include_zero = q != 0;
     return p;
   };

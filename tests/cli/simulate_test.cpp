@@ -345,6 +345,13 @@ TEST(CliSimulate, PlotHasAPanelPerQuantityAndDofAndThePath) {
   EXPECT_TRUE(s.svg.ends_with("</svg>\n"));
   EXPECT_EQ(count(s.svg, "class='panel"), 7u);  // 3 quantities x 2 DOFs + the path
   EXPECT_EQ(count(s.svg, "class='panel time-panel'"), 6u);
+  // readable: value and time ticks with gridlines in every time panel, and the limits drawn
+  // (+-vmax in the velocity panels, +-amax in the acceleration panels, of both DOFs)
+  EXPECT_GE(count(s.svg, "class='tick'"), 6u * 6u);
+  EXPECT_EQ(count(s.svg, "t [s]"), 6u);
+  EXPECT_EQ(count(s.svg, "class='limit'"), 8u);
+  EXPECT_EQ(count(s.svg, ">+vmax<"), 2u);
+  EXPECT_EQ(count(s.svg, ">-amax<"), 2u);
   EXPECT_EQ(count(s.svg, "class='panel xy-panel'"), 1u);
   for (std::string_view title : {"DOF 0 position", "DOF 0 velocity", "DOF 0 acceleration",
                                  "DOF 1 position", "DOF 1 velocity", "DOF 1 acceleration"})

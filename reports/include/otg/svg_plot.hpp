@@ -15,10 +15,13 @@
 
 namespace otg::svg {
 
-// One curve of a time panel: y[j] at the figure's t[j].
+// One curve of a time panel: y[j] at the figure's t[j]. A limit (e.g. +-vmax, as the input
+// had it in each cycle) is drawn dashed in grey, labelled at its right end, and counts for the
+// panel's range, so that a curve running along its limit is seen on it.
 struct Series {
   std::string label;
   std::vector<double> y;
+  bool limit = false;
 };
 
 struct Panel {
@@ -92,6 +95,20 @@ inline std::string fmt(const char* format, double a) {
 
 inline std::string num(double x) { return fmt("%.2f", x); }
 
+// Tick values for [lo, hi]: multiples of 1, 2 or 5 times a power of ten, about `count` of them.
+inline std::vector<double> ticks(double lo, double hi, int count = 5) {
+  std::vector<double> r;
+  if (!(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi)) return r;
+  const double raw = (hi - lo) / count;
+  const double p10 = std::pow(10.0, std::floor(std::log10(raw)));
+  double step = p10;
+  for (double m : {1.0, 2.0, 5.0, 10.0})
+    if (m * p10 >= raw) { step = m * p10; break; }
+  for (double x = std::ceil(lo / step) * step; x <= hi + 1e-9 * step; x += step)
+    r.push_back(std::abs(x) < 1e-9 * step ? 0.0 : x);
+  return r;
+}
+
 // The indices drawn of a curve of n points: about 2000, always the first and the last.
 inline std::vector<std::size_t> sample(std::size_t n) {
   std::vector<std::size_t> idx;
@@ -153,16 +170,20 @@ inline std::string render(const Figure& fig) {
          escape(p.title) + "</text>\n";
     s += "<rect x='" + num(x0 + L) + "' y='" + num(y0 + T) + "' width='" + num(W - L - R) +
          "' height='" + num(H - T - B) + "' fill='none' stroke='#999'/>\n";
-    if (lo < 0 && hi > 0)
-      s += "<line x1='" + num(x0 + L) + "' y1='" + num(Y(0)) + "' x2='" + num(x0 + W - R) +
-           "' y2='" + num(Y(0)) + "' stroke='#ccc'/>\n";
-    s += "<text x='" + num(x0 + L - 4) + "' y='" + num(y0 + T + 9) + "' text-anchor='end'>" +
-         detail::fmt("%.4g", hi) + "</text>";
-    s += "<text x='" + num(x0 + L - 4) + "' y='" + num(y0 + H - B) + "' text-anchor='end'>" +
-         detail::fmt("%.4g", lo) + "</text>\n";
-    s += "<text x='" + num(x0 + L) + "' y='" + num(y0 + H - 10) + "'>" + detail::fmt("%.4g", t0) +
-         "</text><text x='" + num(x0 + W - R) + "' y='" + num(y0 + H - 10) +
-         "' text-anchor='end'>" + detail::fmt("%.4g s", t1) + "</text>\n";
+    // gridlines with their values: the value axis, and time (in s) below the panel
+    for (double v : detail::ticks(lo, hi)) {
+      s += "<line class='grid' x1='" + num(x0 + L) + "' y1='" + num(Y(v)) + "' x2='" + num(x0 + W - R) +
+           "' y2='" + num(Y(v)) + "' stroke='" + (v == 0 ? "#bbb" : "#eee") + "'/>";
+      s += "<text class='tick' x='" + num(x0 + L - 4) + "' y='" + num(Y(v) + 3.5) +
+           "' text-anchor='end' font-size='9'>" + detail::fmt("%.4g", v) + "</text>\n";
+    }
+    for (double v : detail::ticks(t0, t1, 8)) {
+      s += "<line class='grid' x1='" + num(X(v)) + "' y1='" + num(y0 + T) + "' x2='" + num(X(v)) +
+           "' y2='" + num(y0 + H - B) + "' stroke='#eee'/>";
+      s += "<text class='tick' x='" + num(X(v)) + "' y='" + num(y0 + H - 14) +
+           "' text-anchor='middle' font-size='9'>" + detail::fmt("%.4g", v) + "</text>\n";
+    }
+    s += "<text x='" + num(x0 + W - R) + "' y='" + num(y0 + H - 3) + "' text-anchor='end' font-size='9'>t [s]</text>\n";
     for (const Marker& m : fig.markers) {
       if (!(m.t >= t0 && m.t <= t1)) continue;
       s += "<line class='marker' x1='" + num(X(m.t)) + "' y1='" + num(y0 + T) + "' x2='" +
@@ -176,9 +197,21 @@ inline std::string render(const Figure& fig) {
              "' font-size='9'>" + escape(m.label) + "</text>\n";
     }
     double legend_x = x0 + L + 8 + 7.0 * static_cast<double>(p.title.size());
-    for (std::size_t k = 0; k < p.series.size(); ++k) {
+    for (std::size_t k = 0, curve = 0; k < p.series.size(); ++k) {
       const Series& ser = p.series[k];
-      const char* color = detail::kColors[k % 6];
+      if (ser.limit) {
+        s += "<polyline class='limit' fill='none' stroke='#999' stroke-width='1' stroke-dasharray='6 3' points='";
+        for (std::size_t j : time_idx)
+          if (j < ser.y.size() && std::isfinite(ser.y[j]))
+            s += num(X(fig.t[j])) + "," + num(Y(ser.y[j])) + " ";
+        s += "'/>\n";
+        if (!ser.label.empty() && !ser.y.empty() && std::isfinite(ser.y.back()))
+          s += "<text class='limit-label' x='" + num(x0 + W - R - 3) + "' y='" +
+               num(Y(ser.y.back()) + (ser.y.back() >= 0 ? -3 : 10)) +
+               "' text-anchor='end' fill='#777' font-size='9'>" + escape(ser.label) + "</text>\n";
+        continue;
+      }
+      const char* color = detail::kColors[curve++ % 6];
       s += "<polyline fill='none' stroke='" + std::string(color) +
            "' stroke-width='1.5' points='";
       for (std::size_t j : time_idx)
