@@ -6,8 +6,6 @@
 // method finds the roots, the extremum is the root of X'.
 #pragma once
 
-#include <utility>
-
 #include <otg/numeric.hpp>
 #include <otg/type4/dual.hpp>
 #include <otg/type4/root.hpp>
@@ -86,15 +84,6 @@ int crossings_from(const F& f, const T& lo, const T& hi, const Dual<T>& ylo, con
     // monotone: an end on the target is the root; otherwise there is none (no sign change)
     if (!lo_on && !hi_on) return 0;
     out[0] = lo_on && (!hi_on || abs(flo) <= abs(fhi)) ? lo : hi;
-    // ... and where the target lies within ftol of that end but F still changes its sign, the
-    // exact crossing too: a target closer than the position precision (a far coordinate, a few
-    // ulps ahead) is reached at the end's degenerate solution and at the crossing proper, which
-    // the earliest-after search of Step 1 may need (t_begin just after a t_min of the end's)
-    if (change && lo_on != hi_on && find_root_from(f, lo, hi, ylo, yhi, T(0), out[1]) &&
-        out[1] != out[0]) {
-      if (out[1] < out[0]) std::swap(out[0], out[1]);
-      return 2;
-    }
     return 1;
   }
   const T fe = ye.x;
