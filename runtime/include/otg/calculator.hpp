@@ -73,7 +73,8 @@ T time_precision(const DofProblem<T>& q) noexcept {
 
 namespace detail {
 // calculate() below; with `chain` (per DOF, the units of the calculation whose output `in`'s state
-// is), each DOF is solved in units_for(q, chain[k]) instead of its own units.
+// is), each DOF is solved in units_for(q, chain[k]) instead of its own units. `chain` may be
+// &out.units: DOF k's entry is read before it is overwritten.
 template <std::size_t N, class T>
 Result calculate_in(const Input<N, T>& in, Trajectory<N, T>& out, Diagnostic& diag,
                     const DofVector<Units, N>* chain) noexcept {

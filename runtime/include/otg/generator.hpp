@@ -34,9 +34,7 @@ class Generator {
  public:
   // N > 0: the DOF count is N. N = 0: pass the DOF count.
   explicit Generator(T cycle_time, std::size_t dofs = N, Replanning mode = Replanning::on_change)
-      : cycle_(cycle_time), mode_(mode), traj_(dofs), expected_(dofs) {
-    detail::init<Units, N>(chain_, dofs, Units{});
-  }
+      : cycle_(cycle_time), mode_(mode), traj_(dofs), expected_(dofs) {}
   Generator(T cycle_time, Replanning mode) requires(N > 0) : Generator(cycle_time, N, mode) {}
 
   T cycle_time() const noexcept { return cycle_; }
@@ -55,9 +53,10 @@ class Generator {
     if (fed_back && mode_ == Replanning::on_change) {
       ++cycles_;
     } else {
-      if (fed_back) chain_ = traj_.units;  // same size: no allocation
       planned_ = false;
-      const Result r = detail::calculate_in<N, T>(in, traj_, diag_, fed_back ? &chain_ : nullptr);
+      // the units of the calculation fed back are traj_'s own: calculate_in reads each DOF's
+      // before it writes that DOF's new ones
+      const Result r = detail::calculate_in<N, T>(in, traj_, diag_, fed_back ? &traj_.units : nullptr);
       if (r != Result::finished) return r;
       cycles_ = 0;
     }
@@ -123,7 +122,6 @@ class Generator {
   Replanning mode_;
   Trajectory<N, T> traj_;
   Input<N, T> expected_;
-  DofVector<Units, N> chain_;  // every_cycle: the units of the calculation fed back
   bool planned_ = false;
   unsigned long long cycles_ = 0;  // cycles since the calculation of traj_
   Diagnostic diag_{};
