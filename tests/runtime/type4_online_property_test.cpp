@@ -28,9 +28,9 @@
 //     first cycle whose input state is inside its limits (otg::verify::trajectory::inside_limits) on.
 //   target: the last trajectory reaches it (type4_trajectory_checks.hpp: 1e-8 p, v / 1e-10 a), and
 //     the output of the last cycle is the target (moving on with the target velocity).
-// CI time: on_change, 1000 + 1000 problems, ~10 s; every_cycle ~21 s for its 40 + 25 problems
-// (289 s and 355 s of motion, 6.4e5 cycles at ~18 and ~44 us per 3- and 6-DOF cycle) and ~45 s
-// for the two long regression problems. The printed figures are over the cycles before a
+// CI time: on_change, 1000 + 1000 problems, ~3 s; every_cycle ~20 s for its 200 + 100 problems
+// (1.4e6 + 1.2e6 cycles; 40 + 25 did not reach problems 45 and 29, where a crossing-finder change
+// once failed) and ~5 s for the two long regression problems. The printed figures are over the cycles before a
 // problem's first failure.
 // Longer runs (nightly, closing notes): OTG_ONLINE_PROBLEMS=N sets the problem count of the
 // random tests (same seeds: the first problems are those of the CI run).
@@ -266,9 +266,9 @@ TEST(Type4OnlineProperty, RandomThreeDof) { run_random_online<3>(kSeed3, 1000, o
 
 TEST(Type4OnlineProperty, RandomSixDof) { run_random_online<6>(kSeed6, 1000, otg::Replanning::on_change); }
 
-TEST(Type4OnlineProperty, RandomThreeDofEveryCycle) { run_random_online<3>(kSeed3, 40, otg::Replanning::every_cycle); }
+TEST(Type4OnlineProperty, RandomThreeDofEveryCycle) { run_random_online<3>(kSeed3, 200, otg::Replanning::every_cycle); }
 
-TEST(Type4OnlineProperty, RandomSixDofEveryCycle) { run_random_online<6>(kSeed6, 25, otg::Replanning::every_cycle); }
+TEST(Type4OnlineProperty, RandomSixDofEveryCycle) { run_random_online<6>(kSeed6, 100, otg::Replanning::every_cycle); }
 
 // Problems 653 (3 DOFs, 463 s) and 303 (6 DOFs, 883 s) of the 1000-problem runs: the DOF that sets
 // t_sync cruises for hundreds of seconds at |p| ~ 100, where each fed-back position rounds by the
