@@ -198,6 +198,31 @@ TEST(ForwardCheck, LongMotionWithPhasesBelowTheTimeRounding) {
   EXPECT_GT(hidden, 0) << "the example no longer has phases below the time rounding";
 }
 
+// A DOF slowed down far below its limits: DOF 1 moves 5.6e-25 in the 365 s that DOF 0 sets, at
+// a junction velocity of 1.5e-27 with vmax = 1e-8. Its acceleration halves (5.7e-14 s each) are
+// real phases: the trajectory starts at rest, without a jump to the cruise velocity.
+TEST(ForwardCheck, DofSlowedFarBelowItsLimitsKeepsItsHalves) {
+  otg::Input<2> in;
+  in.current_position = {1e-08, 0};
+  in.current_velocity = {-0.0003846865481365005, 0};
+  in.target_position = {-0.14047017755031127, 5.550830885581366e-25};
+  in.target_velocity = {-0.0003846838908251449, 0};
+  in.max_velocity = {0.0003846838908251449, 1e-08};
+  in.max_acceleration = {1e-08, 1e-08};
+  in.max_jerk = {1e-08, 1.8981739108047122};
+  otg::Trajectory<2> tr;
+  otg::Diagnostic diag;
+  ASSERT_EQ(otg::calculate(in, tr, diag), otg::Result::finished);
+  ASSERT_GT(tr.duration, 300.0);
+  for (std::size_t k = 0; k < 2; ++k)
+    EXPECT_EQ(forward_check({in.current_position[k], in.current_velocity[k], in.current_acceleration[k]},
+                            in.max_velocity[k], in.max_acceleration[k], in.max_jerk[k], in.target_position[k],
+                            in.target_velocity[k], tr.dof[k]),
+              "")
+        << "DOF " << k;
+  EXPECT_EQ(tr.dof[1].segments[0].v, 0.0);
+}
+
 template <class Draw>
 std::vector<Draw> draws(const rc::Gen<Draw>& gen, std::uint64_t seed, int n) {
   std::vector<Draw> r;

@@ -247,12 +247,33 @@ bool solve_cruise_family(Context<T>& c, const Shape& sh) {
     const T s(sh.s1);
     // the cruise runs at the junction velocity itself, not at the half's rounded end state:
     // over a long cruise a rounding of the velocity would carry the position off the target
-    if (apply_half(c, s, h1) && (c.v = s * r, c.a = T(0), c.phase(T(0), tc)) &&
-        apply_half(c, s, h2) && finish(c, p_scale, v_scale))
-      return true;
-    c = start;
-    if (c.sink) c.sink->count = segs;
-    return false;
+    auto build = [&](const Half<T>& g1, const Half<T>& g2, const T& cruise) {
+      if (apply_half(c, s, g1) && (c.v = s * r, c.a = T(0), c.phase(T(0), cruise)) &&
+          apply_half(c, s, g2) && finish(c, p_scale, v_scale))
+        return true;
+      c = start;
+      if (c.sink) c.sink->count = segs;
+      return false;
+    };
+    // A half whose velocity change lies within the halves' precision vtol was dropped (half.hpp),
+    // as the trees drop it. Beside a long cruise it can be a real change all the same: a DOF
+    // slowed far below its limits cruises at a junction velocity below vtol (vtol scales with
+    // vmax), and without its halves the trajectory would jump from rest to the cruise and back.
+    // Where the change is above the rounding of the velocities the profile itself passes (not a
+    // state on the surface up to rounding, as online), the halves are built exactly: they take
+    // their time from the cruise, and the profile is checked as every other.
+    const T o1 = reach_velocity(f.v, f.a, f.jmax);
+    const T own = num::relative_precision(T(abs(r) + abs(f.v) + abs(f.vt) + f.a * f.a / f.jmax));
+    const T dv1 = abs(r - o1), dv2 = abs(f.vt - r);
+    if ((dv1 <= f.vtol && dv1 > own) || (dv2 <= f.vtol && dv2 > own)) {
+      const Half<T> e1 = half(f.v, f.a, r, f.amax, f.jmax, T(0));
+      const Half<T> e2 = half(r, T(0), f.vt, f.amax, f.jmax, T(0));
+      const T etc = T(t - e1.duration() - e2.duration());
+      if ((e1.duration() != h1.duration() || e2.duration() != h2.duration()) && etc >= T(0) &&
+          build(e1, e2, etc))
+        return true;
+    }
+    return build(h1, h2, tc);
   };
   // Halves of opposite signs: X is concave and T rises over the bracket (cruise.hpp), so Newton's
   // method on X in closed form climbs from lo to the root; its profile, built from the halves and
