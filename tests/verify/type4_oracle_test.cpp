@@ -361,4 +361,33 @@ TEST(Type4Oracle, FeasibleAndSimpleCases) {
   EXPECT_EQ(seen, 20);
 }
 
+// An acceleration limit far beyond reach (amax^2 / jmax = 2e16 m/s at vmax = 0.93): every
+// profile accelerates by at most 2 sqrt(jmax vmax) = 5.8e-4, so the results are those of any
+// other unreachable amax. t_min in closed form: the triangle from v0 to -vmax (duration
+// 2 sqrt(dv / jmax), mean velocity (v0 + vf) / 2), then the cruise at -vmax. Both oracles agree
+// on the one interval: the fixed-duration one finds no profile inside it.
+TEST(Type4Oracle, AccelerationLimitOutOfReach) {
+  const LD v0 = -0.49234645594588944L, V = 0.9295483835840392L, J = 8.95991727639127e-08L;
+  const LD pf = -3836.4691531276508L;
+  const LD t_acc = 2 * std::sqrt((V + v0) / J);
+  const LD closed = t_acc + (-pf - (V - v0) / 2 * t_acc) / V;
+  const t4::Type4Problem<LD> far{0, v0, 0, pf, -V, V, 41825.39007479233L, J};
+  const t4::Type4Problem<LD> near{0, v0, 0, pf, -V, V, 1, J};
+  const t4::Type4Oracle<LD> o(far), on(near);
+  const auto& r = o.solve();
+  const auto& rn = on.solve();
+  ASSERT_TRUE(r.ok && rn.ok);
+  EXPECT_NEAR(static_cast<double>(r.t_min), static_cast<double>(closed), 1e-9 * static_cast<double>(closed));
+  EXPECT_EQ(r.intervals, 1);
+  ASSERT_TRUE(r.has_interval && rn.has_interval);
+  for (const auto& [a, b] : {std::pair{r.t_min, rn.t_min}, {r.t_begin, rn.t_begin}, {r.t_end, rn.t_end}})
+    EXPECT_NEAR(static_cast<double>(a), static_cast<double>(b), 1e-9 * static_cast<double>(b));
+  EXPECT_GT(r.t_begin, r.t_min * LD(1.1));
+  const t4::Type4Reach<LD> reach(far);
+  EXPECT_TRUE(reach.feasible(r.t_min));
+  EXPECT_FALSE(reach.feasible(r.t_min * LD(0.99)));
+  EXPECT_FALSE(reach.feasible((r.t_begin + r.t_end) / 2));
+  EXPECT_TRUE(reach.feasible(r.t_end * LD(1.01)));
+}
+
 }  // namespace

@@ -52,13 +52,35 @@ struct Type4Problem {
 // A problem with its brake pre-trajectory (type4_brake.hpp) and the checks of the main part
 // that starts at the brake's end: what both oracles, minimum-time (Type4Oracle) and
 // fixed-duration (Type4Reach, type4_reach.hpp), build on.
+//
+// The main part is solved with the acceleration limit lowered to what a main profile can reach
+// at all (main_amax): the feasible profiles are the same, and the families' tolerances (scales
+// A^2 / J, A / J of MainCheck) follow the accelerations the motion can use, not a limit beyond
+// them (amax^2 / jmax = 2e16 m/s at vmax = 0.93 made every final position "reached").
 template <class T>
 struct BrakedProblem {
   explicit BrakedProblem(const Type4Problem<T>& q)
       : q_(q),
         brake_(brake(State<T>{q.p0, q.v0, q.a0}, q.vmax, q.amax, q.jmax)),
-        check_(brake_.end, q.vf, q.vmax, q.amax, q.jmax) {
+        check_(brake_.end, q.vf, q.vmax, main_amax(q, brake_.end), q.jmax) {
+    q_.amax = check_.A;
     for (const auto& ph : brake_.phases) brake_time_ += ph.duration;
+  }
+
+  // An upper bound of |a| on every main profile from s0, or amax if that is lower. The
+  // velocities of a main profile lie in [-W, W], W = max(vmax, |v0| + a0^2 / (2 jmax)) (inside
+  // the limits it stays there; before, it is on its way back in, type4_brake.hpp). Where the
+  // acceleration is alpha > 0, it returns to 0 later (the profile ends at a = 0) no sooner than
+  // alpha / jmax, over which the velocity rises by alpha^2 / (2 jmax) at least; so alpha^2 /
+  // (2 jmax) <= 2 W, alpha <= 2 sqrt(jmax W), and alike for alpha < 0. Twice that bound is
+  // taken: no profile of the problem reaches the lowered limit.
+  static T main_amax(const Type4Problem<T>& q, const State<T>& s0) {
+    using std::abs;
+    using std::sqrt;
+    const T w0 = abs(s0.v) + s0.a * s0.a / (2 * q.jmax);
+    const T W = w0 > q.vmax ? w0 : q.vmax;
+    const T reach = T(4) * sqrt(T(q.jmax * W));
+    return reach < q.amax ? reach : T(q.amax);
   }
 
   Type4Problem<T> q_;
