@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <otg/otg.hpp>
 #include <otg/verify/type4_step2_checks.hpp>
 
 namespace {
@@ -112,5 +113,35 @@ const std::vector<Case> kSingleCases = {
 };
 
 TEST(Type4SyncCases, SingleDofsReachTheirTargets) { expect_sync_passes(kSingleCases); }
+
+// Whole-domain inputs (otg verify --domain whole): DOF 0 is on its target, moving at v = vt =
+// 2.1e-9 m/s at the coordinate -0.25 m, where an ulp (2.8e-17 m) is more than it travels in the
+// 5.8e-9 s of the down-and-up family's shortest member; DOF 1 needs 1e-3 s. Every duration in
+// (0, 4 v / amax) takes DOF 0 off its target (it has to turn back: t_end = 6.8e-3 s, closed form
+// for amax / jmax = 1.4e-9 s), so t_sync is DOF 0's t_end; tree 1C had closed the interval at
+// 5.8e-9 s, and Step 2 of DOF 0 found no profile at t_sync = 1e-3 s (no_solution).
+const std::vector<Case> kWholeDomainCases = {
+  {"a DOF on its target at a coordinate far beyond its motion: its interval ends where it turns back",
+   {{-0.24652218025577374, 2.1178779230164427e-09, 0, -0.24652218025577374, 2.1178779230164427e-09,
+     4.09758527070473e-08, 1.2386368604935188e-06, 858.5705745592323},
+    {0, 0, 0, 3e-11, 0, 1, 1, 1}}},
+};
+
+TEST(Type4SyncCases, WholeDomainCases) {
+  expect_sync_passes(kWholeDomainCases);
+  const auto& d = kWholeDomainCases[0].dofs;
+  otg::Input<2> in;
+  for (std::size_t k = 0; k < 2; ++k) {
+    in.current_position[k] = d[k].p; in.current_velocity[k] = d[k].v; in.current_acceleration[k] = d[k].a;
+    in.target_position[k] = d[k].pt; in.target_velocity[k] = d[k].vt;
+    in.max_velocity[k] = d[k].vmax; in.max_acceleration[k] = d[k].amax; in.max_jerk[k] = d[k].jmax;
+  }
+  otg::Trajectory<2> tr;
+  otg::Diagnostic diag;
+  ASSERT_EQ(otg::calculate(in, tr, diag), otg::Result::finished) << otg::error_code_name(diag.code);
+  const double turn = 4 * d[0].v / d[0].amax;  // down from v to -v and back at amax
+  EXPECT_NEAR(tr.duration, turn, 1e-8);
+  EXPECT_LT(tr.timing[1].t_min, 2e-3);
+}
 
 }  // namespace

@@ -57,12 +57,10 @@ DofProblem<T> problem_of(const Input<N, T>& in, std::size_t k) noexcept {
 template <class T>
 T time_precision_normalized(const DofProblem<T>& q, const Units& u) noexcept {
   using std::abs;
-  using std::sqrt;
   const T eps_p = num::is_finite(q.jmax) ? type4::Context<T>::position_precision(q)
                                          : type2::Context<T>::from(q).eps_p;
   const T speed = abs(q.v) > abs(q.vt) ? T(abs(q.v)) : T(abs(q.vt));
-  const T at_root = 2 * sqrt(T(eps_p / q.amax));
-  return from_units(speed * at_root > eps_p ? T(eps_p / speed) : at_root, u.time);
+  return from_units(num::time_precision(eps_p, speed, q.amax), u.time);
 }
 
 template <class T>

@@ -74,6 +74,16 @@ inline T position_precision(const T& p, const T& pt, const T& path) {
          T(64) * std::numeric_limits<T>::epsilon() * T(abs(p) + abs(pt));
 }
 
+// Time precision of a motion whose end lies within eps_p: a duration longer by dt moves the end
+// by up to speed dt (speed = max(|v|, |vt|)), or, where the velocities vanish (a double root),
+// by amax dt^2 / 4 (calculator.hpp, time_precision).
+template <class T>
+inline T time_precision(const T& eps_p, const T& speed, const T& amax) {
+  using std::sqrt;
+  const T at_root = T(2) * T(sqrt(T(eps_p / amax)));
+  return speed * at_root > eps_p ? T(eps_p / speed) : at_root;
+}
+
 template <class T>
 inline bool is_finite(const T& x) {
   using std::isfinite;

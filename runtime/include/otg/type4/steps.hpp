@@ -67,6 +67,17 @@ TreeTime<T> run_time_tree(const TreeT& tree, const DofProblem<T>& q, Probe& prob
   // to the triangle it drops, 2 sqrt(dv / jmax) (a window [t_min, t_begin] that closes within it)
   using std::sqrt;
   const T below = slack + 4 * sqrt(T(c.vtol / q.jmax));
+  // Tree 1C: a solution within the DOF's time precision of t_begin is at t_begin as well. The
+  // end of a duration that much longer moves by no more than the position precision, so no
+  // interval opens there (synchronize takes such a time as t_begin): a state on its target at
+  // a coordinate far beyond the motion (0.25 m, the motion 4e-12 m) reached it again after the
+  // down-and-up family's shortest member, 5.8e-9 s, whose end lies 1.2e-17 m (below an ulp of
+  // the coordinate) from the target, and the interval closed there instead of at the turn
+  // back, 6.8e-3 s on: every t_sync between had no Step 2 profile.
+  using std::abs;
+  const T at_begin = stage == Stage::t_end
+                         ? std::max(slack, num::time_precision(c.eps_p, T(std::max(abs(q.v), abs(q.vt))), q.amax))
+                         : slack;
   bool found = false;
   for (int k = 0; k < leaf.count; ++k) {
     const Profile prof = leaf.profiles[k];
@@ -83,12 +94,12 @@ TreeTime<T> run_time_tree(const TreeT& tree, const DofProblem<T>& q, Probe& prob
     // candidate's solution at t_begin counts as 1B's: on a shape boundary the sibling family is
     // the same profile (PosTrapNegTrap with a zero plateau is PosTrapNegTri).
     const bool ramp_begin = stage == Stage::t_begin && shape_of(prof).ramp;
-    if (ok && (own == previous || ramp_begin || stage == Stage::t_end) && c.elapsed + t <= after + slack) {
+    if (ok && (own == previous || ramp_begin || stage == Stage::t_end) && c.elapsed + t <= after + at_begin) {
       // look for the family's next solution; in tree 1C, without one the solution at `after` is
       // a double root: the interval closes where it opens (t_end = t_begin, no interval)
       ++r.solves;
       T later;
-      bool next = solve_time(prof, c, T(after + slack - c.elapsed), later);
+      bool next = solve_time(prof, c, T(after + at_begin - c.elapsed), later);
       // In tree 1C the ramps are one family in their first-arc end u across the Tri/Trap cut of
       // the second half (u_star): before t_begin is taken as a double root, the family's next
       // solution is looked for in the sibling's part too (a ramp position that rises, dips and
