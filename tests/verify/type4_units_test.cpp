@@ -5,6 +5,7 @@
 //  - the reproducers of the issue where tolerances built on the limits' ratios (vmax amax / jmax
 //    ~ 1e12 m) took a far target as reached: rest to rest under the jerk limit alone, in closed
 //    form T = (32 d / jmax)^(1/3) (two triangles of jerk-limited acceleration each way);
+//  - reproducer 6: a target a few ulps ahead of a cruise at a far coordinate;
 //  - the online loop recalculated every cycle (Replanning::every_cycle) solves each fed-back
 //    state in the units of the calculation it came from (units_for): a scaled run gives the
 //    scaled states bit for bit.
@@ -128,6 +129,29 @@ TEST(Type4Units, WholeDomainSamplerCoversTheDomain) {
     far += std::fabs(d.p) > 1e6;
   }
   for (int count : {tiny, huge, v_out, a_out, at_vmax, zero, far}) EXPECT_GT(count, n / 200);
+}
+
+// Issue 21, reproducer 6: cruising at v = vt = -vmax at p = 12973.8 with the target 9.5e-11
+// ahead (52 ulps of p, below the position precision of the coordinate, 1000 eps 2 |p| = 5.8e-9):
+// tree 1B's family has no solution after t_min (the exact window of durations after t_min closes
+// 3.6e-14 s later), and Step 1 returned no_solution. Oracle (cpp_bin_float_50, type4_oracle.hpp):
+// t_min = the cruise, 1.4087743758657494e-05 s, interval (1.4087743795061018e-05,
+// 26.857364517274839) s. Tolerances: t_min and t_begin 1e-12 s (a cruise; the interval opens
+// 3.6e-14 s after it); t_end the position precision over the arrival speed, 5.8e-9 / 6.7e-6 =
+// 8.6e-4 s (backward stable: the exact t_end of a target within that precision).
+TEST(Type4Units, TargetAFewUlpsAheadOfAFarCruise) {
+  const otg::DofProblem<double> q{12973.834095045728, -6.7141659164730828e-06, 0, 12973.834095045633,
+                                  -6.7141659164730828e-06, 6.7141659164730828e-06, 1e-06, 0.0027974424044416224};
+  const auto r = otg::type4::step1(q);
+  ASSERT_EQ(r.status, otg::Status::ok) << otg::status_name(r.status);
+  EXPECT_NEAR(r.t_min, 1.4087743758657494e-05, 1e-12);
+  ASSERT_TRUE(r.has_interval);
+  EXPECT_NEAR(r.t_begin, 1.4087743795061018e-05, 1e-12);
+  EXPECT_NEAR(r.t_end, 26.857364517274839, 8.6e-4);
+  otg::DofTrajectory<double> tr;
+  otg::gen::type4::Profile p{};
+  EXPECT_EQ(otg::type4::step2(q, r.t_min, tr, p), otg::Status::ok);
+  EXPECT_EQ(otg::type4::step2(q, 30.0, tr, p), otg::Status::ok);
 }
 
 // The online loop, recalculated every cycle, on a 2-DOF problem and the same in units 2^10

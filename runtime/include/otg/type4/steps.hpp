@@ -74,10 +74,14 @@ TreeTime<T> run_time_tree(const TreeT& tree, const DofProblem<T>& q, Probe& prob
   // down-and-up family's shortest member, 5.8e-9 s, whose end lies 1.2e-17 m (below an ulp of
   // the coordinate) from the target, and the interval closed there instead of at the turn
   // back, 6.8e-3 s on: every t_sync between had no Step 2 profile.
-  using std::abs;
-  const T at_begin = stage == Stage::t_end
-                         ? std::max(slack, num::time_precision(c.eps_p, T(std::max(abs(q.v), abs(q.vt))), q.amax))
-                         : slack;
+  // (formed only for a solution that may be that close: a square root per call otherwise)
+  auto at_begin = [&, memo_tp = T(-1)]() mutable {
+    using std::abs;
+    if (stage != Stage::t_end) return slack;
+    if (memo_tp < T(0))
+      memo_tp = std::max(slack, num::time_precision(c.eps_p, T(std::max(abs(q.v), abs(q.vt))), q.amax));
+    return memo_tp;
+  };
   bool found = false;
   for (int k = 0; k < leaf.count; ++k) {
     const Profile prof = leaf.profiles[k];
@@ -94,12 +98,13 @@ TreeTime<T> run_time_tree(const TreeT& tree, const DofProblem<T>& q, Probe& prob
     // candidate's solution at t_begin counts as 1B's: on a shape boundary the sibling family is
     // the same profile (PosTrapNegTrap with a zero plateau is PosTrapNegTri).
     const bool ramp_begin = stage == Stage::t_begin && shape_of(prof).ramp;
-    if (ok && (own == previous || ramp_begin || stage == Stage::t_end) && c.elapsed + t <= after + at_begin) {
+    if (ok && (own == previous || ramp_begin || stage == Stage::t_end) &&
+        (c.elapsed + t <= after + slack || (stage == Stage::t_end && c.elapsed + t <= after + at_begin()))) {
       // look for the family's next solution; in tree 1C, without one the solution at `after` is
       // a double root: the interval closes where it opens (t_end = t_begin, no interval)
       ++r.solves;
       T later;
-      bool next = solve_time(prof, c, T(after + at_begin - c.elapsed), later);
+      bool next = solve_time(prof, c, T(after + at_begin() - c.elapsed), later);
       // In tree 1C the ramps are one family in their first-arc end u across the Tri/Trap cut of
       // the second half (u_star): before t_begin is taken as a double root, the family's next
       // solution is looked for in the sibling's part too (a ramp position that rises, dips and
@@ -165,6 +170,13 @@ DofStep1<T> step1_normalized(const Trees& trees, const DofProblem<T>& q, P1A& pa
   auto run_bc = [&](bool lone_ramp) {
     b = run_time_tree(trees.t1b, q, pb, r.t_min, r.profile_min, &memo, Stage::t_begin, lone_ramp);
     r.solves += b.solves;
+    // A leaf of 1B whose family has no solution after t_min: the window of durations after
+    // t_min that reach the target closes within the solvers' precision of t_min (a target a few
+    // dozen ulps ahead of a cruise at vmax at a far coordinate: the exact window is 3.6e-14 s,
+    // its end below the rounding of the family's parameter). The interval then opens at t_min
+    // itself, t_min's profile its first member (1C finds its end after t_min, excluding it):
+    // within the time precision that is where it opens.
+    if (b.status == Status::no_solution) b = TreeTime<T>{Status::ok, r.profile_min, r.t_min};
     if (b.status != Status::ok) return;
     c = b.profile == Profile::None ? run_time_tree(trees.t1c, q, pc, r.t_min, r.profile_min, &memo, Stage::t_end)
                                    : run_time_tree(trees.t1c, q, pc, b.time, b.profile, &memo, Stage::t_end);
