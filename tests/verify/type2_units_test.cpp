@@ -14,6 +14,7 @@
 #include <rapidcheck/gtest.h>
 
 #include <otg/otg.hpp>
+#include <otg/verify/type2_boundary_checks.hpp>
 #include <otg/verify/type2_checks.hpp>
 
 namespace {
@@ -110,6 +111,28 @@ TEST(Type2Units, ADurationBeyondTheMaximumIsRefusedInBothDirections) {
     EXPECT_EQ(r.diag.code, otg::ErrorCode::out_of_range) << pt;
     EXPECT_STREQ(r.diag.field, "duration");
   }
+}
+
+// Cruising at v = vt = -1.9e7 with amax = 9.8e-6, the target 8.3e6 behind (otg verify --family
+// type2 --domain whole, seed 20261224, check precision): the motion has to turn back, 4 |v| /
+// amax = 7.8e12 s in closed form (the peak is |v| within 1e-13), beyond the maximum duration.
+// The path bound counts the stopping distance, 3.7e19, and the root of PosNeg 1e-13 below v
+// (phases clamped to 0) had been a profile of duration 0.
+TEST(Type2Units, ATargetBehindAFastCruiseIsNotReachedWithoutMoving) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const otg::DofProblem<double> q{0, -1.9e7, 0, 8.3e6, -1.9e7, 2e7, 9.8e-6, inf};
+  const auto r = otg::type2::step1(q);
+  ASSERT_EQ(r.status, otg::Status::ok);
+  const double turn = 4 * 1.9e7 / 9.8e-6;
+  EXPECT_NEAR(r.t_min, turn, 1e-9 * turn);
+  const Outcome o = solve({0}, {-1.9e7}, {8.3e6}, {-1.9e7}, {2e7}, {9.8e-6});
+  EXPECT_EQ(o.result, otg::Result::error_invalid_input);
+  EXPECT_EQ(o.diag.code, otg::ErrorCode::out_of_range);
+  EXPECT_STREQ(o.diag.field, "duration");
+  // the precision check of the verifier (double against cpp_bin_float_50 on the same trees)
+  t2::PrecisionStats stats;
+  const t2::Draw d{0, -1.9e7, 8.3e6, -1.9e7, 2e7, 9.8e-6};
+  EXPECT_FALSE(t2::check_precision(d, stats).has_value());
 }
 
 TEST(Type2Units, AFarCoordinateDoesNotSwallowAnotherDofsInterval) {

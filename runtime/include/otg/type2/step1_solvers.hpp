@@ -29,6 +29,18 @@ struct TimeChoice {
 // PosNeg: +amax from v to the peak vp, -amax from vp to vt.
 //   amax * (pt - p) = (2 vp^2 - v^2 - vt^2) / 2,  t = (vp - v)/amax + (vp - vt)/amax.
 // NegPos: the same with the lowest velocity vl and the signs of the phases exchanged.
+// Whether the two phases of velocity changes d1, d2 (>= 0) through vx end at the target within
+// the precision of their own path.
+template <class T>
+bool two_phase_reaches(const Context<T>& c, const T& vx, const T& d1, const T& d2) {
+  using std::abs;
+  const T t1 = d1 / c.amax, t2 = d2 / c.amax;
+  const T x1 = t1 * (c.v + vx) / 2, x2 = t2 * (vx + c.vt) / 2;
+  const T prec = num::relative_precision(T(abs(x1) + abs(x2))) +
+                 T(64) * std::numeric_limits<T>::epsilon() * T(abs(c.p) + abs(c.pt));
+  return abs(T(c.pt - c.p - (x1 + x2))) <= prec;
+}
+
 template <class T>
 void offer_two_phase(const Context<T>& c, bool peak_up, TimeChoice<T>& choice) {
   using std::abs;
@@ -46,8 +58,16 @@ void offer_two_phase(const Context<T>& c, bool peak_up, TimeChoice<T>& choice) {
     const T vx = k == 0 ? r : T(-r);
     T d1 = peak_up ? T(vx - c.v) : T(c.v - vx);
     T d2 = peak_up ? T(vx - c.vt) : T(c.vt - vx);
+    const bool clamped = d1 < T(0) || d2 < T(0);
     if (!num::clamp_nonnegative(d1, vtol) || !num::clamp_nonnegative(d2, vtol)) continue;
     if (abs(vx) > c.vmax + vtol) continue;
+    // A phase clamped from a negative duration moves the profile's end: kept while that end is
+    // the target within the precision of the profile's own path (and a few ulps of the
+    // positions). The path bound of the problem counts the distances over which v and vt would
+    // be taken down, and a profile of two vanishing phases travels none of them: at v = vt =
+    // -1.9e7 with amax = 9.8e-6 the root vx = -r, 1e-13 below v, made a profile of duration 0
+    // for a target 8.3e6 behind (whose exact time is 7.7e12 s).
+    if (clamped && !two_phase_reaches(c, vx, d1, d2)) continue;
     choice.offer(T((d1 + d2) / c.amax));
   }
 }
