@@ -144,4 +144,28 @@ TEST(Type4SyncCases, WholeDomainCases) {
   EXPECT_LT(tr.timing[1].t_min, 2e-3);
 }
 
+// DOF 0 (v = vt = 3.9e6, amax = 6.6e-5, a beyond it) has a time precision of 1 s; its t_min,
+// 0.012 s, lies inside DOF 1's interval (0, 4672 s) (on its target at v = vt = -1.7e7), within
+// that precision of DOF 1's t_begin, which DOF 1 cannot reach retimed: calculate() returned
+// no_solution (Step 2 of DOF 1). DOF 1's interval then holds strictly: t_sync moves to its end,
+// which lies inside DOF 0's interval (to 2.4e11 s), beyond the maximum duration: refused.
+TEST(Type4SyncCases, AnIntervalTakenWithinACoarsePrecisionHoldsStrictlyWhereStep2HasNoProfile) {
+  otg::Input<2> in;
+  in.current_position = {0, -31442712.15965328};
+  in.current_velocity = {3937114.3961963714, -16674445.138732487};
+  in.current_acceleration = {-0.00012040439947863327, 0};
+  in.target_position = {0, -31442712.15965328};
+  in.target_velocity = {3937114.3961963714, -16674445.138732487};
+  in.max_velocity = {19423165.021540847, 29475148.37714683};
+  in.max_acceleration = {6.600365719185162e-05, 214127.27984690628};
+  in.max_jerk = {0.00993976232791447, 24.44601083984793};
+  otg::Trajectory<2> tr;
+  otg::Diagnostic diag;
+  EXPECT_EQ(otg::calculate(in, tr, diag), otg::Result::error_invalid_input);
+  EXPECT_EQ(diag.code, otg::ErrorCode::out_of_range);
+  EXPECT_STREQ(diag.field, "duration");
+  EXPECT_TRUE(tr.timing[1].strict);
+  EXPECT_FALSE(tr.timing[0].strict);
+}
+
 }  // namespace

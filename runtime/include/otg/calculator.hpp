@@ -118,40 +118,54 @@ Result calculate_in(const Input<N, T>& in, Trajectory<N, T>& out, Diagnostic& di
     tk.enabled = true;
     tk.t_precision = time_precision_normalized(qn, u);
   }
-  const SyncTime<T> sync = synchronize<T>(n, [&](std::size_t k) -> const DofTiming<T>& {
-    return out.timing[k];
-  });
-  const T t_sync = sync.t;
-  out.duration = t_sync;
-  if (t_sync > T(kMaxDuration)) {
-    diag = {ErrorCode::out_of_range, -1, "duration"};
-    return Result::error_invalid_input;
-  }
+  // Synchronization and Step 2. A t_sync that synchronize takes for a DOF's t_begin within the
+  // time precisions (sync.hpp) is one that DOF reaches by its t_begin profile retimed; where it
+  // has no profile there (a t_sync set by a DOF whose own time precision is far coarser), its
+  // interval holds strictly (DofTiming::strict) and synchronization runs again: each retry makes
+  // one more DOF strict, so there are at most n.
+  for (;;) {
+    const SyncTime<T> sync = synchronize<T>(n, [&](std::size_t k) -> const DofTiming<T>& {
+      return out.timing[k];
+    });
+    const T t_sync = sync.t;
+    out.duration = t_sync;
+    if (t_sync > T(kMaxDuration)) {
+      diag = {ErrorCode::out_of_range, -1, "duration"};
+      return Result::error_invalid_input;
+    }
 
-  // Step 2
-  for (std::size_t k = 0; k < n; ++k) {
-    if (!in.enabled[k]) continue;
-    const DofProblem<T> q = detail::problem_of(in, k);
-    Status s;
-    if (num::is_finite(q.jmax)) {
-      gen::type4::Profile prof{};
-      // with the retry at t_min or t_begin when t_sync lies a few ulps past one (steps.hpp)
-      const DofTiming<T>& tk = out.timing[k];
-      const NoProbe none;
-      s = type4::step2_synced_in(type4::GeneratedTrees{}, q, out.units[k], t_sync, tk.t_min,
-                                 tk.t_begin, tk.t_precision, sync.precision, out.dof[k], prof, none);
-      out.profile[k] = gen::type4::profile_name(prof);
-    } else {
-      gen::type2::Profile prof{};
-      const NoProbe none;
-      s = type2::step2_in(type2::GeneratedTrees{}, q, out.units[k], t_sync, out.dof[k], prof, none);
-      out.profile[k] = gen::type2::profile_name(prof);
+    bool retry = false;
+    for (std::size_t k = 0; k < n && !retry; ++k) {
+      if (!in.enabled[k]) continue;
+      const DofProblem<T> q = detail::problem_of(in, k);
+      Status s;
+      if (num::is_finite(q.jmax)) {
+        gen::type4::Profile prof{};
+        // with the retry at t_min or t_begin when t_sync lies a few ulps past one (steps.hpp)
+        const DofTiming<T>& tk = out.timing[k];
+        const NoProbe none;
+        s = type4::step2_synced_in(type4::GeneratedTrees{}, q, out.units[k], t_sync, tk.t_min,
+                                   tk.t_begin, tk.t_precision, sync.precision, out.dof[k], prof, none);
+        out.profile[k] = gen::type4::profile_name(prof);
+      } else {
+        gen::type2::Profile prof{};
+        const NoProbe none;
+        s = type2::step2_in(type2::GeneratedTrees{}, q, out.units[k], t_sync, out.dof[k], prof, none);
+        out.profile[k] = gen::type2::profile_name(prof);
+      }
+      if (s != Status::ok) {
+        out.profile[k] = "";
+        DofTiming<T>& tk = out.timing[k];
+        if (tk.has_interval && !tk.strict && tk.t_begin < t_sync && t_sync < tk.t_end) {
+          tk.strict = true;
+          retry = true;
+          continue;
+        }
+        diag = {detail::error_of(s), static_cast<int>(k), "step2"};
+        return Result::error_no_solution;
+      }
     }
-    if (s != Status::ok) {
-      out.profile[k] = "";
-      diag = {detail::error_of(s), static_cast<int>(k), "step2"};
-      return Result::error_no_solution;
-    }
+    if (!retry) break;
   }
   return Result::finished;
 }

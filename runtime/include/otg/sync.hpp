@@ -16,6 +16,8 @@ struct DofTiming {
   T t_begin{}, t_end{};  // open interval (t_begin, t_end): the DOF cannot reach its target then
   T t_precision{};       // its times are this precise: a time within this (plus the precision of
                          // the DOF that sets it) of t_begin counts as t_begin (synchronize)
+  bool strict = false;   // set by calculate where the DOF had no profile at such a time: then
+                         // only t_begin itself is t_begin
 };
 
 // t_sync and the time precision of the DOF whose t_min or t_end it is (0 with no enabled DOF).
@@ -45,8 +47,8 @@ SyncTime<T> synchronize(std::size_t dofs, Timing&& timing) {
     moved = false;
     for (std::size_t k = 0; k < dofs; ++k) {
       const DofTiming<T>& d = timing(k);
-      if (d.enabled && d.has_interval && d.t_begin + d.t_precision + s.precision + num::rounding(s.t) < s.t &&
-          s.t < d.t_end) {
+      const T within = d.strict ? T(0) : T(d.t_precision + s.precision);
+      if (d.enabled && d.has_interval && d.t_begin + within + num::rounding(s.t) < s.t && s.t < d.t_end) {
         s = {d.t_end, d.t_precision};
         moved = true;
       }

@@ -25,10 +25,6 @@ struct TimeChoice {
   }
 };
 
-// Direct: one phase from v to vt, t = |vt - v| / amax (the leaves' domain puts pt there).
-// PosNeg: +amax from v to the peak vp, -amax from vp to vt.
-//   amax * (pt - p) = (2 vp^2 - v^2 - vt^2) / 2,  t = (vp - v)/amax + (vp - vt)/amax.
-// NegPos: the same with the lowest velocity vl and the signs of the phases exchanged.
 // Whether the two phases of velocity changes d1, d2 (>= 0) through vx end at the target within
 // the precision of their own path.
 template <class T>
@@ -41,6 +37,10 @@ bool two_phase_reaches(const Context<T>& c, const T& vx, const T& d1, const T& d
   return abs(T(c.pt - c.p - (x1 + x2))) <= prec;
 }
 
+// Direct: one phase from v to vt, t = |vt - v| / amax (the leaves' domain puts pt there).
+// PosNeg: +amax from v to the peak vp, -amax from vp to vt.
+//   amax * (pt - p) = (2 vp^2 - v^2 - vt^2) / 2,  t = (vp - v)/amax + (vp - vt)/amax.
+// NegPos: the same with the lowest velocity vl and the signs of the phases exchanged.
 template <class T>
 void offer_two_phase(const Context<T>& c, bool peak_up, TimeChoice<T>& choice) {
   using std::abs;
@@ -64,9 +64,9 @@ void offer_two_phase(const Context<T>& c, bool peak_up, TimeChoice<T>& choice) {
     // A phase clamped from a negative duration moves the profile's end: kept while that end is
     // the target within the precision of the profile's own path (and a few ulps of the
     // positions). The path bound of the problem counts the distances over which v and vt would
-    // be taken down, and a profile of two vanishing phases travels none of them: at v = vt =
-    // -1.9e7 with amax = 9.8e-6 the root vx = -r, 1e-13 below v, made a profile of duration 0
-    // for a target 8.3e6 behind (whose exact time is 7.7e12 s).
+    // be taken down, and a profile of two vanishing phases travels none of them (e.g. v = vt =
+    // -1.9e7, amax = 9.8e-6, the target 8.3e6 behind: the root vx = -r lies 1e-13 below v, its
+    // profile of duration 0 is not the target's; the turn back, 7.7e12 s, is).
     if (clamped && !two_phase_reaches(c, vx, d1, d2)) continue;
     choice.offer(T((d1 + d2) / c.amax));
   }

@@ -255,7 +255,7 @@ bool solve_cruise_family(Context<T>& c, const Shape& sh) {
       if (c.sink) c.sink->count = segs;
       return false;
     };
-    // A half whose velocity change lies within the halves' precision vtol was dropped (half.hpp),
+    // A half whose velocity change lies within the halves' precision vtol is dropped (half.hpp),
     // as the trees drop it. Beside a long cruise it can be a real change all the same: a DOF
     // slowed far below its limits cruises at a junction velocity below vtol (vtol scales with
     // vmax), and without its halves the trajectory would jump from rest to the cruise and back.

@@ -69,12 +69,11 @@ TreeTime<T> run_time_tree(const TreeT& tree, const DofProblem<T>& q, Probe& prob
   const T below = slack + 4 * sqrt(T(c.vtol / q.jmax));
   // Tree 1C: a solution within the DOF's time precision of t_begin is at t_begin as well. The
   // end of a duration that much longer moves by no more than the position precision, so no
-  // interval opens there (synchronize takes such a time as t_begin): a state on its target at
-  // a coordinate far beyond the motion (0.25 m, the motion 4e-12 m) reached it again after the
-  // down-and-up family's shortest member, 5.8e-9 s, whose end lies 1.2e-17 m (below an ulp of
-  // the coordinate) from the target, and the interval closed there instead of at the turn
-  // back, 6.8e-3 s on: every t_sync between had no Step 2 profile.
-  // (formed only for a solution that may be that close: a square root per call otherwise)
+  // interval opens there (synchronize takes such a time as t_begin). E.g. on its target at a
+  // coordinate far beyond the motion (0.25 m, the motion 4e-12 m), the down-and-up family's
+  // shortest member (5.8e-9 s) ends below an ulp of the coordinate from the target; the interval
+  // ends at the turn back (6.8e-3 s), the family's next solution, and no profile reaches the
+  // target between. Formed only for a solution that may be that close (a square root).
   auto at_begin = [&, memo_tp = T(-1)]() mutable {
     using std::abs;
     if (stage != Stage::t_end) return slack;
@@ -171,9 +170,9 @@ DofStep1<T> step1_normalized(const Trees& trees, const DofProblem<T>& q, P1A& pa
     b = run_time_tree(trees.t1b, q, pb, r.t_min, r.profile_min, &memo, Stage::t_begin, lone_ramp);
     r.solves += b.solves;
     // A leaf of 1B whose family has no solution after t_min: the window of durations after
-    // t_min that reach the target closes within the solvers' precision of t_min (a target a few
-    // dozen ulps ahead of a cruise at vmax at a far coordinate: the exact window is 3.6e-14 s,
-    // its end below the rounding of the family's parameter). The interval then opens at t_min
+    // t_min that reach the target closes within the solvers' precision of t_min (e.g. a target a
+    // few dozen ulps ahead of a cruise at vmax at a far coordinate: the exact window is 3.6e-14
+    // s, its end below the rounding of the family's parameter). The interval then opens at t_min
     // itself, t_min's profile its first member (1C finds its end after t_min, excluding it):
     // within the time precision that is where it opens.
     if (b.status == Status::no_solution) b = TreeTime<T>{Status::ok, r.profile_min, r.t_min};

@@ -56,7 +56,8 @@ struct Type4Problem {
 // The main part is solved with the acceleration limit lowered to what a main profile can reach
 // at all (main_amax): the feasible profiles are the same, and the families' tolerances (scales
 // A^2 / J, A / J of MainCheck) follow the accelerations the motion can use, not a limit beyond
-// them (amax^2 / jmax = 2e16 m/s at vmax = 0.93 made every final position "reached").
+// them (with amax^2 / jmax = 2e16 m/s at vmax = 0.93 they would take every final position for
+// reached).
 template <class T>
 struct BrakedProblem {
   explicit BrakedProblem(const Type4Problem<T>& q)
