@@ -289,6 +289,19 @@ TEST(Type4OnlineProperty, LongCruiseRoundingEveryCycle) {
   EXPECT_GT(st.drift, 1e-9);  // the rounding the bound counts is there
 }
 
+// Problems 532 and 747 of the 1000-problem 6-DOF run: recalculating every cycle, DOF 5 (not the
+// one that sets t_sync) re-plans its final cruise at a t_sync that drifted by 1.7e-8 s; the
+// cruise family's profile ends on the target up to the rounding of the segments' start positions
+// at |p| = 4.7 and 9.3. Step 2 accepts that rounding (64 eps (|p| + |pt|), steps.hpp) on top of
+// the position precision; without it the cruise was refused and a dip profile of -jmax taken,
+// 1.9e-6 m/s off the first trajectory.
+TEST(Type4OnlineProperty, CruiseEndRoundedAtItsCoordinatesEveryCycle) {
+  Stats st;
+  EXPECT_TRUE(run_one(nth_input<6>(kSeed6, 532), 532, st, otg::Replanning::every_cycle));
+  EXPECT_TRUE(run_one(nth_input<6>(kSeed6, 747), 747, st, otg::Replanning::every_cycle));
+  EXPECT_EQ(st.failures, 0);
+}
+
 }  // namespace
 
 // Problem 872 of the 1000-problem 6-DOF run: 1.0075 s before the end, DOFs 0 and 1 each have an

@@ -336,6 +336,26 @@ const std::vector<t4::Draw> kShallowDips = {
     {0, 0.43729537599977414, -1.7078573880649215, 0.061048778333380786, -0.091574339201551558,
      0.43729537599977414, 1.7078573880649215, 3.3849645373079795}};
 
+// The per-duration comparison (claims_within_slack) accepts only claims that hold at the
+// position precision: on these problems (limits of order 1, |p| <= 1.3, slack ~1e-12 m) each end
+// of the exact answer moved by 1e-6 (1 + t), the loose tolerance of an [imprecise] failure, puts
+// pt about v * 1e-6 s outside or inside the reachable positions, orders of magnitude beyond it.
+TEST(Type4Step1Cases, PerDurationClaimsFailWhenAnEndMovesBeyondThePositionPrecision) {
+  for (const auto& d : kShallowDips) {
+    const auto x = t4::solve_ref<long double>(d, static_cast<long double>(d.pt), "long double");
+    ASSERT_TRUE(x.conclusive() && x.has_interval) << t4::to_json(d);
+    EXPECT_EQ(t4::claims_within_slack(d, x, x), "");
+    for (const double sign : {-1.0, 1.0}) {
+      for (double t4::Ref::*end : {&t4::Ref::t_min, &t4::Ref::t_begin, &t4::Ref::t_end}) {
+        t4::Ref y = x;
+        y.*end += sign * t4::loose_time_tol(x.*end);
+        if (end == &t4::Ref::t_begin && y.t_begin < y.t_min) continue;  // an interval from t_min
+        EXPECT_NE(t4::claims_within_slack(d, y, x), "") << t4::to_json(d) << " end moved by " << sign;
+      }
+    }
+  }
+}
+
 TEST(Type4Step1Cases, ShallowRampDipsPassTheOracleCheck) {
   t4::Probes probes;
   t4::Step1Stats stats;
@@ -503,7 +523,7 @@ TEST(Type4Step1Cases, JunctionJustAboveTheRampEnd) {
 // 2.2e-8 m short of it a t_min 0.018 s later and none. What the trees claim holds at the position
 // precision: tree 2 reaches the target within it at every time from t_min on, also inside the
 // oracle's interval, and the oracle check passes it as a hole narrower than the position slack
-// (hole_within_slack, verify/TYPE4_INPUTS.md), which it failed as [imprecise] before.
+// per duration (claims_within_slack, verify/TYPE4_INPUTS.md).
 TEST(Type4Step1Cases, SubPrecisionBandAtTheDirectChangeIsReachedThroughout) {
   const t4::Draw d{19.869505989275126, -8.587327398756322e-05, 9.948065387961053, 312989.044702608,
                    -1.2734944433773937e-05, 0.0006764551383073372, 4.0066831534987175, 0.04838993068340487};
@@ -516,17 +536,20 @@ TEST(Type4Step1Cases, SubPrecisionBandAtTheDirectChangeIsReachedThroughout) {
   bool applicable = true;
   const auto f = t4::check_step1(d, probes, stats, applicable);
   EXPECT_FALSE(f) << f.value_or("");
-  EXPECT_EQ(stats.sub_precision_holes, 1u);
+  EXPECT_EQ(stats.per_duration, 1u);
   // the rule itself: the oracle's hole on the surface (the target 2.2e-8 m further) is one at the
   // position precision only, while a shallow ramp dip's hole (0.01 s, 5e-8 m deep at a slack of
   // ~1e-12 m), which the trees missed before the closed-form ramp cuts, is a real one
   const auto surface = t4::solve_ref<long double>(d, 312989.04470258579L, "long double");
   ASSERT_TRUE(surface.has_interval);
-  EXPECT_TRUE(t4::hole_within_slack(d, surface));
+  EXPECT_EQ(t4::claims_within_slack(d, r, surface), "");
   for (const auto& dip : kShallowDips) {
     const auto ref = t4::solve_ref<long double>(dip, static_cast<long double>(dip.pt), "long double");
     ASSERT_TRUE(ref.has_interval) << t4::to_json(dip);
-    EXPECT_FALSE(t4::hole_within_slack(dip, ref)) << t4::to_json(dip);
+    t4::Ref none = ref;  // the dip's hole missed
+    none.has_interval = false;
+    EXPECT_NE(t4::claims_within_slack(dip, none, ref), "") << t4::to_json(dip);
+    EXPECT_EQ(t4::claims_within_slack(dip, ref, ref), "") << t4::to_json(dip);
   }
   // the oracle's interval on the surface: (543.83125, 543.84807); its t_min 2.2e-8 m short: 543.84957
   for (const double dt : {0.0, 1e-6, 1e-3, 0.005, 0.01, 0.017, 0.0183, 0.03}) {

@@ -154,6 +154,31 @@ TEST(Type4Units, TargetAFewUlpsAheadOfAFarCruise) {
   EXPECT_EQ(otg::type4::step2(q, 30.0, tr, p), otg::Status::ok);
 }
 
+// A motion of 8.2e-13 m (about 230 ulps of its coordinate, 20 m) keeps its surfaces apart: the
+// position precision counts the coordinates with 64 eps, not with the path's 1000 eps, which made
+// the band 8.9e-12 m, ten times the motion. Within that band the target lay on the direct velocity
+// change (7.7e-12 m away), and the trees answered that change's time, 6.9e-5 s, and no interval,
+// while the surface problem has an interval up to 1.5e-4 s and the problem itself its t_min at
+// 1.94e-4 s (cpp_bin_float_50 oracle: 1.940270057576871e-4 s, no interval); tree 2 found no
+// profile at 1e-4 s, a duration the trees had called feasible.
+TEST(Type4Units, MotionOfAFewHundredUlpsAtAFarCoordinateKeepsItsSurfacesApart) {
+  const otg::DofProblem<double> q{20.02626690340905, 1.3106280414503723e-07, 0.002575185368164848,
+                                  20.02626690340987, 7.363078154298571e-08, 6.499261330819368e-07,
+                                  0.015465928568557769, 133.3693393857838};
+  const auto r = otg::type4::step1(q);
+  ASSERT_EQ(r.status, otg::Status::ok) << otg::status_name(r.status);
+  EXPECT_NEAR(r.t_min, 1.940270057576871e-4, 1e-12);
+  EXPECT_FALSE(r.has_interval);
+  for (const double t : {r.t_min, 2e-4, 1e-3, 1.0}) {
+    otg::DofTrajectory<double> tr;
+    otg::gen::type4::Profile p{};
+    otg::NoProbe probe;
+    bool exact = false;
+    EXPECT_EQ(otg::type4::step2(otg::type4::GeneratedTrees{}, q, t, tr, p, probe, &exact), otg::Status::ok) << t;
+    EXPECT_TRUE(exact) << t;
+  }
+}
+
 // The online loop, recalculated every cycle, on a 2-DOF problem and the same in units 2^10
 // longer and 2^-3 as fast: the scaled run's outputs are the scaled outputs, bit for bit, in
 // every cycle to the end (each fed-back state solved in the units it came from).

@@ -89,13 +89,13 @@ nlohmann::json run(const RunOptions& o) {
       "step1_oracle",
       "completeness and optimality: trees 1A/1B/1C reach leaves whose solvers succeed, and t_min and "
       "the inoperative interval equal the independent oracle's within 1e-9 (1 + t) (backward stable "
-      "within the position precision where the time is a root of the input, also per duration for a "
-      "hole narrower than it; discarded: no oracle conclusive)",
+      "within the position precision where the time is a root of the input, and per duration where "
+      "its claims differ from the oracle's; discarded: no oracle conclusive)",
       c1);
   j1["oracle"] = {{"cpp_bin_float_50", stats.exact},
                   {"nearby_targets", stats.backward},
                   {"even_readings", stats.even},
-                  {"sub_precision_holes", stats.sub_precision_holes},
+                  {"per_duration", stats.per_duration},
                   {"inconclusive", stats.inconclusive},
                   {"inconclusive_examples", stats.inconclusive_examples}};
   checks.push_back(j1);

@@ -100,16 +100,19 @@ struct Context : PhaseLog<T> {
     return c;
   }
 
-  // The position precision of q: the longest phase, a velocity change across the whole range
-  // with the acceleration ramps, after the brake of a state outside the limits (its time and its
-  // peak velocity). q is in the DOF's own units (units.hpp), where the limits out of the motion's
+  // The position precision of q (num::position_precision): relative to the path of the longest
+  // phase, a velocity change across the whole range with the acceleration ramps, after the brake
+  // of a state outside the limits (its time and its peak velocity), plus a few ulps of the
+  // coordinates. The coordinates enter with 64 eps, not with the path's 1000: the solvers' distances
+  // are differences pt - p, and a motion of a few hundred ulps at a far coordinate keeps its
+  // surfaces apart. q is in the DOF's own units (units.hpp), where the limits out of the motion's
   // reach are lowered: each ratio is bounded by the motion's own scales, none by an unused limit.
   static T position_precision(const DofProblem<T>& q) {
     using std::abs;
     const T v_peak = abs(q.v) + q.a * q.a / (2 * q.jmax);
     const T brake = abs(q.a) / q.jmax + v_peak / q.amax;
-    return num::relative_precision(T(abs(q.p) + abs(q.pt) + (v_peak + abs(q.vt) + q.vmax) *
-                                         (2 * q.vmax / q.amax + 2 * q.amax / q.jmax + brake)));
+    return num::position_precision(q.p, q.pt, T((v_peak + abs(q.vt) + q.vmax) *
+                                                (2 * q.vmax / q.amax + 2 * q.amax / q.jmax + brake)));
   }
 
   void negate() noexcept {

@@ -379,7 +379,12 @@ Status step2_normalized(const Trees& trees, const DofProblem<T>& q, const T& t_s
   // dt, over which the end moves by speed dt, acceleration dt and jerk dt)
   const T dt = T(4) * std::numeric_limits<T>::epsilon() * t_sync;
   const T v_scale = num::precision(T(q.vmax + abs(q.v) + abs(q.vt) + q.amax * t_sync));
-  const T p_prec = c.eps_p + (q.vmax + abs(q.v) + abs(q.vt)) * dt;
+  // The end is evaluated forward through the emitted segments at the DOF's coordinates: each
+  // segment's start position is rounded there (an ulp of |p| + |pt| per segment and per retiming
+  // shift, up to kMaxSegments), on top of the eps_p a solver's root may miss by (its distances
+  // are differences, free of the coordinates); 64 eps (|p| + |pt|) holds that rounding.
+  const T p_round = T(64) * std::numeric_limits<T>::epsilon() * T(abs(q.p) + abs(q.pt));
+  const T p_prec = c.eps_p + p_round + (q.vmax + abs(q.v) + abs(q.vt)) * dt;
   const T v_prec = (c.vtol > v_scale ? c.vtol : v_scale) + q.amax * dt;
   const T a_prec = num::precision(T(q.amax * (1 + t_sync))) + q.jmax * dt;
   auto miss = [&](const DofTrajectory<T>& tr) {

@@ -40,6 +40,7 @@
 // failure tags ([incomplete], [imprecise], [wrong]) are in verify/TYPE4_INPUTS.md.
 #pragma once
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -81,7 +82,7 @@ struct Step1Stats {
   std::uint64_t backward = 0;      // cases that needed the nearby targets to pass
   std::uint64_t even = 0;          // cases equal to a reading of an even boundary list
   std::uint64_t inconclusive = 0;  // cases where no oracle was conclusive (discarded)
-  std::uint64_t sub_precision_holes = 0;  // cases passed by hole_within_slack (below)
+  std::uint64_t per_duration = 0;  // cases passed by claims_within_slack (below)
   std::vector<std::string> inconclusive_examples;  // the first 20: problem and reason
 };
 
@@ -149,24 +150,50 @@ std::string compare(const R& r, const std::vector<Ref>& o, double tol) {
                  "; oracle:", all());
 }
 
-// A hole of a reference that the trees do not report, read at the position precision: the trees'
-// "no interval" claims every duration from t_min on; the claim holds at that precision where the
-// fixed-duration oracle (type4_reach.hpp) finds pt within the position slack of the reachable
-// positions [pmin(t), pmax(t)] at 7 durations evenly inside the hole (t_begin, t_end). A hole
-// that deep in position only (narrower than the slack: a target on a switching surface, within
-// eps_p of a band that the trees take as none) is accepted; a real one has pt outside by far more
-// than the slack in its middle (TYPE4_INPUTS.md, "Holes narrower than the position slack").
-inline bool hole_within_slack(const Draw& d, const Ref& x) {
-  if (!x.has_interval || !(x.t_end > x.t_begin)) return false;
-  const Type4Reach<LD> reach(oracle_problem<LD>(d));
-  const LD pt(d.pt);
-  for (int k = 1; k < 8; ++k) {
-    const double t = x.t_begin + (x.t_end - x.t_begin) * k / 8;
-    const Reach<LD> r = reach.at(LD(t));
-    const LD m(position_slack(d, t));
-    if (!r.ok || pt < r.pmin - m || pt > r.pmax + m) return false;
+// Does a Step 1 result (or a reference) claim that the target is reached in exactly t?
+template <class R>
+bool claims_reached(const R& r, double t) {
+  return t >= r.t_min && !(r.has_interval && t > r.t_begin && t < r.t_end);
+}
+
+// Backward stability per duration (TYPE4_INPUTS.md, "Claims per duration"): wherever the trees'
+// result r and the reference x disagree about a duration t (t_min, the interval and its ends cut
+// [0, inf) into pieces; the pieces where the two claims differ), r's claim holds at the position
+// precision by the fixed-duration oracle (type4_reach.hpp) at 7 durations evenly inside each
+// such piece, once time_tol is taken off either end (the tolerance of the direct comparison): a duration r claims has pt within the slack s(t) of the positions reachable in
+// exactly t, [pmin(t), pmax(t)]; a duration r excludes has pt outside them or within s(t) of
+// an end. A claim that differs only by a band of targets narrower than the slack (a hole that
+// deep in position only, a t_min whose time is a square root of a position's rounding) passes;
+// a wrong leaf or threshold moves a time so far that pt lies deep inside or far outside the
+// reachable positions somewhere in the piece, by far more than s.
+// "" if so, else the first duration where r's claim fails, with pt's distance to the reachable
+// positions.
+template <class R>
+std::string claims_within_slack(const Draw& d, const R& r, const Ref& x) {
+  std::vector<double> cuts{0.0, r.t_min, x.t_min};
+  if (r.has_interval) cuts.insert(cuts.end(), {r.t_begin, r.t_end});
+  if (x.has_interval) cuts.insert(cuts.end(), {x.t_begin, x.t_end});
+  std::sort(cuts.begin(), cuts.end());
+  const Type4Reach<Big> reach(oracle_problem<Big>(d));
+  const Big pt(d.pt);
+  for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+    const double tol = time_tol(cuts[i + 1]), lo = cuts[i] + tol, hi = cuts[i + 1] - tol;
+    if (!(hi > lo)) continue;  // the claims agree within time_tol
+    const bool claim = claims_reached(r, lo + (hi - lo) / 2);
+    if (claim == claims_reached(x, lo + (hi - lo) / 2)) continue;
+    for (int k = 1; k < 8; ++k) {
+      const double t = lo + (hi - lo) * k / 8, m = position_slack(d, t);
+      const Reach<Big> p = reach.at(Big(t));
+      const bool reached = p.ok && pt >= p.pmin - m && pt <= p.pmax + m;  // within s of them
+      const bool inside = p.ok && pt > p.pmin + m && pt < p.pmax - m;     // deeper than s
+      if (claim ? !reached : inside)
+        return p.ok ? message("at t = ", t, " (claimed ", claim ? "reached" : "not reached", ") pt - pmin ",
+                              static_cast<double>(pt - p.pmin), ", pmax - pt ", static_cast<double>(p.pmax - pt),
+                              ", slack ", m)
+                    : message("at t = ", t, " (claimed reached) no trajectory ends at vt");
+    }
   }
-  return true;
+  return "";
 }
 
 // (a)-(d) on one problem, with the trees of `trees` (members t1a, t1b, t1c; steps.hpp) and the
@@ -226,16 +253,14 @@ Failure check_step1(const Trees& trees, const Draw& d, P& pr, Step1Stats& stats,
     f.append(fk);
     close = close || compare(r, sets[k], loose_time_tol(t)).empty();
   }
-  // no interval where a reference with the trees' t_min has one that is a hole at the position
-  // precision only
-  if (!r.has_interval)
-    for (const auto& set : sets)
-      for (const Ref& x : set)
-        if (x.has_interval && std::fabs(x.t_min - r.t_min) <= time_tol(t) && hole_within_slack(d, x)) {
-          ++stats.sub_precision_holes;
-          return {};
-        }
-  return message(close ? "[imprecise] " : "[wrong] ", f, " (position slack ", s, ")");
+  // the trees' claims per duration against the reference at pt (the exact one where it is
+  // conclusive), at the position precision
+  const std::string per_duration = claims_within_slack(d, r, sets[1].empty() ? sets[0].front() : sets[1].front());
+  if (per_duration.empty()) {
+    ++stats.per_duration;
+    return {};
+  }
+  return message(close ? "[imprecise] " : "[wrong] ", f, " (position slack ", s, "); per duration: ", per_duration);
 }
 
 inline Failure check_step1(const Draw& d, Probes& pr, Step1Stats& stats, bool& applicable) {

@@ -57,6 +57,7 @@
 
 #include <rapidcheck.h>
 
+#include <otg/type4/context.hpp>
 #include <otg/units.hpp>
 #include <otg/verify/random_gen.hpp>
 #include <otg/verify/type4_brake.hpp>
@@ -90,12 +91,15 @@ inline rc::Gen<double> normal() {
   });
 }
 
-// Position precision of the runtime for this problem (runtime/include/otg/type4/context.hpp):
-// 1000 eps (1 + |p| + |pt| + (|v| + |vt| + vmax) (2 vmax / amax + 2 amax / jmax)).
+// Position precision of the runtime for this problem, in the caller's units: the runtime's own
+// eps_p (type4::Context::position_precision, runtime/include/otg/type4/context.hpp) of the problem
+// in its units (units.hpp), converted back. The problems constructed on a surface within it
+// (kd 55-59 below, the threshold problems of type4_step2_checks.hpp) must lie within the band the
+// runtime decides by, not one of the verifier's own.
 inline double position_precision(const Draw& d) {
-  return 1000 * 2.220446049250313e-16 *
-         (1 + std::fabs(d.p) + std::fabs(d.pt) +
-          (std::fabs(d.v) + std::fabs(d.vt) + d.vmax) * (2 * d.vmax / d.amax + 2 * d.amax / d.jmax));
+  const DofProblem<double> q{d.p, d.v, d.a, d.pt, d.vt, d.vmax, d.amax, d.jmax};
+  const Units u = units_of(q);
+  return std::ldexp(otg::type4::Context<double>::position_precision(normalized(q, u)), u.len);
 }
 
 namespace detail {
