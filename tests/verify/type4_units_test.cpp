@@ -179,6 +179,34 @@ TEST(Type4Units, MotionOfAFewHundredUlpsAtAFarCoordinateKeepsItsSurfacesApart) {
   }
 }
 
+// After a brake from a = 1.5 amax, cruising at vt = vmax, the window of durations after t_min
+// closes 2e-7 s after it (within the time precision, 2.4e-5 s), and no profile reaches the target
+// until 7.45 s (cpp_bin_float_50 oracle: t_min 4.8797227301834818 s, interval (4.8797227301834871,
+// 7.453757700953445)). 1B skips the solution at t_min as t_min's own and finds the interval's end,
+// 1C nothing after it; the interval opens at t_min, which tree 2 confirms in the middle. Before,
+// the trees reported no interval, and tree 2 found no profile at 5 s or 7 s.
+TEST(Type4Units, IntervalOpeningWithinTheTimePrecisionOfTMinAfterABrake) {
+  const otg::DofProblem<double> q{-625.3800170637792, 7.562077542979072e-07, -3.857164931784296e-06,
+                                  -625.3800250670193, 3.8414572104962205e-07, 3.8414572104962205e-07,
+                                  2.5742812886384883e-06, 1.855239575549286e-06};
+  const auto r = otg::type4::step1(q);
+  ASSERT_EQ(r.status, otg::Status::ok) << otg::status_name(r.status);
+  const double tp = otg::time_precision(q);
+  EXPECT_LT(tp, 3e-5);
+  EXPECT_NEAR(r.t_min, 4.8797227301834818, tp);
+  ASSERT_TRUE(r.has_interval);
+  EXPECT_EQ(r.t_begin, r.t_min);
+  EXPECT_NEAR(r.t_end, 7.453757700953445, tp);
+  for (const double t : {5.0, 7.0, 7.46, 8.0}) {
+    otg::DofTrajectory<double> tr;
+    otg::gen::type4::Profile p{};
+    otg::NoProbe probe;
+    bool exact = false;
+    const auto s = otg::type4::step2(otg::type4::GeneratedTrees{}, q, t, tr, p, probe, &exact);
+    EXPECT_EQ(s == otg::Status::ok && exact, t > r.t_end) << t;
+  }
+}
+
 // The online loop, recalculated every cycle, on a 2-DOF problem and the same in units 2^10
 // longer and 2^-3 as fast: the scaled run's outputs are the scaled outputs, bit for bit, in
 // every cycle to the end (each fed-back state solved in the units it came from).

@@ -26,8 +26,6 @@ struct TreeTime {
   T time{};
   int leaf = -1;    // node index of the leaf reached
   int solves = 0;   // profile solvers called
-  // tree 1B: the time is a ramp's later solution, its solution at `after` taken as t_min's own
-  bool skipped_ramp_root = false;
   // tree 1B: the time is `after` itself, a ramp's only solution there (it opens the interval)
   bool lone_ramp_root = false;
 };
@@ -86,7 +84,7 @@ TreeTime<T> run_time_tree(const TreeT& tree, const DofProblem<T>& q, Probe& prob
     const Profile prof = leaf.profiles[k];
     if (prof == Profile::None) { r.profile = Profile::None; return r; }
     const Profile own = c.sign < T(0) ? mirror(prof) : prof;
-    bool skipped = false, lone = false;
+    bool lone = false;
     T t;
     ++r.solves;
     bool ok = solve_time(prof, c, T(after - below - c.elapsed), t);
@@ -123,12 +121,10 @@ TreeTime<T> run_time_tree(const TreeT& tree, const DofProblem<T>& q, Probe& prob
       if (next) t = later;
       lone = !next && ramp_begin && own != previous;
       ok = next || stage == Stage::t_end || (lone && lone_ramp);
-      skipped = next && ramp_begin && own != previous;
     }
     if (ok && (!found || c.elapsed + t < r.time)) {
       r.profile = own;
       r.time = c.elapsed + t < after ? after : T(c.elapsed + t);
-      r.skipped_ramp_root = skipped;
       r.lone_ramp_root = lone;
       found = true;
     }
@@ -214,15 +210,19 @@ DofStep1<T> step1_normalized(const Trees& trees, const DofProblem<T>& q, P1A& pa
     }
     r.t_begin = b.time < r.t_min ? r.t_min : b.time;
     r.t_end = c.time < r.t_begin ? r.t_begin : c.time;
-    // 1B took a ramp's later solution, its solution at t_min as t_min's own, and 1C finds none
-    // after it (t_end = t_begin, a double root): then the ramp's solution at t_min was the
-    // interval's start and the later one its end. A target within eps_p of the direct change with
-    // vt = vmax: the window after t_min (the cruise at vmax of (d - p_d) / vmax going on for a
-    // moment) closes within 1e-9 s, and the ramp's later solution 4e-3 s on, which 1C.036 ("the
-    // ramp's second solution") takes as t_end, had been taken as t_begin: no interval, where
-    // there is one. (Where 1C finds a later solution, the window up to the ramp's later
-    // solution is feasible: the Fig. 17 state of cycle 3697.)
-    const bool reopened = b.skipped_ramp_root && !(r.t_end > r.t_begin) && r.t_begin > r.t_min &&
+    // 1C finds no solution after 1B's (t_end = t_begin, a double root), and t_begin lies after
+    // t_min: either the window [t_min, t_begin] is feasible and t_begin a tangency, or the
+    // interval opened at t_min itself and 1B's solution is its end. The solution opening it is
+    // then t_min's own within the solvers' precision (the window after t_min closes below it),
+    // which 1B skips as the previous tree's, or a ramp's solution at t_min taken as t_min's. Tree
+    // 2 decides in the middle of [t_min, t_begin]. E.g. a target within eps_p of the direct change
+    // with vt = vmax: the window after t_min (the cruise at vmax of (d - p_d) / vmax going on for
+    // a moment) closes within 1e-9 s, and the ramp's later solution 4e-3 s on, which 1C.036 ("the
+    // ramp's second solution") takes as t_end, had been taken as t_begin; after a brake from
+    // 1.5 amax at vt = vmax, the window closes 2e-7 s after t_min (time precision 2.4e-5 s) and
+    // 1B's NegTriPosTri finds the interval's end, 7.45 s, 2.6 s later. (Where 1C finds a later
+    // solution, the window up to 1B's solution is feasible: the Fig. 17 state of cycle 3697.)
+    const bool reopened = !(r.t_end > r.t_begin) && r.t_begin > r.t_min &&
                           !reached_midway(r.t_min, r.t_begin);
     if (reopened) {
       r.t_end = r.t_begin;
