@@ -197,6 +197,11 @@ const std::vector<Case> kPrecisionCases = {
    "root in z until z at vmax was formed without rounding o (jerk_velocity_above_o)",
    {-2.0473600000000003, 4.460864572507456, -2.139111149795202, -204.9337699720354,
     2.2158277654422283, 2.215827765451636, 3.452740984916554, 0.138053048114889}},
+  {"on its target cruising at v = vt = 8038 (vmax 85126, amax 1.1e-7): t_min 0, the interval "
+   "ends at the turn back, 2.97e11 s, where double and cpp_bin_float_50 differ by 2 ulps (6e-5 s); "
+   "each time is held to its own time_tol, not to t_min's (1e-9 s)",
+   {0, 8038.310749107632, 0, 0, 8038.310749107632, 85126.34757812975, 1.0809957835983797e-07,
+    1.7614568141606092e-07}},
 };
 
 TEST(Type4Step1Cases, EachPassesThePrecisionCheck) {

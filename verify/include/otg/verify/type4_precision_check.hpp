@@ -67,7 +67,6 @@ inline Failure check_precision(const Draw& d, PrecisionStats& stats) {
     return {};
   }
   if (x.r.status != Status::ok) return {};  // both failed: check_step1 reports it
-  const double tol = time_tol(x.r.t_min);
   const int n = x.r.has_interval ? 3 : 1;
   auto times = [](const auto& r) {
     return std::array<double, 3>{static_cast<double>(r.t_min), static_cast<double>(r.t_begin),
@@ -76,12 +75,13 @@ inline Failure check_precision(const Draw& d, PrecisionStats& stats) {
   const auto td = times(x.r), tb = times(y.r);
   bool sensitive = false;
   for (int k = 0; k < n; ++k) {
-    const double diff = std::fabs(td[k] - tb[k]);
+    // each time against its own tolerance and slack: t_end may be 1e11 times t_min
+    const double tol = time_tol(td[k]), diff = std::fabs(td[k] - tb[k]);
     if (diff <= tol) {
       stats.max_time_difference = std::fmax(stats.max_time_difference, diff);
       continue;
     }
-    const double s = position_slack(d, td[0]);
+    const double s = position_slack(d, td[k]);
     double lo = tb[k], hi = lo;
     for (const auto& n : nearby_problems<Big>(d, s)) {
       const auto z = step1_path(big_problem(d, n.pt, n.v0, n.vt));
