@@ -361,6 +361,30 @@ TEST(Type4Step1Cases, PerDurationClaimsFailWhenAnEndMovesBeyondThePositionPrecis
   }
 }
 
+// An interval nested in the oracle's is no proof: at p = -1.64e6 (the motion 1.4e-3 m) tree 1C
+// had ended the interval 2.1e-3 s after t_begin, inside the oracle's (18.1101464, 28.8409427),
+// and the nearby targets' comparison passed it as nested while the target lies 2.1e-5 m (30
+// slacks) beyond the reachable positions at 19.45 s. The per-duration reading fails it; the trees
+// now end the interval at the crossing back.
+TEST(Type4Step1Cases, AnIntervalNestedInTheOraclesIsReadPerDuration) {
+  const t4::Draw d{-1641587.3621318762, 0.000136511110625719, 0.0002453917738552605, -1641587.3607031193,
+                   1.803202562477249e-05, 0.000136511110625719, 6.721589720241445e-06, 0.009786062835459053};
+  const auto x = t4::solve_ref<t4::Big>(d, t4::Big(d.pt), "cpp_bin_float_50");
+  ASSERT_TRUE(x.conclusive() && x.has_interval);
+  t4::Ref nested = x;
+  nested.t_begin = 18.110139516348877;
+  nested.t_end = 18.112200076300287;
+  EXPECT_NE(t4::claims_within_slack(d, nested, x), "");
+  t4::Probes probes;
+  t4::Step1Stats stats;
+  bool applicable = true;
+  const auto f = t4::check_step1(d, probes, stats, applicable);
+  EXPECT_FALSE(f) << f.value_or("");
+  const auto r = otg::type4::step1(t4::problem(d));
+  ASSERT_TRUE(r.has_interval);
+  EXPECT_GT(r.t_end, 28.0);
+}
+
 TEST(Type4Step1Cases, ShallowRampDipsPassTheOracleCheck) {
   t4::Probes probes;
   t4::Step1Stats stats;

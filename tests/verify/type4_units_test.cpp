@@ -18,6 +18,7 @@
 
 #include <otg/otg.hpp>
 #include <otg/verify/type4_inputs.hpp>
+#include <otg/verify/type4_oracle_refs.hpp>
 
 namespace {
 
@@ -154,6 +155,15 @@ TEST(Type4Units, TargetAFewUlpsAheadOfAFarCruise) {
   EXPECT_EQ(otg::type4::step2(q, 30.0, tr, p), otg::Status::ok);
 }
 
+// Does tree 2 reach the target at duration t within the problem's precision (step2's `exact`)?
+bool reached_exactly(const otg::DofProblem<double>& q, double t) {
+  otg::DofTrajectory<double> tr;
+  otg::gen::type4::Profile p{};
+  otg::NoProbe probe;
+  bool exact = false;
+  return otg::type4::step2(otg::type4::GeneratedTrees{}, q, t, tr, p, probe, &exact) == otg::Status::ok && exact;
+}
+
 // A motion of 8.2e-13 m (about 230 ulps of its coordinate, 20 m) keeps its surfaces apart: the
 // position precision counts the coordinates with 64 eps, not with the path's 1000 eps, which made
 // the band 8.9e-12 m, ten times the motion. Within that band the target lay on the direct velocity
@@ -170,12 +180,7 @@ TEST(Type4Units, MotionOfAFewHundredUlpsAtAFarCoordinateKeepsItsSurfacesApart) {
   EXPECT_NEAR(r.t_min, 1.940270057576871e-4, 1e-12);
   EXPECT_FALSE(r.has_interval);
   for (const double t : {r.t_min, 2e-4, 1e-3, 1.0}) {
-    otg::DofTrajectory<double> tr;
-    otg::gen::type4::Profile p{};
-    otg::NoProbe probe;
-    bool exact = false;
-    EXPECT_EQ(otg::type4::step2(otg::type4::GeneratedTrees{}, q, t, tr, p, probe, &exact), otg::Status::ok) << t;
-    EXPECT_TRUE(exact) << t;
+    EXPECT_TRUE(reached_exactly(q, t)) << t;
   }
 }
 
@@ -198,12 +203,28 @@ TEST(Type4Units, IntervalOpeningWithinTheTimePrecisionOfTMinAfterABrake) {
   EXPECT_EQ(r.t_begin, r.t_min);
   EXPECT_NEAR(r.t_end, 7.453757700953445, tp);
   for (const double t : {5.0, 7.0, 7.46, 8.0}) {
-    otg::DofTrajectory<double> tr;
-    otg::gen::type4::Profile p{};
-    otg::NoProbe probe;
-    bool exact = false;
-    const auto s = otg::type4::step2(otg::type4::GeneratedTrees{}, q, t, tr, p, probe, &exact);
-    EXPECT_EQ(s == otg::Status::ok && exact, t > r.t_end) << t;
+    EXPECT_EQ(reached_exactly(q, t), t > r.t_end) << t;
+  }
+}
+
+// At a coordinate 3.5e9 times the motion (p = 7.08e6 m, the target 1.6e-3 m away) the hole of
+// the interval opens so slowly after t_begin = 1.54 s that the family's end stays within eps_p
+// (2e-7 m) of the target for 1.7e-4 s: tree 1C took that duration as t_end, and tree 2 found no
+// profile at 2 s or 3.4 s, where the target lies 3.9e-4 m and 1.4e-3 m beyond the reachable
+// positions. 1C's end is probed in the middle and its next solution taken (cpp_bin_float_50
+// oracle: interval (1.5397013346709063, 16.689279804032925)).
+TEST(Type4Units, SlowlyOpeningHoleAtAFarCoordinateEndsAtTheCrossingBack) {
+  const otg::DofProblem<double> q{7083371.178019423, -0.0008773519524740701, 3.9320243427559736e-05,
+                                  7083371.176393995, -0.0012340058652579218, 0.002638128829988844,
+                                  0.00023164983756073838, 3.64297339871308};
+  const auto r = otg::type4::step1(q);
+  ASSERT_EQ(r.status, otg::Status::ok) << otg::status_name(r.status);
+  const double tp = otg::time_precision(q);
+  ASSERT_TRUE(r.has_interval);
+  EXPECT_NEAR(r.t_begin, 1.5397013346709063, tp);
+  EXPECT_NEAR(r.t_end, 16.689279804032925, otg::verify::type4::time_tol(16.689279804032925));
+  for (const double t : {2.0, 3.4, 16.0, 16.7, 20.0}) {
+    EXPECT_EQ(reached_exactly(q, t), t > r.t_end) << t;
   }
 }
 

@@ -33,10 +33,9 @@
 // is longer). Only when the comparison at pt fails, the oracle is solved at pt - s, pt + s and at
 // the switching surfaces of the direct velocity change and of coming to rest when they lie
 // within s (where t_min has a kink or a cusp), and each time must lie within time_tol of the
-// range those give (compare() below). The inoperative sets of the sampled targets are nested (the
-// set of durations for which pt lies beyond the reachable positions shrinks monotonically as pt
-// moves towards them), so where the interval closes between two sampled targets the trees'
-// interval must lie within the largest sampled one. The rationale, the oracle fallbacks and the
+// range those give (compare() below). Where the interval closes between two sampled targets,
+// no range of theirs applies, and the trees' claims are read per duration (claims_within_slack
+// below). The rationale, the oracle fallbacks and the
 // failure tags ([incomplete], [imprecise], [wrong]) are in verify/TYPE4_INPUTS.md.
 #pragma once
 
@@ -93,9 +92,10 @@ inline constexpr int kOracleFamilies = 40;
 // "" if so. With W the results with an interval and N those without:
 //  - no interval: t_min within the range of N's t_min (or every oracle interval shorter than
 //    2 tol: then of all t_min);
-//  - an interval: t_min within the range of W's t_min, and each end within the range of W's, or,
-//    when the interval closes between the targets (W and N both non-empty), the interval within
-//    the largest of W's (they are nested). An interval shorter than 2 tol may also be none, and
+//  - an interval: t_min within the range of W's t_min, and each end within the range of W's
+//    (where the interval closes between the targets, the interval lying within the largest of
+//    W's is necessary only: an interval of 2 ms inside one of 10.7 s passed so, and is read per
+//    duration instead). An interval shorter than 2 tol may also be none, and
 //    an interval from t_min to the t_min of a result in N is the surface where the feasible piece
 //    [t_min, t_begin] vanishes.
 template <class R>
@@ -142,7 +142,6 @@ std::string compare(const R& r, const std::vector<Ref>& o, double tol) {
   if (on_surface && all_min.has(r.t_min, tol)) return "";
   if (some_with && w_min.has(r.t_min, tol)) {
     if (w_begin.has(r.t_begin, tol) && w_end.has(r.t_end, tol)) return "";
-    if (some_without && w_begin.lo - tol <= r.t_begin && r.t_end <= w_end.hi + tol) return "";  // nested
   }
   if (some_with && !w_min.has(r.t_min, tol)) return fail_min();
   return message("interval (", r.t_begin, ", ", r.t_end, ") (1B: ", gen::type4::profile_name(r.profile_begin),

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <string>
 
 #include <otg/verify/type4_checks.hpp>
 
@@ -47,12 +48,31 @@ struct PrecisionStats {
   double max_sensitive_difference = 0; // the largest difference of those
 };
 
+// Where the two paths' times differ beyond the nearby problems' range, the double path's claims
+// per duration against the cpp_bin_float_50 path's, by the fixed-duration oracle at the position
+// slack (claims_within_slack, type4_checks.hpp): at a coordinate 1e9 times the motion the double
+// path's positions round by an ulp of the coordinate after each phase, and where the hole of the
+// interval is shallower than the slack its end moves far within that rounding (t_end 18.1 s in
+// double, 28.8 s in cpp_bin_float_50, the hole's depth below the slack between them).
+// "" if so, else where not.
+inline std::string claims_hold(const Draw& d, const otg::type4::DofStep1<double>& r,
+                               const otg::type4::DofStep1<Big>& y) {
+  Ref x;
+  x.ok = true;
+  x.t_min = static_cast<double>(y.t_min);
+  x.has_interval = y.has_interval;
+  x.t_begin = static_cast<double>(y.t_begin);
+  x.t_end = static_cast<double>(y.t_end);
+  return claims_within_slack(d, r, x);
+}
+
 // The same generated trees in double and in cpp_bin_float_50 (step1() in both scalars). A
 // decision taken differently is counted (a double rounding on a boundary), not failed; with the
 // same decisions every time must agree within time_tol, or (a time that is a square or cube root
 // of the input, see above) lie within time_tol of the range of the cpp_bin_float_50 results on
 // the problem and the nearby problems of the oracle comparison (nearby_problems: pt -+ s and the
-// switching surfaces within the position and velocity slacks). The double path failing where cpp_bin_float_50 succeeds is a failure.
+// switching surfaces within the position and velocity slacks), or hold per duration
+// (claims_hold). The double path failing where cpp_bin_float_50 succeeds is a failure.
 inline Failure check_precision(const Draw& d, PrecisionStats& stats) {
   const auto x = step1_path(problem(d));
   const auto y = step1_path(big_problem(d));
@@ -89,11 +109,14 @@ inline Failure check_precision(const Draw& d, PrecisionStats& stats) {
       lo = std::fmin(lo, times(z.r)[k]);
       hi = std::fmax(hi, times(z.r)[k]);
     }
-    if (!(lo - tol <= td[k] && td[k] <= hi + tol))
-      return message(diff <= loose_time_tol(td[k]) ? "[imprecise] " : "[wrong] ",
-                     k == 0 ? "t_min" : k == 1 ? "t_begin" : "t_end", ": double ", td[k],
-                     " vs cpp_bin_float_50 ", tb[k], " (range at the nearby problems, pt -+ ", s, ": ", lo, " .. ", hi,
-                     "), tol ", tol);
+    if (!(lo - tol <= td[k] && td[k] <= hi + tol)) {
+      const std::string per_duration = claims_hold(d, x.r, y.r);
+      if (!per_duration.empty())
+        return message(diff <= loose_time_tol(td[k]) ? "[imprecise] " : "[wrong] ",
+                       k == 0 ? "t_min" : k == 1 ? "t_begin" : "t_end", ": double ", td[k],
+                       " vs cpp_bin_float_50 ", tb[k], " (range at the nearby problems, pt -+ ", s, ": ", lo,
+                       " .. ", hi, "), tol ", tol, "; per duration: ", per_duration);
+    }
     sensitive = true;
     stats.max_sensitive_difference = std::fmax(stats.max_sensitive_difference, diff);
   }
