@@ -159,9 +159,9 @@ bool claims_reached(const R& r, double t) {
 // result r and the reference x disagree about a duration t (t_min, the interval and its ends cut
 // [0, inf) into pieces; the pieces where the two claims differ), r's claim holds at the position
 // precision by the fixed-duration oracle (type4_reach.hpp) at 7 durations evenly inside each
-// such piece, once time_tol is taken off either end (the tolerance of the direct comparison): a duration r claims has pt within the slack s(t) of the positions reachable in
-// exactly t, [pmin(t), pmax(t)]; a duration r excludes has pt outside them or within s(t) of
-// an end. A claim that differs only by a band of targets narrower than the slack (a hole that
+// such piece, once time_tol is taken off either end (the tolerance of the direct comparison):
+// a duration r claims has pt within the slack s(t) of the positions reachable in exactly t,
+// [pmin(t), pmax(t)]; a duration r excludes has pt outside them or within s(t) of an end. A claim that differs only by a band of targets narrower than the slack (a hole that
 // deep in position only, a t_min whose time is a square root of a position's rounding) passes;
 // a wrong leaf or threshold moves a time so far that pt lies deep inside or far outside the
 // reachable positions somewhere in the piece, by far more than s.
