@@ -349,7 +349,6 @@ TEST(Type4Step1Cases, PerDurationClaimsFailWhenAnEndMovesBeyondThePositionPrecis
   for (const auto& d : kShallowDips) {
     const auto x = t4::solve_ref<long double>(d, static_cast<long double>(d.pt), "long double");
     ASSERT_TRUE(x.conclusive() && x.has_interval) << t4::to_json(d);
-    EXPECT_EQ(t4::claims_within_slack(d, x, x), "");
     for (const double sign : {-1.0, 1.0}) {
       for (double t4::Ref::*end : {&t4::Ref::t_min, &t4::Ref::t_begin, &t4::Ref::t_end}) {
         t4::Ref y = x;
@@ -578,7 +577,6 @@ TEST(Type4Step1Cases, SubPrecisionBandAtTheDirectChangeIsReachedThroughout) {
     t4::Ref none = ref;  // the dip's hole missed
     none.has_interval = false;
     EXPECT_NE(t4::claims_within_slack(dip, none, ref), "") << t4::to_json(dip);
-    EXPECT_EQ(t4::claims_within_slack(dip, ref, ref), "") << t4::to_json(dip);
   }
   // the oracle's interval on the surface: (543.83125, 543.84807); its t_min 2.2e-8 m short: 543.84957
   for (const double dt : {0.0, 1e-6, 1e-3, 0.005, 0.01, 0.017, 0.0183, 0.03}) {

@@ -236,14 +236,13 @@ DofStep1<T> step1_normalized(const Trees& trees, const DofProblem<T>& q, P1A& pa
     // 1.7e-7 m deep there (eps_p 2e-7 m) and 2.5e-3 m at 3.4 s, its end at 16.7 s. (A real hole
     // that short is infeasible in its middle; longer ones are left unprobed, at no cost.)
     Profile end_profile = reopened ? b.profile : c.profile;
-    if (!reopened && r.t_end > r.t_begin) {
-      if (r.t_end - r.t_begin <= T(1e-3) * r.t_end && reached_midway(r.t_begin, r.t_end)) {
-        const auto e = run_time_tree(trees.t1c, q, pc, r.t_end, c.profile, &memo, Stage::t_end);
-        r.solves += e.solves;
-        if (e.status == Status::ok && e.profile != Profile::None && e.time > r.t_end) {
-          r.t_end = e.time;
-          end_profile = e.profile;
-        }
+    if (!reopened && r.t_end > r.t_begin && r.t_end - r.t_begin <= T(1e-3) * r.t_end &&
+        reached_midway(r.t_begin, r.t_end)) {
+      const auto e = run_time_tree(trees.t1c, q, pc, r.t_end, c.profile, &memo, Stage::t_end);
+      r.solves += e.solves;
+      if (e.status == Status::ok && e.profile != Profile::None && e.time > r.t_end) {
+        r.t_end = e.time;
+        end_profile = e.profile;
       }
     }
     r.has_interval = r.t_end > r.t_begin;

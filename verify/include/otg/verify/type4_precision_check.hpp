@@ -50,11 +50,11 @@ struct PrecisionStats {
 
 // Where the two paths' times differ beyond the nearby problems' range, the double path's claims
 // per duration against the cpp_bin_float_50 path's, by the fixed-duration oracle at the position
-// slack (claims_within_slack, type4_checks.hpp): at a coordinate 1e9 times the motion the double
-// path's positions round by an ulp of the coordinate after each phase, and where the hole of the
-// interval is shallower than the slack its end moves far within that rounding (t_end 18.1 s in
-// double, 28.8 s in cpp_bin_float_50, the hole's depth below the slack between them).
-// "" if so, else where not.
+// slack (claims_within_slack, type4_checks.hpp): at a coordinate far beyond the motion the
+// double path's positions round by an ulp of the coordinate after each phase, and where the hole
+// is shallower than the slack its end moves far within that rounding (at p = 10435 with a motion
+// of 2.3e-9 m, t_end 0.011670 s in double and 0.011553 s in cpp_bin_float_50, the target within
+// the slack of the reachable positions between them). "" if so, else where not.
 inline std::string claims_hold(const Draw& d, const otg::type4::DofStep1<double>& r,
                                const otg::type4::DofStep1<Big>& y) {
   Ref x;
