@@ -15,6 +15,7 @@ constexpr std::array kAllCodes = {
     LineErrorCode::target_velocity_exceeds_limit, LineErrorCode::out_of_range,
     LineErrorCode::unsupported_type,   LineErrorCode::no_solution,
     LineErrorCode::action_failed,      LineErrorCode::inconsistent,
+    LineErrorCode::imprecise,
 };
 }  // namespace
 
@@ -34,6 +35,7 @@ const char* line_error_code_name(LineErrorCode code) noexcept {
     case LineErrorCode::no_solution: return "no_solution";
     case LineErrorCode::action_failed: return "action_failed";
     case LineErrorCode::inconsistent: return "inconsistent";
+    case LineErrorCode::imprecise: return "imprecise";
   }
   return "unknown";
 }

@@ -22,6 +22,7 @@ enum class LineErrorCode {
   no_solution,
   action_failed,
   inconsistent,
+  imprecise,
 };
 
 const char* line_error_code_name(LineErrorCode code) noexcept;

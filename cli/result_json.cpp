@@ -87,6 +87,14 @@ LineError error_of_diagnostic(const DynInput& in, const otg::Diagnostic& d) {
       return internal_failure(LineErrorCode::action_failed, d);
     case otg::ErrorCode::inconsistent:
       return internal_failure(LineErrorCode::inconsistent, d);
+    case otg::ErrorCode::imprecise: {
+      std::string m = "internal failure (imprecise)";
+      if (d.field != nullptr && *d.field != '\0') m += " in " + std::string(d.field);
+      if (d.dof >= 0) m += " of DOF " + std::to_string(d.dof);
+      m += ": the trajectory found misses its target by more than 1e-9 of its motion (README, "
+           "\"Tolerances and numeric range\"), so none is returned; please report this line";
+      return {LineErrorCode::imprecise, m};
+    }
     case otg::ErrorCode::no_solution:
     case otg::ErrorCode::none:
       break;

@@ -83,6 +83,10 @@ Output line on error:
   no_solution, action_failed, inconsistent
                                  internal failures of the calculation on a valid
                                  input: a defect, please report the line
+  imprecise                      the trajectory found misses its target by more
+                                 than the tolerance above (extreme limit ratios
+                                 whose precision is coarser than the motion):
+                                 refused rather than returned; a defect too
 
 Exit status:
   0  every line was solved
@@ -92,7 +96,7 @@ Exit status:
 
 Example (one DOF, paper Fig. 6):
   $ echo '{"current_position":[50],"current_velocity":[80],"target_position":[300],"target_velocity":[70],"max_velocity":[1000],"max_acceleration":[20]}' | otg solve
-  {"result":"ok","duration":2.819883720275146,"min_durations":[2.819883720275146],"inoperative":[[[4.950490243203608,10.049509756796393]]],"profiles":["PosZeroNeg"]}
+  {"result":"ok","duration":2.819883720275147,"min_durations":[2.819883720275147],"inoperative":[[[4.950490243203608,10.049509756796393]]],"profiles":["PosZeroNeg"]}
 )";
 }  // namespace
 

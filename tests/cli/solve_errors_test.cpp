@@ -111,7 +111,8 @@ INSTANTIATE_TEST_SUITE_P(EveryCode, CliSolveBadLine, ::testing::ValuesIn(kBadLin
 TEST(CliSolveErrors, TableCoversEveryInputCode) {
   for (LineErrorCode c : all_line_error_codes()) {
     const std::string name = line_error_code_name(c);
-    if (name == "no_solution" || name == "action_failed" || name == "inconsistent") continue;
+    if (name == "no_solution" || name == "action_failed" || name == "inconsistent" || name == "imprecise")
+      continue;
     if (name == "unsupported_type") continue;
     bool found = false;
     for (const auto& b : kBadLines) found = found || b.code == name;
@@ -126,7 +127,8 @@ TEST(CliSolveErrors, InternalFailuresMapToTheirCodes) {
   const struct { otg::ErrorCode lib; const char* code; } cases[] = {
       {otg::ErrorCode::no_solution, "no_solution"},
       {otg::ErrorCode::action_failed, "action_failed"},
-      {otg::ErrorCode::inconsistent, "inconsistent"}};
+      {otg::ErrorCode::inconsistent, "inconsistent"},
+      {otg::ErrorCode::imprecise, "imprecise"}};
   for (const auto& c : cases) {
     const LineError e = error_of_diagnostic(in, {c.lib, 1, "step2"});
     EXPECT_STREQ(line_error_code_name(e.code), c.code);

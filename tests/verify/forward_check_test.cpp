@@ -298,6 +298,78 @@ TEST(ForwardCheck, RandomTypeTwoProblems) {
   EXPECT_GE(one.checked, kRandom * 99 / 100);
 }
 
+struct WholeDomainTally {
+  int checked = 0, without_segments = 0, refused = 0, imprecise = 0;
+};
+
+// `ds` in calculations of 1 and then of 3 DOFs: a calculation returns trajectories whose segments
+// end at their targets to the motion's own tolerance (forward_check without the family's
+// contract), or refuses the duration (out_of_range), or (where `imprecise_allowed`) refuses a
+// profile that misses (`imprecise`); no other error. The DOFs left without segments (Step 1 takes
+// them as on their target within its position precision, README "Open") are counted, not checked.
+template <class Draw, class Fill>
+void whole_domain_calculations(const std::vector<Draw>& ds, Fill&& fill, bool imprecise_allowed,
+                               WholeDomainTally& t) {
+  for (std::size_t n : {std::size_t{1}, std::size_t{3}}) {
+    for (std::size_t i = 0; i + n <= ds.size(); i += n) {
+      otg::Input<0> in(n);
+      for (std::size_t k = 0; k < n; ++k) fill(in, k, ds[i + k]);
+      otg::Trajectory<0> tr(n);
+      otg::Diagnostic diag;
+      if (otg::calculate(in, tr, diag) != otg::Result::finished) {
+        if (imprecise_allowed && diag.code == otg::ErrorCode::imprecise) {
+          ++t.imprecise;
+          continue;
+        }
+        ASSERT_EQ(diag.code, otg::ErrorCode::out_of_range) << otg::error_code_name(diag.code) << " at DOF " << diag.dof;
+        ASSERT_STREQ(diag.field, "duration");
+        ++t.refused;
+        continue;
+      }
+      for (std::size_t k = 0; k < n; ++k) {
+        if (tr.dof[k].count == 0) {
+          ++t.without_segments;
+          continue;
+        }
+        ++t.checked;
+        const std::string m = forward_check({in.current_position[k], in.current_velocity[k], in.current_acceleration[k]},
+                                            in.max_velocity[k], in.max_acceleration[k], in.max_jerk[k],
+                                            in.target_position[k], in.target_velocity[k], tr.dof[k]);
+        ASSERT_EQ(m, "") << "DOF " << k << " of p " << in.current_position[k] << " v " << in.current_velocity[k]
+                         << " a " << in.current_acceleration[k] << " pt " << in.target_position[k] << " vt "
+                         << in.target_velocity[k] << " vmax " << in.max_velocity[k] << " amax "
+                         << in.max_acceleration[k] << " jmax " << in.max_jerk[k];
+      }
+    }
+  }
+}
+
+// Type II on the whole documented domain (type2_inputs.hpp, whole_domain()): never `imprecise`
+// (221 of 200000 were, before the differences of squares in its solvers were formed as products).
+TEST(ForwardCheck, TypeTwoWholeDomainCalculationsHoldTheMotionsTolerance) {
+  otg::verify::sampled_domain() = otg::verify::Domain::whole;
+  const auto ds = draws(otg::verify::type2::whole_domain(), 20261224, 30000);
+  otg::verify::sampled_domain() = otg::verify::Domain::hard;
+  WholeDomainTally t;
+  whole_domain_calculations(ds, [](auto& in, std::size_t k, const auto& d) { fill_type2(in, k, d); }, false, t);
+  std::printf("Type II whole domain: %d trajectories checked, %d DOFs without segments, %d durations refused\n",
+              t.checked, t.without_segments, t.refused);
+  EXPECT_GT(t.checked, 20000);
+}
+
+// Type IV on its whole domain (type4_inputs.hpp, whole_domain()): the Step 2 profiles that miss
+// by more than the motion's tolerance are refused (`imprecise`, README "Open": counted).
+TEST(ForwardCheck, TypeFourWholeDomainCalculationsHoldTheMotionsTolerance) {
+  otg::verify::sampled_domain() = otg::verify::Domain::whole;
+  const auto ds = draws(otg::verify::type4::whole_domain(), 20261224, 40000);
+  otg::verify::sampled_domain() = otg::verify::Domain::hard;
+  WholeDomainTally t;
+  whole_domain_calculations(ds, [](auto& in, std::size_t k, const auto& d) { fill_type4(in, k, d); }, true, t);
+  std::printf("Type IV whole domain: %d trajectories checked, %d DOFs without segments, %d durations refused, "
+              "%d imprecise\n", t.checked, t.without_segments, t.refused, t.imprecise);
+  EXPECT_GT(t.checked, 20000);
+}
+
 TEST(ForwardCheck, RandomTypeFourProblems) {
   const auto ds = draws(otg::verify::type4::problems(), 20261224, kRandom);
   Tally one, three;

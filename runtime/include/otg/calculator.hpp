@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstddef>
 
+#include <otg/end_check.hpp>
 #include <otg/parameters.hpp>
 #include <otg/problem.hpp>
 #include <otg/result.hpp>
@@ -70,6 +71,28 @@ T time_precision(const DofProblem<T>& q) noexcept {
 }
 
 namespace detail {
+// Step 1 of DOF q in the units u: its timing (the caller's units) and the name of its t_min
+// profile; the status of the tree run.
+template <class T>
+Status step1_in_units(const DofProblem<T>& q, const Units& u, DofTiming<T>& tk, const char*& profile_min) noexcept {
+  const DofProblem<T> qn = normalized(q, u);
+  const NoProbe none;
+  const Status status =
+      num::is_finite(q.jmax)
+          ? take_step1(step1_to_caller(type4::step1_normalized(type4::GeneratedTrees{}, qn, none, none, none), u),
+                       tk, profile_min)
+          : take_step1(step1_to_caller(type2::step1_normalized(type2::GeneratedTrees{}, qn, none, none, none), u),
+                       tk, profile_min);
+  if (status != Status::ok) {
+    tk = DofTiming<T>{};
+    profile_min = "";
+    return status;
+  }
+  tk.enabled = true;
+  tk.t_precision = time_precision_normalized(qn, u);
+  return status;
+}
+
 // calculate() below; with `chain` (per DOF, the units of the calculation whose output `in`'s state
 // is), each DOF is solved in units_for(q, chain[k]) instead of its own units. `chain` may be
 // &out.units: DOF k's entry is read before it is overwritten.
@@ -99,30 +122,22 @@ Result calculate_in(const Input<N, T>& in, Trajectory<N, T>& out, Diagnostic& di
     const DofProblem<T> q = detail::problem_of(in, k);
     const Units u = chain && k < chain->size() ? units_for(q, (*chain)[k]) : units_of(q);
     out.units[k] = u;
-    const DofProblem<T> qn = normalized(q, u);
-    const NoProbe none;
-    const Status status =
-        num::is_finite(q.jmax)
-            ? detail::take_step1(step1_to_caller(type4::step1_normalized(type4::GeneratedTrees{},
-                                                                         qn, none, none, none), u),
-                                 tk, out.profile_min[k])
-            : detail::take_step1(step1_to_caller(type2::step1_normalized(type2::GeneratedTrees{},
-                                                                         qn, none, none, none), u),
-                                 tk, out.profile_min[k]);
+    const Status status = detail::step1_in_units(q, u, tk, out.profile_min[k]);
     if (status != Status::ok) {
-      tk = DofTiming<T>{};
-      out.profile_min[k] = "";
       diag = {detail::error_of(status), static_cast<int>(k), "step1"};
       return Result::error_no_solution;
     }
-    tk.enabled = true;
-    tk.t_precision = time_precision_normalized(qn, u);
   }
   // Synchronization and Step 2. A t_sync that synchronize takes for a DOF's t_begin within the
   // time precisions (sync.hpp) is one that DOF reaches by its t_begin profile retimed; where it
   // has no profile there (a t_sync set by a DOF whose own time precision is far coarser), its
-  // interval holds strictly (DofTiming::strict) and synchronization runs again: each retry makes
-  // one more DOF strict, so there are at most n.
+  // interval holds strictly (DofTiming::strict) and synchronization runs again. Every profile is
+  // held to the motion's own tolerance (end_check.hpp): the solvers' precision is relative to
+  // their DOF's units, which follow the limits' ratios, so where the motion is far smaller than
+  // that unit a profile can miss its target by the motion itself. Such a miss inside the interval
+  // makes it strict, one at t_begin itself closes it ([t_begin, t_end), DofTiming::closed), and
+  // anywhere else the calculation fails with `imprecise`: no trajectory is returned that misses
+  // its target. Each retry makes one DOF stricter, so there are at most 2 n.
   for (;;) {
     const SyncTime<T> sync = synchronize<T>(n, [&](std::size_t k) -> const DofTiming<T>& {
       return out.timing[k];
@@ -138,8 +153,9 @@ Result calculate_in(const Input<N, T>& in, Trajectory<N, T>& out, Diagnostic& di
     for (std::size_t k = 0; k < n && !retry; ++k) {
       if (!in.enabled[k]) continue;
       const DofProblem<T> q = detail::problem_of(in, k);
+      const bool jerk_limited = num::is_finite(q.jmax);
       Status s;
-      if (num::is_finite(q.jmax)) {
+      if (jerk_limited) {
         gen::type4::Profile prof{};
         // with the retry at t_min or t_begin when t_sync lies a few ulps past one (steps.hpp)
         const DofTiming<T>& tk = out.timing[k];
@@ -153,15 +169,30 @@ Result calculate_in(const Input<N, T>& in, Trajectory<N, T>& out, Diagnostic& di
         s = type2::step2_in(type2::GeneratedTrees{}, q, out.units[k], t_sync, out.dof[k], prof, none);
         out.profile[k] = gen::type2::profile_name(prof);
       }
-      if (s != Status::ok) {
+      MotionFloor<T> floor{};
+      if (chain) {
+        const Units& u = out.units[k];
+        floor = {from_units(T(1), u.len), from_units(T(1), u.len - u.time), from_units(T(1), u.len - 2 * u.time)};
+      }
+      const bool missed =
+          s == Status::ok && !ends_within_motion(out.dof[k], {q.p, q.v, q.a}, q.pt, q.vt, jerk_limited, floor);
+      if (s != Status::ok || missed) {
         out.profile[k] = "";
         DofTiming<T>& tk = out.timing[k];
-        if (tk.has_interval && !tk.strict && tk.t_begin < t_sync && t_sync < tk.t_end) {
-          tk.strict = true;
-          retry = true;
-          continue;
+        if (tk.has_interval && t_sync < tk.t_end) {
+          if (!tk.strict && tk.t_begin < t_sync) {
+            tk.strict = true;
+            retry = true;
+            continue;
+          }
+          if (missed && !tk.closed && !(t_sync < tk.t_begin)) {
+            tk.closed = true;
+            retry = true;
+            continue;
+          }
         }
-        diag = {detail::error_of(s), static_cast<int>(k), "step2"};
+        diag = missed ? Diagnostic{ErrorCode::imprecise, static_cast<int>(k), "step2"}
+                      : Diagnostic{detail::error_of(s), static_cast<int>(k), "step2"};
         return Result::error_no_solution;
       }
     }

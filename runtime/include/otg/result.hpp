@@ -24,6 +24,8 @@ enum class ErrorCode : std::uint8_t {
   action_failed,            // see Status
   no_solution,
   inconsistent,
+  imprecise,                // the profile found misses its target beyond the motion's tolerance
+                            // (end_check.hpp): refused rather than returned
 };
 
 constexpr const char* error_code_name(ErrorCode c) noexcept {
@@ -38,6 +40,7 @@ constexpr const char* error_code_name(ErrorCode c) noexcept {
     case ErrorCode::action_failed: return "action_failed";
     case ErrorCode::no_solution: return "no_solution";
     case ErrorCode::inconsistent: return "inconsistent";
+    case ErrorCode::imprecise: return "imprecise";
   }
   return "unknown";
 }

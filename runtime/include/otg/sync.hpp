@@ -18,6 +18,9 @@ struct DofTiming {
                          // the DOF that sets it) of t_begin counts as t_begin (synchronize)
   bool strict = false;   // set by calculate where the DOF had no profile at such a time: then
                          // only t_begin itself is t_begin
+  bool closed = false;   // set by calculate where the DOF's profile at t_begin itself misses the
+                         // target beyond the motion's tolerance (end_check.hpp): the interval is
+                         // [t_begin, t_end), and t_end the first time reached precisely after it
 };
 
 // t_sync and the time precision of the DOF whose t_min or t_end it is (0 with no enabled DOF).
@@ -48,7 +51,8 @@ SyncTime<T> synchronize(std::size_t dofs, Timing&& timing) {
     for (std::size_t k = 0; k < dofs; ++k) {
       const DofTiming<T>& d = timing(k);
       const T within = d.strict ? T(0) : T(d.t_precision + s.precision);
-      if (d.enabled && d.has_interval && d.t_begin + within + num::rounding(s.t) < s.t && s.t < d.t_end) {
+      const bool past_begin = d.closed ? !(s.t < d.t_begin) : d.t_begin + within + num::rounding(s.t) < s.t;
+      if (d.enabled && d.has_interval && past_begin && s.t < d.t_end) {
         s = {d.t_end, d.t_precision};
         moved = true;
       }

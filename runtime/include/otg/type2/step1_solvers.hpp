@@ -37,6 +37,19 @@ bool two_phase_reaches(const Context<T>& c, const T& vx, const T& d1, const T& d
   return abs(T(c.pt - c.p - (x1 + x2))) <= prec;
 }
 
+// sigma r - w for r = sqrt(r2) >= 0, sigma = +-1, given r2 - w^2 (formed without cancellation):
+// where sigma r and w have one sign, the difference of the two is (r2 - w^2) / (r + |w|), which
+// keeps its relative precision when r and |w| agree to many digits (a velocity bump of 1e-10
+// relative on a cruise at 1.5e7: the direct difference loses 10 digits).
+template <class T>
+T root_minus(bool sigma_up, const T& r, const T& w, const T& r2_minus_w2) {
+  using std::abs;
+  const bool same = sigma_up ? w > T(0) : w < T(0);
+  if (!same) return sigma_up ? T(r - w) : T(-r - w);
+  const T diff = r2_minus_w2 / (r + abs(w));  // r - |w|
+  return sigma_up ? diff : T(-diff);
+}
+
 // Direct: one phase from v to vt, t = |vt - v| / amax (the leaves' domain puts pt there).
 // PosNeg: +amax from v to the peak vp, -amax from vp to vt.
 //   amax * (pt - p) = (2 vp^2 - v^2 - vt^2) / 2,  t = (vp - v)/amax + (vp - vt)/amax.
@@ -54,10 +67,15 @@ void offer_two_phase(const Context<T>& c, bool peak_up, TimeChoice<T>& choice) {
                 : T((c.v * c.v + c.vt * c.vt) / 2 - c.amax * dp);
   if (!num::clamp_nonnegative(s, T(vtol * vscale))) return;
   const T r = sqrt(s);
+  // s - v^2 and s - vt^2 with the difference of the squares as a product
+  const T half_sq = (c.vt - c.v) * (c.vt + c.v) / 2;  // (vt^2 - v^2) / 2
+  const T ad = peak_up ? T(c.amax * dp) : T(-c.amax * dp);
+  const T s_v = ad + half_sq, s_vt = ad - half_sq;
   for (int k = 0; k < 2; ++k) {
     const T vx = k == 0 ? r : T(-r);
-    T d1 = peak_up ? T(vx - c.v) : T(c.v - vx);
-    T d2 = peak_up ? T(vx - c.vt) : T(c.vt - vx);
+    const T vx_v = root_minus(k == 0, r, c.v, s_v), vx_vt = root_minus(k == 0, r, c.vt, s_vt);
+    T d1 = peak_up ? vx_v : T(-vx_v);
+    T d2 = peak_up ? vx_vt : T(-vx_vt);
     const bool clamped = d1 < T(0) || d2 < T(0);
     if (!num::clamp_nonnegative(d1, vtol) || !num::clamp_nonnegative(d2, vtol)) continue;
     if (abs(vx) > c.vmax + vtol) continue;
@@ -84,8 +102,10 @@ void offer_cruise(const Context<T>& c, bool up, TimeChoice<T>& choice) {
   T d2 = up ? T(vc - c.vt) : T(c.vt - vc);
   if (!num::clamp_nonnegative(d1, vtol) || !num::clamp_nonnegative(d2, vtol)) return;
   // distance of the two acceleration phases, then the cruise covers the rest at vc
-  const T d_acc = (vc * vc - c.v * c.v) / (2 * (up ? c.amax : T(-c.amax))) +
-                  (c.vt * c.vt - vc * vc) / (2 * (up ? T(-c.amax) : c.amax));
+  // (differences of squares as products: at v or vt within a few ulps of vc, the squares
+  // themselves would round to more than the phase's distance)
+  const T d_acc = (vc - c.v) * (vc + c.v) / (2 * (up ? c.amax : T(-c.amax))) +
+                  (c.vt - vc) * (c.vt + vc) / (2 * (up ? T(-c.amax) : c.amax));
   T tc = (dp - d_acc) / vc;
   if (!num::clamp_nonnegative(tc, num::tol(T(abs(dp) / c.vmax + (d1 + d2) / c.amax)))) return;
   choice.offer(T((d1 + d2) / c.amax + tc));

@@ -13,13 +13,13 @@ namespace otg::type2 {
 
 namespace detail {
 
-// Root of x^2 + b x + c = 0: the larger one when `larger`, else the smaller; avoids cancellation.
-// A discriminant that is negative within `tol` is taken as 0 (the tangent case at t_begin/t_end).
+// Root of x^2 + b x + c = 0 with discriminant `disc` = b^2 - 4 c (formed by the caller without
+// cancellation): the larger one when `larger`, else the smaller; avoids cancellation. A
+// discriminant that is negative within `tol` is taken as 0 (the tangent case at t_begin/t_end);
 // `disc` returns the discriminant used.
 template <class T>
 inline bool quadratic_root(const T& b, const T& c, bool larger, const T& tol, T& x, T& disc) {
   using std::sqrt;
-  disc = b * b - 4 * c;
   if (!num::clamp_nonnegative(disc, tol)) return false;
   if (disc == T(0)) {  // double root (possibly by clamping, where c / q would not be a root)
     x = -b / 2;
@@ -70,7 +70,8 @@ inline bool apply_cruise_profile(Context<T>& c, const T& vc) {
 // when the family's equation has no root in its own range [lo, hi] (within rounding, clamped).
 //
 // PosZeroPos: vc in [v, vt]; the distance is linear in vc:
-//   pt - p = (vt^2 - v^2) / (2 amax) + vc * tau,  tau = t - (vt - v) / amax.
+//   pt - p = (vt^2 - v^2) / (2 amax) + vc * tau,  tau = t - (vt - v) / amax,
+// with vt^2 - v^2 formed as (vt - v) (vt + v) (v and vt a few ulps apart at a limit).
 template <class T>
 bool cruise_between(const Context<T>& c, T& vc, T& outside) {
   using std::abs;
@@ -82,7 +83,7 @@ bool cruise_between(const Context<T>& c, T& vc, T& outside) {
     vc = c.v;
     return true;
   }
-  vc = (c.pt - c.p - (c.vt * c.vt - c.v * c.v) / (2 * c.amax)) / tau;
+  vc = (c.pt - c.p - (c.vt - c.v) * (c.vt + c.v) / (2 * c.amax)) / tau;
   outside = vc < c.v ? T(c.v - vc) : vc > c.vt ? T(vc - c.vt) : T(0);
   // for a short cruise vc is ill-determined (a rounding of the distance over tau), but so is
   // its effect on the position: allow what moves the end by the position precision
@@ -107,15 +108,25 @@ bool cruise_beyond(const Context<T>& c, bool up, T& vc, T& outside) {
   // monic form x^2 + b x + k = 0
   const T b = up ? T(-(A * c.t + c.v + c.vt)) : T(A * c.t - c.v - c.vt);
   const T k = up ? T(sum2 + A * dp) : T(sum2 - A * dp);
-  // the discriminant b^2 - 4k is a difference of terms of this size (sum2 and amax |dp| cancel
-  // in the tangent cases), so its rounding is a few hundred ulps of it
-  const T disc_err = 256 * std::numeric_limits<T>::epsilon() * (b * b + 4 * (sum2 + A * abs(dp)));
+  // the discriminant b^2 - 4k = A (A t^2 +- 2 (t (v + vt) - 2 (pt - p))) - (v - vt)^2 (+ going
+  // up): formed so, the squares of the velocities cancel exactly, and what is left is a
+  // difference of distances (t (v + vt) against 2 (pt - p)), rounded on their own scale; b^2 - 4k
+  // itself would round on the scale of (v + vt)^2 (a bump of 1e-3 on a cruise of 5.7e6 at 1.5e7:
+  // 0.2 against a discriminant of 5e-5)
+  const T travel = c.t * (c.v + c.vt) - 2 * dp;
+  const T dv = c.v - c.vt;
+  T disc = A * (A * c.t * c.t + (up ? T(2 * travel) : T(-2 * travel))) - dv * dv;
+  const T disc_scale = A * (A * c.t * c.t + 2 * (abs(c.t * (c.v + c.vt)) + 2 * abs(dp))) + dv * dv;
+  const T disc_err = 256 * std::numeric_limits<T>::epsilon() * disc_scale;
+  // a discriminant within its own rounding of 0 is the tangent: its square root would put the
+  // root sqrt(disc_err) / 2 off the vertex (5e-9 of the peak velocity for disc = 1e-16), a
+  // velocity error that the every-cycle online loop would see as a jump
+  if (abs(disc) <= disc_err) disc = T(0);
   // A negative discriminant is clamped to 0 (the tangent, vc at the vertex) within rounding, or
   // where the vertex profile misses the target by at most the Step 2 precision: the miss of the
   // vertex profile is -disc / (4 amax) (2 eps_p, as apply_cruise_profile accepts).
-  const T rounding = num::loose_tol(T(1)) * (b * b + 4 * (sum2 + A * abs(dp)));
+  const T rounding = num::loose_tol(T(1)) * disc_scale;
   const T by_position = 8 * A * c.eps_p;
-  T disc;
   outside = std::numeric_limits<T>::infinity();
   if (!quadratic_root(b, k, !up, rounding > by_position ? rounding : by_position, vc, disc))
     return false;

@@ -19,7 +19,9 @@
 //                       same trajectory (eq. 31);
 //  check_sync           N DOFs (2 to 6) through otg::calculate: t_sync is the smallest time >= every
 //                       t_min in no DOF's inoperative interval (Sec. V-A.3, Fig. 7), every DOF
-//                       reaches its target exactly at t_sync within its limits, and at every
+//                       reaches its target exactly at t_sync within its limits (its segments as
+//                       data to the motion's own tolerance, without the precision contract's:
+//                       calculate() refuses what misses it, `imprecise`), and at every
 //                       earlier candidate (a t_min or t_end) some DOF is infeasible by the oracle.
 //
 // Tolerances (check_trajectory): the end state within max(1e-8, 2 s) of the target position
@@ -573,6 +575,10 @@ inline Failure check_sync(const SyncCase& c, SyncStats& stats, bool& applicable)
   stats.after_interval += at_end && std::fabs(ts - t_lo) > tol;
   for (std::size_t k = 0; k < n; ++k) {
     if (auto m = check_trajectory(c.dofs[k], tr.dof[k], ts); !m.empty())
+      return message("[wrong] DOF ", k, " (", tr.profile[k], ") at t_sync ", ts, ": ", m);
+    // what calculate() returns ends at the target to the motion's own tolerance, not only to the
+    // precision contract of its DOF's units (runtime/include/otg/end_check.hpp)
+    if (auto m = trajectory::segments_as_data(tr.dof[k], problem(c.dofs[k])); !m.empty())
       return message("[wrong] DOF ", k, " (", tr.profile[k], ") at t_sync ", ts, ": ", m);
     note_oracle_disagreement(c.dofs[k], ts, reach_at(c.dofs[k], ts), stats.oracle_disagrees, stats.oracle_examples);
   }
