@@ -93,9 +93,15 @@ TEST(EndCheck, MagnitudesNearTheSubnormalRangeHaveAnAbsoluteFloor) {
   EXPECT_FALSE(otg::ends_within_motion(tr, {0.0, 1e-310, 0.0}, 1e-280, 1e-310, true));
 }
 
-TEST(EndCheck, NoSegmentsIsStepOnesDecision) {
+// Without segments the DOF ends where it starts: on its target only to the tolerance of its
+// coordinates (8.9e-16 from p = 0 is not; from p = 1e7 it is).
+TEST(EndCheck, NoSegmentsEndsAtTheStart) {
   const DofTrajectory<double> none;
-  EXPECT_TRUE(otg::ends_within_motion(none, {0.0, 1.0, 0.0}, 8.9e-16, 1.0, true));
+  EXPECT_TRUE(otg::ends_within_motion(none, {0.0, 1.0, 0.0}, 0.0, 1.0, true));
+  EXPECT_FALSE(otg::ends_within_motion(none, {0.0, 1.0, 0.0}, 8.9e-16, 1.0, true));
+  EXPECT_TRUE(otg::ends_within_motion(none, {1e7, 1.0, 0.0}, 1e7 + 2e-9, 1.0, true));
+  EXPECT_FALSE(otg::ends_within_motion(none, {0.0, 1.0, 0.0}, 0.0, 1.0 + 1e-6, true));
+  EXPECT_FALSE(otg::ends_within_motion(none, {0.0, 1.0, 0.1}, 0.0, 1.0, true));  // a != 0
 }
 
 // README "Open (issue 21)": DOF 0 on its target at v = vt = -vmax = -8.6e6, amax = 1.1e-7 (its

@@ -305,8 +305,8 @@ struct WholeDomainTally {
 // `ds` in calculations of 1 and then of 3 DOFs: a calculation returns trajectories whose segments
 // end at their targets to the motion's own tolerance (forward_check without the family's
 // contract), or refuses the duration (out_of_range), or (where `imprecise_allowed`) refuses a
-// profile that misses (`imprecise`); no other error. The DOFs left without segments (Step 1 takes
-// them as on their target within its position precision, README "Open") are counted, not checked.
+// profile that misses (`imprecise`); no other error. The DOFs left without segments (Step 1 took
+// them for on their target) are counted: their start must be the target to the same tolerance.
 template <class Draw, class Fill>
 void whole_domain_calculations(const std::vector<Draw>& ds, Fill&& fill, bool imprecise_allowed,
                                WholeDomainTally& t) {
@@ -327,10 +327,7 @@ void whole_domain_calculations(const std::vector<Draw>& ds, Fill&& fill, bool im
         continue;
       }
       for (std::size_t k = 0; k < n; ++k) {
-        if (tr.dof[k].count == 0) {
-          ++t.without_segments;
-          continue;
-        }
+        t.without_segments += tr.dof[k].count == 0;  // checked too: they end where they start
         ++t.checked;
         const std::string m = forward_check({in.current_position[k], in.current_velocity[k], in.current_acceleration[k]},
                                             in.max_velocity[k], in.max_acceleration[k], in.max_jerk[k],

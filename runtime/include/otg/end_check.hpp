@@ -128,16 +128,15 @@ detail::SegmentScales<T> scales_of(const DofTrajectory<T>& tr, const MotionState
   return r;
 }
 
-// `start` is the initial state. A trajectory without segments passes: its DOF is on its target by
-// Step 1's decision (t_min = 0 within the position precision), which this check leaves to the
-// trees (README "Open": a target a few ulps of 1 from p = 0 counts as reached where the exact
-// answer is a cruise of 1e-13 s and the next time after it an inoperative interval's end).
+// `start` is the initial state, where a trajectory without segments ends (a DOF that Step 1 takes
+// for on its target).
 template <class T>
 bool ends_within_motion(const DofTrajectory<T>& tr, const MotionState<T>& start, const T& pt, const T& vt,
                         bool jerk_limited, const MotionFloor<T>& at_least = {}) noexcept {
   using std::abs;
-  if (tr.count <= 0) return true;
-  const Segment<T>& last = tr.segments[static_cast<std::size_t>(tr.count - 1)];
+  // no segments: the DOF ends where it starts (Step 1 took it for on its target)
+  const Segment<T> none{T(0), start.p, start.v, start.a, T(0), T(0)};
+  const Segment<T>& last = tr.count > 0 ? tr.segments[static_cast<std::size_t>(tr.count - 1)] : none;
   const MotionState<T> e = last.at_local(last.duration);
   const T coord = abs(start.p) > abs(pt) ? T(abs(start.p)) : T(abs(pt));
   const T rel = T(kMotionRel), floor = detail::floor_of<T>();

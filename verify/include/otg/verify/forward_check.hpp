@@ -173,9 +173,10 @@ inline std::string forward_check(const MotionState<double>& start, double vmax, 
   t_before[n] = sum;
 
   const Wide p_scale = std::max(fabs(Wide(start.p)), fabs(Wide(pt)));
-  // (plus the smallest normal double: a DOF at rest may carry subnormal rounding, 1e-315, which
-  // no scale of the motion, 0, covers)
-  const Wide tiny = Wide(std::numeric_limits<double>::min());
+  // (plus min / eps of double, 1e-292, as the runtime's end check, end_check.hpp: a DOF at rest
+  // may carry subnormal rounding, 1e-315, which no scale of the motion, 0, covers, and magnitudes
+  // that close to the subnormal range lose their relative precision in every product)
+  const Wide tiny = Wide(std::numeric_limits<double>::min() / std::numeric_limits<double>::epsilon());
   const Wide tol_p = Wide(kForwardRel) * std::max(p_scale, path) +
                      4 * Wide(std::numeric_limits<double>::epsilon()) * p_scale + tiny;
   const Wide tol_v = Wide(kForwardRel) * v_peak + tiny, tol_a = Wide(kForwardRel) * a_peak + tiny;
