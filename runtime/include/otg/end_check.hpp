@@ -24,26 +24,27 @@ inline constexpr double kMotionRel = 1e-9;
 
 namespace detail {
 
+// The absolute floor of every tolerance here.
 template <class T>
 T floor_of() noexcept {
   return std::numeric_limits<T>::min() / std::numeric_limits<T>::epsilon();
 }
 
-// The path and the largest |v| and |a| of one segment. v(tau) is monotone on each side of
-// tau_x = -a / j (the extremum of v); on a monotone piece whose end velocities differ in sign,
-// the root of v splits the piece, and the path is the sum of |displacement| over the pieces.
+// The path (the integral of |v|) and the largest |v| and |a| of a motion.
 template <class T>
 struct SegmentScales {
   T path{}, speed{}, accel{};
 };
 
+// Those of one segment. v(tau) is monotone on each side of tau_x = -a / j (the extremum of v); on
+// a monotone piece whose end velocities differ in sign, the root of v splits the piece, and the
+// path is the sum of |displacement| over the pieces.
 template <class T>
 SegmentScales<T> scales_of(const Segment<T>& s) noexcept {
   using std::abs;
   using std::sqrt;
-  T cuts[3] = {T(0), T(0), s.duration};
+  T cuts[3] = {T(0), s.duration, s.duration};
   int n = 2;  // cuts[0..n)
-  cuts[1] = s.duration;
   if (s.j != T(0)) {
     const T tau_x = -s.a / s.j;
     if (tau_x > T(0) && tau_x < s.duration) {
@@ -91,8 +92,6 @@ struct MotionFloor {
   T length{}, speed{}, accel{};
 };
 
-// True when `tr` ends at (pt, vt, 0) within the motion's tolerance above; `jerk_limited`: Type IV
-// (the end acceleration 0 is checked too).
 // The path, largest |v| and largest |a| of the whole trajectory, whose last segment ends at
 // `end`. Segment k ends where segment k + 1 starts (to rounding, which a scale may carry): where
 // v keeps its sign over a segment and has no extremum well inside it (a reaching 0 there, not
@@ -128,13 +127,13 @@ detail::SegmentScales<T> scales_of(const DofTrajectory<T>& tr, const MotionState
   return r;
 }
 
-// `start` is the initial state, where a trajectory without segments ends (a DOF that Step 1 takes
-// for on its target).
+// True when `tr` ends at (pt, vt, 0) within the motion's tolerance above; `jerk_limited`: Type IV
+// (the end acceleration 0 is checked too). `start` is the initial state, where a trajectory
+// without segments ends (a DOF that Step 1 takes for on its target).
 template <class T>
 bool ends_within_motion(const DofTrajectory<T>& tr, const MotionState<T>& start, const T& pt, const T& vt,
                         bool jerk_limited, const MotionFloor<T>& at_least = {}) noexcept {
   using std::abs;
-  // no segments: the DOF ends where it starts (Step 1 took it for on its target)
   const Segment<T> none{T(0), start.p, start.v, start.a, T(0), T(0)};
   const Segment<T>& last = tr.count > 0 ? tr.segments[static_cast<std::size_t>(tr.count - 1)] : none;
   const MotionState<T> e = last.at_local(last.duration);
