@@ -374,7 +374,9 @@ int run_verify(std::span<const std::string_view> args, Streams io) {
   if (result.contains("step2")) {
     const auto& s2 = result.at("step2");
     io.err << "step 2: " << s2.at("profiles") << " profiles, " << s2.at("no_profile") << " durations without one ("
-           << s2.at("no_profile_at_a_boundary") << " within the oracle's margin of a boundary), "
+           << s2.at("no_profile_at_a_boundary") << " within the oracle's margin of a boundary, "
+           << s2.value("no_profile_within_motion_tolerance", 0)
+           << " where none reaches the target within the motion's tolerance), "
            << s2.at("found_by_retry") << " found by the retry at t_min / t_begin; valid profiles the "
            << "fixed-duration oracle rules out: " << s2.at("oracle_disagrees") << "\n";
   }

@@ -105,7 +105,8 @@ bool merge_results(const std::vector<nlohmann::json>& results, nlohmann::json& m
       if (r.contains("quality") && merged.contains("quality")) merge_quality(merged["quality"], r.at("quality"));
       if (r.contains("step2") && merged.contains("step2")) {  // type4: the Step 2 figures
         auto& m = merged["step2"];
-        for (const char* k : {"profiles", "no_profile", "no_profile_at_a_boundary", "found_by_retry", "oracle_disagrees"})
+        for (const char* k : {"profiles", "no_profile", "no_profile_at_a_boundary",
+                              "no_profile_within_motion_tolerance", "found_by_retry", "oracle_disagrees"})
           m[k] = u64(m, k) + u64(r.at("step2"), k);
         for (const auto& x : r.at("step2").value("oracle_disagree_examples", nlohmann::json::array()))
           if (m["oracle_disagree_examples"].size() < 20) m["oracle_disagree_examples"].push_back(x);

@@ -236,7 +236,8 @@ TEST(CliVerifyType4, ShortRunDocument) {
   run_otg({"verify", "--family", "type4", "--samples", "300", "--seed", "3", "--quiet", "--output", out});
   const auto doc = read_json(out);
   ASSERT_EQ(doc.at("checks").size(), 6u);
-  for (const char* k : {"profiles", "no_profile", "no_profile_at_a_boundary", "found_by_retry", "oracle_disagrees"})
+  for (const char* k : {"profiles", "no_profile", "no_profile_at_a_boundary", "no_profile_within_motion_tolerance",
+                        "found_by_retry", "oracle_disagrees"})
     EXPECT_TRUE(doc.at("step2").contains(k)) << k;
   EXPECT_GT(doc.at("step2").at("profiles").get<int>(), 0);
   EXPECT_EQ(doc.at("trees").size(), 4u);

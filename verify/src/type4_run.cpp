@@ -197,6 +197,7 @@ nlohmann::json run(const RunOptions& o) {
   nlohmann::json step2_figures = {{"profiles", s2stats.solved},
                                   {"no_profile", s2stats.none},
                                   {"no_profile_at_a_boundary", s2stats.either},
+                                  {"no_profile_within_motion_tolerance", s2stats.imprecise},
                                   {"found_by_retry", s2stats.retried},
                                   {"oracle_disagrees", s2stats.oracle_disagrees},
                                   {"oracle_disagree_examples", s2stats.oracle_examples}};

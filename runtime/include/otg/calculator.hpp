@@ -26,6 +26,7 @@ constexpr ErrorCode error_of(Status s) noexcept {
     case Status::action_failed: return ErrorCode::action_failed;
     case Status::no_solution: return ErrorCode::no_solution;
     case Status::inconsistent: return ErrorCode::inconsistent;
+    case Status::imprecise: return ErrorCode::imprecise;
   }
   return ErrorCode::no_solution;
 }
@@ -154,14 +155,21 @@ Result calculate_in(const Input<N, T>& in, Trajectory<N, T>& out, Diagnostic& di
       if (!in.enabled[k]) continue;
       const DofProblem<T> q = detail::problem_of(in, k);
       const bool jerk_limited = num::is_finite(q.jmax);
+      MotionFloor<T> floor{};
+      if (chain) {
+        const Units& u = out.units[k];
+        floor = {from_units(T(1), u.len), from_units(T(1), u.len - u.time), from_units(T(1), u.len - 2 * u.time)};
+      }
       Status s;
       if (jerk_limited) {
         gen::type4::Profile prof{};
-        // with the retry at t_min or t_begin when t_sync lies a few ulps past one (steps.hpp)
+        // with the retry at t_min or t_begin when t_sync lies a few ulps past one (steps.hpp);
+        // Step 2 takes only profiles within the motion's tolerance (`imprecise` when every one
+        // that solves misses it)
         const DofTiming<T>& tk = out.timing[k];
         const NoProbe none;
-        s = type4::step2_synced_in(type4::GeneratedTrees{}, q, out.units[k], t_sync, tk.t_min,
-                                   tk.t_begin, tk.t_precision, sync.precision, out.dof[k], prof, none);
+        s = type4::step2_synced_in(type4::GeneratedTrees{}, q, out.units[k], t_sync, tk.t_min, tk.t_begin,
+                                   tk.t_precision, sync.precision, out.dof[k], prof, none, floor);
         out.profile[k] = gen::type4::profile_name(prof);
       } else {
         gen::type2::Profile prof{};
@@ -169,13 +177,9 @@ Result calculate_in(const Input<N, T>& in, Trajectory<N, T>& out, Diagnostic& di
         s = type2::step2_in(type2::GeneratedTrees{}, q, out.units[k], t_sync, out.dof[k], prof, none);
         out.profile[k] = gen::type2::profile_name(prof);
       }
-      MotionFloor<T> floor{};
-      if (chain) {
-        const Units& u = out.units[k];
-        floor = {from_units(T(1), u.len), from_units(T(1), u.len - u.time), from_units(T(1), u.len - 2 * u.time)};
-      }
       const bool missed =
-          s == Status::ok && !ends_within_motion(out.dof[k], {q.p, q.v, q.a}, q.pt, q.vt, jerk_limited, floor);
+          s == Status::imprecise ||
+          (s == Status::ok && !ends_within_motion(out.dof[k], {q.p, q.v, q.a}, q.pt, q.vt, jerk_limited, floor));
       if (s != Status::ok || missed) {
         out.profile[k] = "";
         DofTiming<T>& tk = out.timing[k];

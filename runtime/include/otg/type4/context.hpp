@@ -8,6 +8,7 @@
 #include <limits>
 #include <type_traits>
 
+#include <otg/end_check.hpp>
 #include <otg/numeric.hpp>
 #include <otg/phase_log.hpp>
 #include <otg/problem.hpp>
@@ -83,6 +84,7 @@ struct Context : PhaseLog<T> {
   T eps_p{};  // position precision (numeric.hpp), fixed by the original problem
   T eps_v{};  // velocity precision
   T vtol{};   // velocity precision of the halves (half_velocity_tol)
+  T eps_d{};  // Step 2's decisions between a triangle and a trapezoid (trees/type4/family.json)
   FamilyMemo<T>* memo{};  // Step 1: shared by the three trees of one DOF (nullptr: no memo)
 
   static Context from(const DofProblem<T>& q, const T& t_left = T(0)) {
@@ -97,7 +99,25 @@ struct Context : PhaseLog<T> {
     c.eps_v = num::relative_precision(T(q.vmax + abs(q.v) + abs(q.vt) + q.a * q.a / q.jmax));
     c.vtol = half_velocity_tol(q.vmax, q.amax, q.jmax, c.eps_v);
     c.eps_p = position_precision(q);
+    c.eps_d = decision_precision(q, c.eps_p);
     return c;
+  }
+
+  // eps_d: the finer of eps_p and an eighth of the motion's own tolerance (end_check.hpp, whose
+  // path is at least the distance |pt - p|), above the rounding of the coordinates. A target
+  // within eps_d of a half's triangle/trapezoid threshold takes the triangle, which then misses
+  // it by up to eps_d; eps_p counts the stopping distances of the DOF's units, which a motion
+  // that dips below a cruise does not travel (8e-7 units long, eps_p 3.1e-12: its tolerance is
+  // 8e-16). The cruise distances compared with it are sums of that motion's own phases, rounded
+  // on its scale, far below kMotionRel of it.
+  static T decision_precision(const DofProblem<T>& q, const T& eps_p) {
+    using std::abs;
+    T scale = abs(q.p) > abs(q.pt) ? T(abs(q.p)) : T(abs(q.pt));
+    const T dist = abs(T(q.pt - q.p));
+    scale = dist > scale ? dist : scale;
+    const T motion = T(kMotionRel / 8) * scale + T(64) * std::numeric_limits<T>::epsilon() * T(abs(q.p) + abs(q.pt)) +
+                     std::numeric_limits<T>::min() / std::numeric_limits<T>::epsilon();
+    return motion < eps_p ? motion : eps_p;
   }
 
   // The position precision of q (num::position_precision): relative to the path of the longest

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include <otg/generated/type4/trees.hpp>
+#include <otg/end_check.hpp>
 #include <otg/status.hpp>
 #include <otg/tree_support.hpp>
 #include <otg/type4/context.hpp>
@@ -135,10 +136,12 @@ TreeTime<T> run_time_tree(const TreeT& tree, const DofProblem<T>& q, Probe& prob
 
 // Step 2 of one DOF in its own units (below); `exact`, if given, tells whether the trajectory
 // returned ends on the target within the precision of the problem (otherwise it is the best
-// inexact one).
+// inexact one). Either way it ends within the motion's own tolerance (end_check.hpp, with the
+// scales `at_least` in the DOF's units).
 template <class Trees, class T, class Probe>
 Status step2_normalized(const Trees& trees, const DofProblem<T>& q, const T& t_sync,
-                        DofTrajectory<T>& traj, Profile& profile, Probe& probe, bool* exact);
+                        DofTrajectory<T>& traj, Profile& profile, Probe& probe, bool* exact,
+                        const MotionFloor<T>& at_least = {});
 
 template <class T>
 struct DofStep1 {
@@ -371,7 +374,8 @@ void retime(DofTrajectory<T>& traj, const T& at, const T& t_sync, const T& amax)
 // leaf's candidates are tried in order; the first that has a solution is taken.
 template <class Trees, class T, class Probe>
 Status step2_normalized(const Trees& trees, const DofProblem<T>& q, const T& t_sync,
-                        DofTrajectory<T>& traj, Profile& profile, Probe& probe, bool* exact) {
+                        DofTrajectory<T>& traj, Profile& profile, Probe& probe, bool* exact,
+                        const MotionFloor<T>& at_least) {
   traj.clear();
   Context<T> c = Context<T>::from(q, t_sync);
   c.sink = &traj;
@@ -387,6 +391,11 @@ Status step2_normalized(const Trees& trees, const DofProblem<T>& q, const T& t_s
   // best one so far, while the leaf's later candidates are tried (one may end exactly: e.g. at a
   // t_min of a ramp, the cruise family at its end vj = o takes 1.3e-10 s too long, the ramp
   // itself none; at a long motion's t_min the cruise family misses by 1e-8 where the ramp lands).
+  // Every candidate is also held to the motion's own tolerance (end_check.hpp): the precision
+  // above is relative to the DOF's units, which follow the limits' ratios, and where the motion
+  // is far smaller than those units a candidate within it can miss the target by the motion
+  // itself. A candidate that misses the motion's tolerance is never returned; when every
+  // candidate that solves misses it, the status is `imprecise`.
   const Context<T> start = c;
   // the segments the tree's edges emitted (a brake): retime may move them (a hold of the brake
   // taking the shift), so a rejected candidate restores them
@@ -410,21 +419,29 @@ Status step2_normalized(const Trees& trees, const DofProblem<T>& q, const T& t_s
     using std::max;
     return max(T(abs(e.p - q.pt) / p_prec), max(T(abs(e.v - q.vt) / v_prec), T(abs(e.a) / a_prec)));
   };
+  const MotionState<T> initial{q.p, q.v, q.a};
   std::optional<DofTrajectory<T>> fallback;  // the best inexact one (no storage touched unless kept)
   Profile fallback_profile = Profile::None;
   T fallback_miss{};
+  bool solved = false;  // some candidate solved (when none is returned, each missed the tolerance)
   for (int k = 0; k < leaf.count; ++k) {
     if (!solve_profile(leaf.profiles[k], c)) continue;
     const Profile own = c.sign < T(0) ? mirror(leaf.profiles[k]) : leaf.profiles[k];
     retime(traj, T(t_sync - c.t), t_sync, q.amax);
     const T m = miss(traj);
+    solved = true;
+    if (!num::is_finite(m) || !ends_within_motion(traj, initial, q.pt, q.vt, true, at_least)) {
+      c = start;
+      traj = prefix;
+      continue;
+    }
     if (m <= T(1)) {
       profile = own;
       traj.end = {q.pt, q.vt, T(0)};
       if (exact != nullptr) *exact = true;
       return Status::ok;
     }
-    if (num::is_finite(m) && (!fallback || m < fallback_miss)) {
+    if (!fallback || m < fallback_miss) {
       fallback = traj;
       fallback_profile = own;
       fallback_miss = m;
@@ -433,7 +450,7 @@ Status step2_normalized(const Trees& trees, const DofProblem<T>& q, const T& t_s
     traj = prefix;
   }
   if (exact != nullptr) *exact = false;
-  if (!fallback) return Status::no_solution;
+  if (!fallback) return solved ? Status::imprecise : Status::no_solution;
   traj = *fallback;
   profile = fallback_profile;
   traj.end = {q.pt, q.vt, T(0)};
@@ -450,30 +467,34 @@ Status step2_normalized(const Trees& trees, const DofProblem<T>& q, const T& t_s
 // (an isolated t_min: t_begin = t_min), rounding may put it a few ulps before the computed time:
 // the instant tol(anchor) (256 ulps) earlier is tried too. Last, where Step 1's t_min (or t_end)
 // lies a rounding before the exact one (the target a little beyond the positions reachable at
-// t_sync), the instants tol(t_sync) and t_precision later, retimed the same way. This is what
-// otg::calculate runs.
+// t_sync), the instants tol(t_sync) and t_precision later, retimed the same way. Each retimed
+// trajectory is held to the motion's tolerance again (its end moved); the status is `imprecise`
+// when some attempt solved and missed only that tolerance. This is what otg::calculate runs.
 template <class Trees, class T, class Probe>
 Status step2_synced_normalized(const Trees& trees, const DofProblem<T>& q, const T& t_sync,
                                const T& t_min, const T& t_begin, const T& t_precision,
                                const T& sync_precision, DofTrajectory<T>& traj, Profile& profile,
-                               Probe& probe) {
-  Status s = step2_normalized(trees, q, t_sync, traj, profile, probe, nullptr);
+                               Probe& probe, const MotionFloor<T>& at_least = {}) {
+  Status s = step2_normalized(trees, q, t_sync, traj, profile, probe, nullptr, at_least);
+  bool missed = s == Status::imprecise;
+  auto solve_at = [&](const T& at) {
+    s = step2_normalized(trees, q, at, traj, profile, probe, nullptr, at_least);
+    if (s == Status::ok) {
+      retime(traj, at, t_sync, q.amax);
+      if (!ends_within_motion(traj, MotionState<T>{q.p, q.v, q.a}, q.pt, q.vt, true, at_least))
+        s = Status::imprecise;
+    }
+    missed = missed || s == Status::imprecise;
+  };
   const T slack = t_precision + sync_precision + num::tol(t_sync);
   for (const T& anchor : {t_begin, t_min}) {
     if (!(anchor > T(0)) || t_sync < anchor) continue;
-    for (const T& at : {anchor, T(anchor - num::tol(anchor))}) {
-      if (s == Status::ok || !(t_sync - at <= slack + num::tol(anchor)) || !(at > T(0))) continue;
-      s = step2_normalized(trees, q, at, traj, profile, probe, nullptr);
-      if (s == Status::ok) retime(traj, at, t_sync, q.amax);
-    }
+    for (const T& at : {anchor, T(anchor - num::tol(anchor))})
+      if (s != Status::ok && t_sync - at <= slack + num::tol(anchor) && at > T(0)) solve_at(at);
   }
-  for (const T& later : {num::tol(t_sync), t_precision}) {
-    if (s == Status::ok || !(later > T(0))) continue;
-    const T at = t_sync + later;
-    s = step2_normalized(trees, q, at, traj, profile, probe, nullptr);
-    if (s == Status::ok) retime(traj, at, t_sync, q.amax);
-  }
-  return s;
+  for (const T& later : {num::tol(t_sync), t_precision})
+    if (s != Status::ok && later > T(0)) solve_at(T(t_sync + later));
+  return s == Status::ok || !missed ? s : Status::imprecise;
 }
 
 // The trajectory of one DOF in the caller's units from the same steps in its own (units.hpp).
@@ -508,11 +529,13 @@ template <class Trees, class T, class Probe>
 Status step2_synced_in(const Trees& trees, const DofProblem<T>& q_caller, const Units& u,
                        const T& t_sync, const T& t_min, const T& t_begin, const T& t_precision,
                        const T& sync_precision, DofTrajectory<T>& traj, Profile& profile,
-                       Probe& probe) {
+                       Probe& probe, const MotionFloor<T>& at_least = {}) {
+  const MotionFloor<T> own{to_units(at_least.length, u.len), to_units(at_least.speed, u.len - u.time),
+                           to_units(at_least.accel, u.len - 2 * u.time)};
   const Status s = step2_synced_normalized(
       trees, normalized(q_caller, u), to_units(t_sync, u.time), to_units(t_min, u.time),
       to_units(t_begin, u.time), to_units(t_precision, u.time), to_units(sync_precision, u.time),
-      traj, profile, probe);
+      traj, profile, probe, own);
   to_caller(traj, q_caller, t_sync, u, s);
   return s;
 }

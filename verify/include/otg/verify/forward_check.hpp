@@ -129,6 +129,46 @@ struct EndContract {
   double p = 0, v = 0;
 };
 
+// The tolerances above of the motion `tr` from `start` to (pt, vt) (its path, largest |v| and
+// |a| integrated in long double), in the caller's units.
+struct MotionTol {
+  double p = 0, v = 0, a = 0;
+};
+
+inline MotionTol motion_tolerances(const MotionState<double>& start, double pt, double vt, bool type2,
+                                   const DofTrajectory<double>& tr) {
+  using namespace forward_detail;
+  using std::fabs;
+  Wide path = 0, v_peak = std::max(fabs(Wide(start.v)), fabs(Wide(vt))), a_peak = type2 ? Wide(0) : fabs(Wide(start.a));
+  for (int k = 0; k < tr.count && k < kMaxSegments; ++k) {
+    const Segment<double>& s = tr.segments[static_cast<std::size_t>(k)];
+    const Wstate x{s.p, s.v, s.a};
+    const Wide d = s.duration, j = s.j;
+    const Wstate e = advance(x, j, d);
+    path += path_length(x, j, d);
+    v_peak = std::max(v_peak, velocity_peak(x, e, j, d));
+    a_peak = std::max({a_peak, fabs(x.a), fabs(e.a)});
+  }
+  const Wide p_scale = std::max(fabs(Wide(start.p)), fabs(Wide(pt)));
+  // (plus min / eps of double, 1e-292, as the runtime's end check, end_check.hpp: a DOF at rest
+  // may carry subnormal rounding, 1e-315, which no scale of the motion, 0, covers, and magnitudes
+  // that close to the subnormal range lose their relative precision in every product)
+  const Wide tiny = Wide(std::numeric_limits<double>::min() / std::numeric_limits<double>::epsilon());
+  const Wide tol_p = Wide(kForwardRel) * std::max(p_scale, path) +
+                     4 * Wide(std::numeric_limits<double>::epsilon()) * p_scale + tiny;
+  return {static_cast<double>(tol_p), static_cast<double>(Wide(kForwardRel) * v_peak + tiny),
+          static_cast<double>(Wide(kForwardRel) * a_peak + tiny)};
+}
+
+// at(t) evaluates the segments after the last cruise backward from the end state (the target,
+// dof_trajectory.hpp), the others forward from their own starts: the two differ by the joints'
+// misses (each within the tolerances above) carried from the end to t, at most m (p + v dt + a
+// dt^2 / 2) for m joints (the end among them) at most dt = duration - t later.
+inline MotionTol carried_to(const MotionTol& tol, int joints, double dt) {
+  const double m = joints;
+  return {m * (tol.p + tol.v * dt + tol.a * dt * dt / 2), m * (tol.v + tol.a * dt), m * tol.a};
+}
+
 // The forward-integration check of `tr` for the initial state `start`, the limits vmax, amax,
 // jmax (jmax = +inf: Type II) and the target (pt, vt). "" when all holds, else the first
 // violation, naming the segment and the quantity.
@@ -148,7 +188,6 @@ inline std::string forward_check(const MotionState<double>& start, double vmax, 
   Wstate reached[kMaxSegments + 1];  // reached[0]: the initial state; reached[k + 1]: segment k's end
   Wide t_before[kMaxSegments + 1];   // the sum of the durations before segment k
   reached[0] = {start.p, start.v, type2 ? Wide(0) : Wide(start.a)};
-  Wide path = 0, v_peak = std::max(fabs(Wide(start.v)), fabs(Wide(vt))), a_peak = fabs(reached[0].a);
   Wide sum = 0;
   for (int k = 0; k < n; ++k) {
     const Segment<double>& s = tr.segments[static_cast<std::size_t>(k)];
@@ -165,21 +204,12 @@ inline std::string forward_check(const MotionState<double>& start, double vmax, 
     const Wstate e = advance(x, j, d);
     from[k] = x;
     reached[k + 1] = e;
-    path += path_length(x, j, d);
-    v_peak = std::max(v_peak, velocity_peak(x, e, j, d));
-    a_peak = std::max({a_peak, fabs(x.a), fabs(e.a)});
     sum += d;
   }
   t_before[n] = sum;
 
-  const Wide p_scale = std::max(fabs(Wide(start.p)), fabs(Wide(pt)));
-  // (plus min / eps of double, 1e-292, as the runtime's end check, end_check.hpp: a DOF at rest
-  // may carry subnormal rounding, 1e-315, which no scale of the motion, 0, covers, and magnitudes
-  // that close to the subnormal range lose their relative precision in every product)
-  const Wide tiny = Wide(std::numeric_limits<double>::min() / std::numeric_limits<double>::epsilon());
-  const Wide tol_p = Wide(kForwardRel) * std::max(p_scale, path) +
-                     4 * Wide(std::numeric_limits<double>::epsilon()) * p_scale + tiny;
-  const Wide tol_v = Wide(kForwardRel) * v_peak + tiny, tol_a = Wide(kForwardRel) * a_peak + tiny;
+  const MotionTol mt = motion_tolerances(start, pt, vt, type2, tr);
+  const Wide tol_p = mt.p, tol_v = mt.v, tol_a = mt.a;
   const Wide tol_t = Wide(n + 2) * Wide(std::numeric_limits<double>::epsilon()) *
                      std::max(Wide(tr.duration), sum);
   const Wide lim_v = Wide(vmax) * (1 + Wide(kForwardRel)), lim_a = Wide(amax) * (1 + Wide(kForwardRel));

@@ -16,7 +16,9 @@
 //                       a valid trajectory for a duration the oracle does not rule out;
 //  check_boundary       on every decision boundary of tree 2 (located by bisection on a random
 //                       segment of problems and durations, leaf_bisection.hpp) both sides give the
-//                       same trajectory (eq. 31);
+//                       same trajectory (eq. 31), up to the spread of the trajectories to targets
+//                       the precision and the motion's tolerance cannot tell apart (discarded
+//                       where every position reachable at t_sync is within that tolerance);
 //  check_sync           N DOFs (2 to 6) through otg::calculate: t_sync is the smallest time >= every
 //                       t_min in no DOF's inoperative interval (Sec. V-A.3, Fig. 7), every DOF
 //                       reaches its target exactly at t_sync within its limits (its segments as
@@ -72,21 +74,24 @@ struct ReachAt {
   bool ok = false;  // some trajectory of duration t ends at (vt, 0)
 };
 
-inline ReachAt reach_at(const Draw& d, double t) {
-  const Type4Reach<LD> reach(oracle_problem<LD>(d));
-  const Reach<LD> r = reach.at(LD(t));
+// The oracle in the scalar S; `margin`: the position margin of the verdict (position_slack when
+// negative).
+template <class S = LD>
+ReachAt reach_at(const Draw& d, double t, double margin = -1) {
+  const Type4Reach<S> reach(oracle_problem<S>(d));
+  const Reach<S> r = reach.at(S(t));
   ReachAt x;
   x.ok = r.ok;
   if (!r.ok) {
     // no member of this duration at all: infeasible, unless one exists within the time tolerance
     // (at a boundary of the feasible set the members are valid only to rounding)
-    const LD dt(time_tol(t));
-    if (reach.at(LD(t) - dt).ok || reach.at(LD(t) + dt).ok) x.verdict = Verdict::either;
+    const S dt(time_tol(t));
+    if (reach.at(S(t) - dt).ok || reach.at(S(t) + dt).ok) x.verdict = Verdict::either;
     return x;
   }
   x.pmin = static_cast<double>(r.pmin);
   x.pmax = static_cast<double>(r.pmax);
-  const LD m(position_slack(d, t)), pt(d.pt);
+  const S m(margin < 0 ? position_slack(d, t) : margin), pt(d.pt);
   if (r.pmin + m <= pt && pt <= r.pmax - m) x.verdict = Verdict::feasible;
   else if (pt < r.pmin - m || pt > r.pmax + m) x.verdict = Verdict::infeasible;
   else x.verdict = Verdict::either;
@@ -121,6 +126,7 @@ struct Step2Stats {
   std::uint64_t solved = 0;      // durations at which tree 2 gave a profile
   std::uint64_t none = 0;        // durations at which it reported none
   std::uint64_t either = 0;      // none, within the oracle's margin of a boundary
+  std::uint64_t imprecise = 0;   // none within the motion's tolerance, none by the oracle either
   std::uint64_t retried = 0;     // profiles found by the retry at t_min / t_begin (step2_synced)
   std::uint64_t oracle_disagrees = 0;  // valid profiles for durations the oracle rules out (above)
   std::vector<std::string> oracle_examples;  // the first 10 of them
@@ -163,6 +169,25 @@ Failure check_step2_with(const Trees& trees, const Draw& d, double t, const R& r
     return {};
   }
   ++stats.none;
+  if (s == Status::imprecise) {
+    // a profile solved but missed the motion's own tolerance (end_check.hpp): right unless the
+    // oracle reaches pt by that tolerance's lower bound (kMotionRel of the coordinates and the
+    // distance: the path is at least the distance), a target inside the feasible positions. The
+    // oracle runs in cpp_bin_float_50: long double rounds its positions to about 1e-19 of the
+    // scales of position_slack (the limits' ratios), coarser than such a motion's tolerance
+    // (at vmax^2 / amax = 3.7e14 its reachable set at 1e-7 s was off by 0.01).
+    const double big_rounding =
+        position_slack(d, t) * static_cast<double>(std::numeric_limits<Big>::epsilon() /
+                                                   std::numeric_limits<double>::epsilon());
+    const double m = otg::kMotionRel * std::fmax(std::fmax(std::fabs(d.p), std::fabs(d.pt)), std::fabs(d.pt - d.p)) +
+                     big_rounding;
+    const ReachAt om = reach_at<Big>(d, t, m);
+    if (om.verdict == Verdict::feasible)
+      return message("[incomplete] step 2 at t = ", t, " missed the motion's tolerance, but ", describe(om),
+                     " (target ", d.pt, ")");
+    ++stats.imprecise;
+    return {};
+  }
   if (s != Status::no_solution)
     return message("[incomplete] step 2 at t = ", t, " returned ", status_name(s));
   if (o.verdict == Verdict::feasible)
@@ -444,10 +469,33 @@ Failure check_boundary(const Trees& trees, const BoundaryCase& bc, P& pr, bool& 
   // its whole range (a 1.5 ms motion whose family misses the target by 3.3e-10 to 4.6e-10 at
   // every junction velocity, s = 3.3e-8), a move by 2 s leaves no solution at all, while a move
   // of a few 1e-10 shifts the junction across the range: the members the precision admits.
+  // The runtime takes every target within the motion's own tolerance m of pt for reached
+  // (end_check.hpp): the trajectories to those targets, inside the positions reachable at t_sync
+  // (by the oracle), are as right as the one found. Where the reachable positions span no more
+  // than the rounding of the segments' positions at the coordinates (64 eps (|p| + |pt|),
+  // type4/steps.hpp; a motion of 9 ulps, 6.7e-8 m at 4.8e7 m) the target does not fix the
+  // trajectory at all (its velocities differ by vmax on the two sides): eq. 31 says nothing
+  // there, and the case is discarded.
   const double s_move = position_slack(dl, tl);
-  for (double move : {-2.0, 2.0, -0.5, 0.5, -1.0 / 8, 1.0 / 8, -1.0 / 32, 1.0 / 32, -1.0 / 128, 1.0 / 128}) {
+  std::vector<double> targets;
+  for (double move : {-2.0, 2.0, -0.5, 0.5, -1.0 / 8, 1.0 / 8, -1.0 / 32, 1.0 / 32, -1.0 / 128, 1.0 / 128})
+    targets.push_back(dl.pt + move * s_move);
+  const double m = motion_tolerances({dl.p, dl.v, dl.a}, dl.pt, dl.vt, false, ra).p;
+  if (m > s_move / 128) {
+    const ReachAt w = reach_at(dl, tl, 0.0);
+    const double rounding = 64 * std::numeric_limits<double>::epsilon() * (std::fabs(dl.p) + std::fabs(dl.pt));
+    if (w.ok && w.pmax - w.pmin <= 2 * rounding) {
+      applicable = false;
+      return {};
+    }
+    const double inset = 1e-3 * (w.pmax - w.pmin);
+    if (w.ok && inset > 0)
+      for (double f : {-1.0, -0.25, 0.25, 1.0})
+        targets.push_back(std::clamp(dl.pt + f * m, w.pmin + inset, w.pmax - inset));
+  }
+  for (const double target : targets) {
     Draw moved = dl;
-    moved.pt = dl.pt + move * s_move;
+    moved.pt = target;
     DofTrajectory<double> rm;
     gen::type4::Profile pm{};
     const NoProbe none;

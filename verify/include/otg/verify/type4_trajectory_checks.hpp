@@ -117,12 +117,16 @@ inline std::string reaches_target(const DofTrajectory<double>& tr, const DofProb
   if (!near_state(fe, target, along)) return fmt_state("forward end off the target", fe);
   if (!near_state(tr.at(tr.duration), target, tol))
     return fmt_state("at(duration) off the target", tr.at(tr.duration));
+  // (at() and the forward evaluation differ by the joints' misses carried from the end, within
+  // the motion's tolerances: forward_check.hpp, carried_to)
+  const MotionTol mt = motion_tolerances(start, q.pt, q.vt, !std::isfinite(q.jmax), tr);
   for (int i = 1; i < 8; ++i) {
     const double t = tr.duration * i / 8;
     int k = 0;
     while (k + 1 < tr.count && !(t < tr.segments[static_cast<std::size_t>(k + 1)].t0)) ++k;
     const State f = tr.segments[static_cast<std::size_t>(k)].at(t), b = tr.at(t);
-    if (!near_state(f, b, along))
+    const MotionTol c = carried_to(mt, tr.count - k, tr.duration - t);
+    if (!near_state(f, b, {along.p + c.p, along.v + c.v, along.a + c.a, false}))
       return fmt_state(("at(" + std::to_string(t) + ") differs from the forward evaluation").c_str(), b) +
              fmt_state(" vs", f);
   }
