@@ -50,7 +50,33 @@ LineError internal_failure(LineErrorCode code, const otg::Diagnostic& d) {
 
 }  // namespace
 
-LineError error_of_diagnostic(const DynInput& in, const otg::Diagnostic& d) {
+// "the synchronization time, 3.1e+14 s (the end of DOF 0's inoperative interval), exceeds ...":
+// the figure and the DOF whose minimum time or interval end it is, when `traj` has them.
+static std::string duration_refusal(const DynInput& in, const DynTrajectory* traj) {
+  std::string m = "the synchronization time";
+  if (traj != nullptr && std::isfinite(traj->duration) && traj->duration > otg::kMaxDuration) {
+    m += ", " + format_number(traj->duration) + " s";
+    for (std::size_t k = 0; k < in.dofs(); ++k) {
+      if (!in.enabled[k]) continue;
+      const auto& t = traj->timing[k];
+      if (t.t_min == traj->duration) {
+        m += " (DOF " + std::to_string(k) + "'s minimum time)";
+        break;
+      }
+      if (t.has_interval && t.t_end == traj->duration) {
+        m += " (the end of DOF " + std::to_string(k) + "'s inoperative interval, from " + format_number(t.t_begin) +
+             " s)";
+        break;
+      }
+    }
+    m += ",";
+  }
+  return m + " exceeds the supported maximum of " + format_number(otg::kMaxDuration) +
+         " s (README \"Tolerances and numeric range\"); a motion that long needs larger limits or a larger unit "
+         "of time";
+}
+
+LineError error_of_diagnostic(const DynInput& in, const otg::Diagnostic& d, const DynTrajectory* traj) {
   const std::string_view field = d.field != nullptr ? d.field : "";
   const std::string what = named_value(in, field, d.dof);
   switch (d.code) {
@@ -62,10 +88,7 @@ LineError error_of_diagnostic(const DynInput& in, const otg::Diagnostic& d) {
       return {LineErrorCode::target_velocity_exceeds_limit,
               what + " exceeds " + named_value(in, "max_velocity", d.dof) + " in magnitude"};
     case otg::ErrorCode::out_of_range: {
-      if (field == "duration")
-        return {LineErrorCode::out_of_range,
-                "the synchronization time exceeds the supported " + format_number(otg::kMaxDuration) +
-                    " s; scale the units"};
+      if (field == "duration") return {LineErrorCode::out_of_range, duration_refusal(in, traj)};
       const bool state = field == "current_velocity" || field == "current_acceleration";
       const double high = state ? otg::kMaxStateMagnitude : otg::kMaxMagnitude;
       const double low = is_limit(field) ? otg::kMinLimit : -high;

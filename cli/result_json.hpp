@@ -13,8 +13,10 @@ namespace otg::cli {
 
 using DynTrajectory = otg::Trajectory<0, double>;
 
-// The LineError for a failed otg::calculate(in, ...) that filled `diag`.
-LineError error_of_diagnostic(const DynInput& in, const otg::Diagnostic& diag);
+// The LineError for a failed otg::calculate(in, traj, diag). `traj` (optional) is the trajectory
+// it filled: a synchronization time beyond the maximum is named with its figure and the DOF that
+// sets it.
+LineError error_of_diagnostic(const DynInput& in, const otg::Diagnostic& diag, const DynTrajectory* traj = nullptr);
 
 // {"result":"ok","duration":t_sync,"min_durations":[...],"inoperative":[...],"profiles":[...]}
 // A DOF that is not enabled has min_durations null, inoperative [] and profile null.

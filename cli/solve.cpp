@@ -107,7 +107,7 @@ std::string solve_line(std::string_view text, std::size_t line_number, bool& ok)
   DynTrajectory traj(in.dofs());
   otg::Diagnostic diag;
   if (otg::calculate(in, traj, diag) != otg::Result::finished) {
-    LineError e = error_of_diagnostic(in, diag);
+    LineError e = error_of_diagnostic(in, diag, &traj);
     e.message = where + e.message;
     return format_error(e);
   }

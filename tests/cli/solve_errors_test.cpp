@@ -83,6 +83,18 @@ const BadLine kBadLines[] = {
      {"max_jerk[0] = 1e-09", "[1e-08, 1e+08]"}},
     {"OutOfRangeJerkHigh", kBase + R"(,"max_jerk":[2e8]})", "out_of_range",
      {"max_jerk[0] = 2e+08", "[1e-08, 1e+08]"}},
+    // a synchronization time beyond 1e7 s: its figure and the DOF that sets it (Type II rest to
+    // rest over 1e8 m at vmax = 1: 1e8 + 1 s)
+    {"OutOfRangeDurationMinimumTime", R"({"current_position":[0,0],"target_position":[1,1e8],)"
+                                      R"("max_velocity":[1,1],"max_acceleration":[1,1]})",
+     "out_of_range", {"the synchronization time, 100000001 s (DOF 1's minimum time), exceeds the supported "
+                      "maximum of 1e+07 s"}},
+    // cruising at v = vt = -vmax = -8.6e6 on its target: its interval (0, 3.1e14 s) holds
+    {"OutOfRangeDurationIntervalEnd", R"({"current_position":[0,0],"current_velocity":[-8.6e6,0],)"
+                                      R"("target_position":[0,1],"target_velocity":[-8.6e6,0],)"
+                                      R"("max_velocity":[8.6e6,1],"max_acceleration":[1.1e-7,1],)"
+                                      R"("max_jerk":[6.8e4,1]})",
+     "out_of_range", {"s (the end of DOF 0's inoperative interval, from 0 s), exceeds the supported maximum"}},
 };
 
 class CliSolveBadLine : public ::testing::TestWithParam<BadLine> {};
