@@ -2,6 +2,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -242,6 +243,32 @@ TEST(CliVerifyType4, ShortRunDocument) {
   EXPECT_GT(doc.at("step2").at("profiles").get<int>(), 0);
   EXPECT_EQ(doc.at("trees").size(), 4u);
   EXPECT_TRUE(doc["checks"][5].contains("t_sync_after_interval"));
+}
+
+// Failures of the whole-domain Type IV run at seed 6 (2026-12-24) that pass since Step 2 holds its
+// candidates to the motion's tolerance (a profile 1.6e9 m off returned at t = 0, an end off its
+// target within eps_p), at() is compared with the forward evaluation to the motion's tolerances
+// carried from the end (motions of 1e6 s), and the boundary segments scale with the motion (sides
+// left 1e-5 of it apart): each replay applies and passes.
+TEST(CliVerifyType4, FormerWholeDomainFailuresPass) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"step2_outside", "{\"choice\":5,\"input\":{\"current_acceleration\":[-1.998525562921403e-08],\"current_position\":[19115.77895849521],\"current_velocity\":[-0.007316873337903015],\"max_acceleration\":[1.2236240377799592e-08],\"max_jerk\":[17040722.334091626],\"max_velocity\":[0.003281073808130771],\"target_position\":[19115.780670902357],\"target_velocity\":[-0.003281073808130771]},\"u\":0.86822}"},
+      {"step2_outside", "{\"choice\":3,\"input\":{\"current_acceleration\":[-5.031770837714211e-08],\"current_position\":[562.1963219482757],\"current_velocity\":[0.13436557036586053],\"max_acceleration\":[1.945969369586351e-07],\"max_jerk\":[9279744.095807629],\"max_velocity\":[0.13436557036586053],\"target_position\":[682.9276573425393],\"target_velocity\":[0]},\"u\":0.592418}"},
+      {"step2_outside", "{\"choice\":3,\"input\":{\"current_acceleration\":[5.605082672395559e-08],\"current_position\":[0],\"current_velocity\":[-0.15573139671063063],\"max_acceleration\":[5.6101697223219944e-08],\"max_jerk\":[71962128.42530249],\"max_velocity\":[0.17782794100389226],\"target_position\":[-120702.47197806444],\"target_velocity\":[0.1778279280168576]},\"u\":0.647501}"},
+      {"step2_inside", "{\"choice\":5,\"input\":{\"current_acceleration\":[-2.6911578612442576e-05],\"current_position\":[3641765.690046626],\"current_velocity\":[1.0201480369658898e-05],\"max_acceleration\":[37505589.85027232],\"max_jerk\":[7.946502054299814e-06],\"max_velocity\":[5.286497120655025e-06],\"target_position\":[3641765.689910372],\"target_velocity\":[5.286497120655025e-06]},\"u\":0.998401}"},
+      {"step2_inside", "{\"choice\":0,\"input\":{\"current_acceleration\":[-18.416665866735464],\"current_position\":[31201537.857633337],\"current_velocity\":[-0.004268365861027936],\"max_acceleration\":[24.529912553724458],\"max_jerk\":[484538.1758736253],\"max_velocity\":[0.19919571873380323],\"target_position\":[31201537.857633337],\"target_velocity\":[-0.004618362619317876]},\"u\":0.730725}"},
+      {"step2_inside", "{\"choice\":5,\"input\":{\"current_acceleration\":[0.05099636072723267],\"current_position\":[6.559156602785205],\"current_velocity\":[-1.862171817654123e-07],\"max_acceleration\":[0.09955521165236872],\"max_jerk\":[4735436.311364922],\"max_velocity\":[2.7030619551613604e-07],\"target_position\":[6.559156602785205],\"target_velocity\":[-1.8594258945369854e-07]},\"u\":0.738685}"},
+      {"boundary", "{\"choice\":4,\"input\":{\"current_acceleration\":[36.78409184143872],\"current_position\":[0],\"current_velocity\":[-3.1573604347271505e-07],\"max_acceleration\":[26.135571431014682],\"max_jerk\":[98591619.3765573],\"max_velocity\":[5.529934661966642e-07],\"target_position\":[3.1913265748023066e-12],\"target_velocity\":[4.963702532189229e-07]},\"relative_segment\":0.001,\"u\":0.70826}"},
+      {"boundary", "{\"choice\":6,\"input\":{\"current_acceleration\":[1.7602296555755676e-09],\"current_position\":[0],\"current_velocity\":[-4.028180658036034e-09],\"max_acceleration\":[3.900353768170999e-08],\"max_jerk\":[0.0006514843687163702],\"max_velocity\":[1.6137639146987086e-08],\"target_position\":[-9.537305554915967e-13],\"target_velocity\":[-4.028180658036034e-09]},\"relative_segment\":0.1,\"u\":0.152108}"},
+      {"boundary", "{\"choice\":4,\"input\":{\"current_acceleration\":[36.78409184143872],\"current_position\":[0],\"current_velocity\":[-3.1573604347271505e-07],\"max_acceleration\":[26.135571431014682],\"max_jerk\":[98591619.3765573],\"max_velocity\":[5.529934661966642e-07],\"target_position\":[3.1913265748023066e-12],\"target_velocity\":[4.963702532189229e-07]},\"relative_segment\":0.001,\"u\":0.70826}"},
+      {"boundary", "{\"choice\":0,\"input\":{\"current_acceleration\":[-4.751239864903121],\"current_position\":[0],\"current_velocity\":[-2388.089417826954],\"max_acceleration\":[6.298889649585602],\"max_jerk\":[25026493.257310826],\"max_velocity\":[7127.348587796078],\"target_position\":[-0.0021218368773417155],\"target_velocity\":[-2388.089417826954]},\"relative_segment\":0.1,\"u\":0.274222}"},
+  };
+  for (const auto& [check, c] : cases) {
+    const auto s = run_otg({"verify", "--family", "type4", "--replay", check, "--case", c});
+    EXPECT_EQ(s.status, 0) << check << ": " << s.out << s.err;
+    EXPECT_NE(s.out.find("\"applicable\":true"), std::string::npos) << check << ": " << s.out;
+    EXPECT_NE(s.out.find("\"failed\":false"), std::string::npos) << check << ": " << s.out;
+  }
 }
 
 TEST(CliVerifyType4, ReplayAndUsage) {

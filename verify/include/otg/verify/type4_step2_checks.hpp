@@ -405,17 +405,24 @@ inline Draw lerp(const Draw& a, const Draw& b, double s) {
 }
 
 // A segment from a random problem at a duration outside its interval to a perturbation of both
-// (rel: the relative size of the move).
+// (rel: the relative size of the move). Each quantity moves relative to the motion's own scale
+// (the target by the distance and what the speeds cover in the duration, the velocities by
+// theirs and what amax changes in the duration, the acceleration by its own and what jmax
+// changes): the bisection resolves a boundary to a few ulps of the segment, and segments scaled
+// to the limits (or of absolute length) across far smaller motions left the sides 1e-5 of the
+// motion apart (a target 1e-12 m away moved by 1 + |pt - p|, v = 2.4e-7 by vmax = 2e4), with
+// trajectories as different as that.
 template <class Trees>
 BoundaryCase boundary_case(const Trees& trees, const Draw& d, int which, double u, double rel) {
   BoundaryCase c{d, d, 0, 0};
   const NoProbe n;
   const auto r = otg::type4::step1(trees, problem(d), n, n, n);
   c.ta = r.status == Status::ok ? step2_time(r, which, u) : 1.0;
-  c.b.v = d.v + rel * (d.vmax + std::fabs(d.v)) * (u - 0.5);
-  c.b.a = d.a + rel * d.amax * (0.7 - u);
-  c.b.vt = std::clamp(d.vt + rel * d.vmax * (0.5 - u), -d.vmax, d.vmax);
-  c.b.pt = d.pt + rel * (1 + std::fabs(d.pt - d.p)) * (u - 0.3);
+  const double dv = std::fabs(d.v) + std::fabs(d.vt) + std::fmin(d.vmax, d.amax * c.ta);
+  c.b.v = d.v + rel * dv * (u - 0.5);
+  c.b.a = d.a + rel * (std::fabs(d.a) + std::fmin(d.amax, d.jmax * c.ta)) * (0.7 - u);
+  c.b.vt = std::clamp(d.vt + rel * dv * (0.5 - u), -d.vmax, d.vmax);
+  c.b.pt = d.pt + rel * (std::fabs(d.pt - d.p) + (d.vmax + std::fabs(d.v)) * c.ta) * (u - 0.3);
   c.tb = c.ta * (1 + rel * (u - 0.5));
   return c;
 }
