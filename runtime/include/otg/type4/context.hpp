@@ -116,7 +116,7 @@ struct Context : PhaseLog<T> {
     const T dist = abs(T(q.pt - q.p));
     scale = dist > scale ? dist : scale;
     const T motion = T(kMotionRel / 8) * scale + T(64) * std::numeric_limits<T>::epsilon() * T(abs(q.p) + abs(q.pt)) +
-                     std::numeric_limits<T>::min() / std::numeric_limits<T>::epsilon();
+                     detail::floor_of<T>();
     return motion < eps_p ? motion : eps_p;
   }
 
