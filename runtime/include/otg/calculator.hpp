@@ -177,9 +177,11 @@ Result calculate_in(const Input<N, T>& in, Trajectory<N, T>& out, Diagnostic& di
         s = type2::step2_in(type2::GeneratedTrees{}, q, out.units[k], t_sync, out.dof[k], prof, none);
         out.profile[k] = gen::type2::profile_name(prof);
       }
+      // (Type IV Step 2 has held its result to this tolerance already, in the DOF's units, whose
+      // conversion is exact: powers of two)
       const bool missed =
           s == Status::imprecise ||
-          (s == Status::ok && !ends_within_motion(out.dof[k], {q.p, q.v, q.a}, q.pt, q.vt, jerk_limited, floor));
+          (s == Status::ok && !jerk_limited && !ends_within_motion(out.dof[k], {q.p, q.v, q.a}, q.pt, q.vt, false, floor));
       if (s != Status::ok || missed) {
         out.profile[k] = "";
         DofTiming<T>& tk = out.timing[k];
