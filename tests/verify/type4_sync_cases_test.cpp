@@ -146,12 +146,12 @@ TEST(Type4SyncCases, WholeDomainCases) {
 
 // DOF 0 (v = vt = 3.9e6, amax = 6.6e-5, a beyond it, on its target) has a time precision of
 // 1 s; its t_min, 0.012 s (a brought to 0), lies inside DOF 1's interval (0, 4672 s) (on its
-// target at v = vt = -1.7e7), within that precision of DOF 1's t_begin. DOF 0's profile at its
-// own t_min ends 4.7e4 m off its target (the cruise of 0.012 s at 3.9e6, far below its units'
-// position precision): its interval closes at t_begin (end_check.hpp), and t_sync moves to its
-// end, 2.4e11 s, beyond the maximum duration: refused. (Before the end check, DOF 1 had no
-// profile retimed from its t_begin, its interval held strictly, and t_sync moved to the same
-// refusal.)
+// target at v = vt = -1.7e7), within that precision of DOF 1's t_begin, but not within DOF 1's
+// own (otg::sync_within: DOF 1 retimed by 0.012 s would end 2e5 m off). t_sync moves to DOF 1's
+// t_end, inside DOF 0's interval, and on to its end, 2.4e11 s, beyond the maximum duration:
+// refused. (Before, DOF 0's t_min was taken for DOF 1's t_begin; DOF 0's profile there ended
+// 4.7e4 m off its target, its interval closed at t_begin (DofTiming::closed), and t_sync moved
+// to the same refusal.)
 TEST(Type4SyncCases, AnIntervalTakenWithinACoarsePrecisionHoldsStrictlyWhereStep2HasNoProfile) {
   otg::Input<2> in;
   in.current_position = {0, -31442712.15965328};
@@ -167,7 +167,9 @@ TEST(Type4SyncCases, AnIntervalTakenWithinACoarsePrecisionHoldsStrictlyWhereStep
   EXPECT_EQ(otg::calculate(in, tr, diag), otg::Result::error_invalid_input);
   EXPECT_EQ(diag.code, otg::ErrorCode::out_of_range);
   EXPECT_STREQ(diag.field, "duration");
-  EXPECT_TRUE(tr.timing[0].closed);
+  ASSERT_TRUE(tr.timing[0].has_interval);
+  EXPECT_EQ(tr.duration, tr.timing[0].t_end);
+  EXPECT_GT(tr.duration, otg::kMaxDuration);
 }
 
 }  // namespace

@@ -228,6 +228,43 @@ TEST(Type4Units, SlowlyOpeningHoleAtAFarCoordinateEndsAtTheCrossingBack) {
   }
 }
 
+// Velocities far larger than their changes (a cruise at 2.2e6 m/s corrected by 1e-2 m/s, at
+// 13730 m/s by 1e-5 m/s, ...): the two halves meeting at a junction are solved in the junction's
+// offset from the start velocity (pair.hpp, pair_at_w), and a family's end within eps_p but
+// beyond eps_d of the target is no crossing (crossings.hpp). Before, t_min came out up to 5.7e-9 of
+// itself early (an ulp of the junction velocity was a large part of the halves' changes), and
+// tree 2 had no profile within the motion's tolerance at it: calculate() failed with
+// `imprecise`. Each t_min agrees with the cpp_bin_float_50 oracle to 1e-12 of itself (both are
+// exact to rounding here, ~1e-15; the errors before were 1e-10 to 6e-9), and tree 2 reaches
+// the target at it within the problem's precision. The whole-domain sync check's failures (seed
+// 6, cases 733372, 87312, 124774, 232011, 727017, 593131).
+TEST(Type4Units, FastMotionsWithSmallVelocityChangesKeepTheirPrecision) {
+  struct Case {
+    otg::DofProblem<double> q;
+    double t_min;  // cpp_bin_float_50 oracle
+  };
+  const Case cases[] = {
+      {{0, 2218907.152053823, -0.024115658335165522, 6820045.321934918, 2218907.152053823,
+        3895471.219099709, 0.025059707641433608, 0.32409475300933255}, 3.0736055195332841},
+      {{-5.0039389212844924e-08, 2.00425048267334, -3.848672179979318e-07, 0.032108214446496405,
+        2.00425048267334, 2.00425049717194, 1.1773240073353682e-06, 0.00027386466396650316}, 0.016020085682395206},
+      {{0, 13730.037137421681, -2.29700687413511e-08, 32049659.794346467, 13730.037137421681,
+        15920.91413098677, 2.937108566735088e-08, 4.6694314060621455e-08}, 2334.2733478141527},
+      {{1.8238621052286363e-06, 15419.027263692516, 2.010262076973709e-06, 327854.3518228223,
+        15419.027263705466, 217506.3797953525, 4.829342422941692e-06, 0.00015603283522550327}, 21.262972408647233},
+      {{0, -59117141.426217526, -0.05544804088658898, -2899068.9301209166, -59117141.426217526,
+        73473038.39899768, 0.08200795836094979, 7.412829309254228}, 0.049039396360263263},
+      {{0, 0, 0.01434451932778286, 2.814321091331931e-13, 0, 1464.7921369717972, 2.945994963273307e-05,
+        25334.480311743027}, 0.0001384145859057706},
+  };
+  for (const Case& c : cases) {
+    const auto r = otg::type4::step1(c.q);
+    ASSERT_EQ(r.status, otg::Status::ok) << otg::status_name(r.status);
+    EXPECT_NEAR(r.t_min, c.t_min, 1e-12 * c.t_min) << c.q.v;
+    EXPECT_TRUE(reached_exactly(c.q, r.t_min)) << c.q.v;
+  }
+}
+
 // The online loop, recalculated every cycle, on a 2-DOF problem and the same in units 2^10
 // longer and 2^-3 as fast: the scaled run's outputs are the scaled outputs, bit for bit, in
 // every cycle to the end (each fed-back state solved in the units it came from).

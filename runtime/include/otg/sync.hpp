@@ -30,6 +30,13 @@ struct SyncTime {
   T precision{};
 };
 
+// How far past a DOF's t_begin a time set by another DOF is still t_begin (synchronize): the
+// DOF's own time precision and the other's, the latter up to the former.
+template <class T>
+T sync_within(const T& own_precision, const T& setting_precision) {
+  return own_precision + (setting_precision < own_precision ? setting_precision : own_precision);
+}
+
 // `timing(k)` returns the DofTiming of DOF k, for k < dofs. With no enabled DOF, t_sync = 0.
 template <class T, class Timing>
 SyncTime<T> synchronize(std::size_t dofs, Timing&& timing) {
@@ -45,12 +52,16 @@ SyncTime<T> synchronize(std::size_t dofs, Timing&& timing) {
   // t_begin of another often stand for the same instant, reached along different paths of
   // fed-back states, each computed within its own DOF's precision (two DOFs whose intervals both
   // open at the instant t_min of a third: 2.8e-11 s and 6.9e-12 s off it, one DOF's precision
-  // 2.1e-11 s). Step 2 solves at t_begin and retimes to t (type4::step2_synced).
+  // 2.1e-11 s). Step 2 solves at t_begin and retimes to t (type4::step2_synced), which moves
+  // the end by its speed times the shift: the other DOF's precision counts up to this DOF's own
+  // (sync_within), so that the end stays within twice its position precision. (A DOF at a far
+  // coordinate and barely moving has a time precision of seconds, eps_p / |v|, while its t_min is
+  // a velocity change that takes exactly that long.)
   for (bool moved = true; moved;) {
     moved = false;
     for (std::size_t k = 0; k < dofs; ++k) {
       const DofTiming<T>& d = timing(k);
-      const T within = d.strict ? T(0) : T(d.t_precision + s.precision);
+      const T within = d.strict ? T(0) : sync_within(d.t_precision, s.precision);
       const bool past_begin = d.closed ? !(s.t < d.t_begin) : d.t_begin + within + num::rounding(s.t) < s.t;
       if (d.enabled && d.has_interval && past_begin && s.t < d.t_end) {
         s = {d.t_end, d.t_precision};

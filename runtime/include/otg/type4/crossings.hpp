@@ -63,25 +63,39 @@ bool stationary_point(const X& x, const T& lo, const T& hi, const T& xtol, T& ou
 // crossings_from: the same for F = X - d itself, given its values and slopes at the ends.
 template <class T, class F, class Extremum>
 int crossings_from(const F& f, const T& lo, const T& hi, const Dual<T>& ylo, const Dual<T>& yhi,
-                   const T& ftol, const Extremum& extremum, T out[2]) {
+                   const T& ftol, const Extremum& extremum, T out[2], const T* snap_tol = nullptr) {
   using std::abs;
   if (!(lo <= hi)) return 0;
   const T flo = ylo.x, fhi = yhi.x;
   if (!num::is_finite(flo) || !num::is_finite(fhi)) return 0;
   const bool lo_on = abs(flo) <= ftol, hi_on = abs(fhi) <= ftol;
+  const T snap = snap_tol != nullptr && *snap_tol < ftol ? *snap_tol : ftol;
+  const bool lo_snap = abs(flo) <= snap, hi_snap = abs(fhi) <= snap;
   const bool change = (flo < T(0)) != (fhi < T(0));
   // neither end on the target and a sign change: one crossing (an extremum would add a pair)
   if (change && !lo_on && !hi_on) return find_root_from(f, lo, hi, ylo, yhi, ftol, out[0]) ? 1 : 0;
   T e;
-  bool interior = lo < hi && extremum(e) && e > lo && e < hi;
+  const bool inside = lo < hi && extremum(e) && e > lo && e < hi;
+  bool interior = inside;
   Dual<T> ye;
   if (interior) {
     ye = f(Dual<T>::variable(e));
     interior = num::is_finite(ye.x) && ((ye.x > flo + ftol && ye.x > fhi + ftol) ||
                                         (ye.x < flo - ftol && ye.x < fhi - ftol));
   }
+  // `snap_tol` (at most ftol): an end within ftol but not within snap_tol, where F changes sign
+  // on the monotone piece it ends, is no root; the crossing proper is solved for. The parameter's
+  // distance to that end can be a vanishing half's, whose time grows like a square or cube root
+  // of it, so the end's time can be off by far more than the motion's own tolerance allows where
+  // ftol (the solvers' precision, relative to the DOF's units) is far coarser than that (a brake
+  // from 487 amax with the target 2.8e-13 m away: t_min 7.8e-10 of itself early, and Step 2
+  // found no profile within the motion's tolerance at it). Within snap_tol the end is the root, as within ftol without a sign change: the
+  // states fed back online lie on a family's end up to rounding, and their crossing proper
+  // would move the time by a cube root of that rounding.
   if (!interior) {
-    // monotone: an end on the target is the root; otherwise there is none (no sign change)
+    // monotone (or an extremum within ftol of the ends): an end on the target is the root;
+    // otherwise there is none (no sign change)
+    if (change && !inside && !lo_snap && !hi_snap) return find_root_from(f, lo, hi, ylo, yhi, ftol, out[0]) ? 1 : 0;
     if (!lo_on && !hi_on) return 0;
     out[0] = lo_on && (!hi_on || abs(flo) <= abs(fhi)) ? lo : hi;
     return 1;
@@ -91,20 +105,21 @@ int crossings_from(const F& f, const T& lo, const T& hi, const Dual<T>& ylo, con
   const T fref = lo_on ? fhi : flo;
   if (abs(fe) <= ftol && (fe < T(0)) == (fref < T(0))) { out[0] = e; return 1; }
   int n = 0;
-  if (lo_on) out[n++] = lo;
-  else if ((flo < T(0)) != (fe < T(0)) && find_root_from(f, lo, e, ylo, ye, ftol, out[n])) ++n;
-  if (hi_on) out[n++] = hi;
-  else if ((fhi < T(0)) != (fe < T(0)) && find_root_from(f, e, hi, ye, yhi, ftol, out[n])) ++n;
+  if (!lo_snap && (flo < T(0)) != (fe < T(0)) && find_root_from(f, lo, e, ylo, ye, ftol, out[n])) ++n;
+  else if (lo_on) out[n++] = lo;
+  if (!hi_snap && (fhi < T(0)) != (fe < T(0)) && find_root_from(f, e, hi, ye, yhi, ftol, out[n])) ++n;
+  else if (hi_on) out[n++] = hi;
   return n;
 }
 
 template <class T, class X, class Extremum>
 int crossings_with(const X& x, const T& lo, const T& hi, const T& d, const T& ftol,
-                   const Extremum& extremum, T out[2]) {
+                   const Extremum& extremum, T out[2], const T* snap_tol = nullptr) {
   if (!(lo <= hi)) return 0;
   auto f = [&x, &d](const Dual<T>& z) { return x(z) - Dual<T>(d); };
   // the ends with their derivatives: find_root_from starts from them
-  return crossings_from(f, lo, hi, f(Dual<T>::variable(lo)), f(Dual<T>::variable(hi)), ftol, extremum, out);
+  return crossings_from(f, lo, hi, f(Dual<T>::variable(lo)), f(Dual<T>::variable(hi)), ftol, extremum, out,
+                        snap_tol);
 }
 
 template <class T, class X>
@@ -158,7 +173,7 @@ struct PieceGrid {
 // The roots of X(x) = d on [lo, hi], ascending: up to MaxCuts + 1, one per piece.
 template <int MaxCuts, class T, class X>
 int crossings_pieces(const X& x, const T& lo, const T& hi, const T* inner, int n_inner, const T& d,
-                     const T& ftol, T* out) {
+                     const T& ftol, T* out, const T* snap_tol = nullptr) {
   if (!(lo <= hi)) return 0;
   const PieceGrid<MaxCuts, T> g(x, lo, hi, inner, n_inner);
   auto f = [&x, &d](const Dual<T>& z) { return x(z) - Dual<T>(d); };
@@ -166,7 +181,7 @@ int crossings_pieces(const X& x, const T& lo, const T& hi, const T* inner, int n
   for (int k = 0; k < g.pieces; ++k) {
     T r[2];
     const int m = crossings_from(f, g.cut[k], g.cut[k + 1], g.y[k] - Dual<T>(d), g.y[k + 1] - Dual<T>(d),
-                                 ftol, kMonotone, r);
+                                 ftol, kMonotone, r, snap_tol);
     for (int i = 0; i < m; ++i)
       if (n == 0 || r[i] > out[n - 1]) out[n++] = r[i];  // a root on a cut is found twice
   }

@@ -45,6 +45,43 @@ Dual<T> pair_dist_slope(const Frame<T>& f, const T& vj) {
   return {h1.dist + h2.dist, slope_at_end(h1, vj, f.jmax).dist + slope_at_start(h2, vj, f.jmax).dist};
 }
 
+// A junction velocity with the two halves that meet there.
+template <class T>
+struct PairZ {
+  T vj;
+  Half<T> h1, h2;
+};
+
+// The two halves at the junction vj = v + w, given as its offset w from the frame's start
+// velocity: half 1 changes the velocity by w, half 2 by (vt - v) - w, each formed without the
+// rounding of vj (with their own roundings added back, half_dv). Where the velocities are far
+// larger than their changes, an ulp of vj is a large part of those (a cruise at 2.2e6 m/s
+// corrected by 1e-2 m/s: in vj, t_min came out 4e-9 s early, the target 8.8e-3 m out of reach
+// at it, 1.3 times the motion's tolerance); vj itself enters only as the velocity the second
+// half starts from and in the slopes, where its rounding is relative to the distances.
+template <class T>
+PairZ<T> pair_at_w(const Frame<T>& f, const T& w) {
+  const T vj = f.v + w;
+  const T dvt = f.vt - f.v, dv2 = dvt - w;
+  const T dv2_err = difference_error(f.vt, f.v, dvt) + difference_error(dvt, w, dv2);
+  return {vj, half_dv(f.v, f.a, w, f.amax, f.jmax, f.vtol),
+          half_dv(vj, T(0), dv2, f.amax, f.jmax, f.vtol, dv2_err)};
+}
+
+// P and P' at the offset w (P' in w is P' in vj).
+template <class T>
+Dual<T> pair_dist_slope_w(const Frame<T>& f, const T& w) {
+  const PairZ<T> p = pair_at_w(f, w);
+  return {p.h1.dist + p.h2.dist,
+          slope_at_end(p.h1, p.vj, f.jmax).dist + slope_at_start(p.h2, p.vj, f.jmax).dist};
+}
+
+template <class T>
+T pair_time_w(const Frame<T>& f, const T& w) {
+  const PairZ<T> p = pair_at_w(f, w);
+  return p.h1.duration() + p.h2.duration();
+}
+
 // At the lower end of the junction range a half may vanish: half 2 at vj = vt (when vt >= o),
 // half 1 at vj = o when a <= 0 (its peak max(a, 0) is 0 there). P(vj) rises like the square root
 // of vj's distance to that end, and a junction a few ulps above it is a triangle of peak
@@ -58,12 +95,6 @@ Dual<T> pair_dist_slope(const Frame<T>& f, const T& vj) {
 // parametrization holds there with half 1's peak x = sqrt(z^2 + a^2) (vj = o + z^2 / jmax):
 // z = 0 is the ramp, and P(z) is exact and smooth.
 enum class Vanishing { half1, half2 };
-
-template <class T>
-struct PairZ {
-  T vj;
-  Half<T> h1, h2;
-};
 
 template <class T>
 PairZ<T> pair_at_z(const Frame<T>& f, Vanishing which, const T& z) {
@@ -82,8 +113,14 @@ PairZ<T> pair_at_z(const Frame<T>& f, Vanishing which, const T& z) {
   if (which == Vanishing::half2) {
     const T vj = f.vt + dv;
     const T xr = f.a > T(0) ? f.a : T(0);
+    // half 1 changes the velocity by (vt - v) + dv, formed without the rounding of vj: where
+    // the velocities are far larger than their changes (a cruise at 2.2e6 m/s corrected by
+    // 1e-2 m/s), an ulp of vj is a large part of that change (t_min 4e-9 s early, the target
+    // 8.8e-3 m out of reach, 1.3 times the motion's tolerance)
+    const T dvt = f.vt - f.v, dv1 = dvt + dv;
+    const T dv1_err = difference_error(f.vt, f.v, dvt) + difference_error(dvt, T(-dv), dv1);
     const Half<T> h1 = both ? half_peak(1, f.v, f.a, T(sqrt(z * z + xr * xr)), f.amax, f.jmax)
-                            : half(f.v, f.a, vj, f.amax, f.jmax, f.vtol);
+                            : half_dv(f.v, f.a, dv1, f.amax, f.jmax, f.vtol, dv1_err);
     return {vj, h1, half_peak(-1, vj, T(0), z, f.amax, f.jmax)};
   }
   const T vj = o + dv;

@@ -53,7 +53,7 @@ bool earliest(const T* xs, int n, const T& after, const TimeOf& time_of, T& time
 
 // Two halves at a junction velocity, in the frame where the first half goes up.
 template <class T>
-bool solve_junction(const Frame<T>& f, const Shape& sh, const T& after, T& time) {
+bool solve_junction(const Frame<T>& f, const Shape& sh, const T& after, T& time, const T& snap) {
   using std::abs;
   using std::max;
   using std::min;
@@ -99,24 +99,38 @@ bool solve_junction(const Frame<T>& f, const Shape& sh, const T& after, T& time)
       e = vd <= lo ? T(0) : (vd >= hi ? zhi : peak_at(vd));
       return true;
     };
-    const int n = crossings_with(p, T(0), zhi, f.d, f.eps_p, dip, xs);
+    const int n = crossings_with(p, T(0), zhi, f.d, f.eps_p, dip, xs, &snap);
     return earliest(xs, n, after, [&f, which](const T& z) {
       const PairZ<T> q = pair_at_z(f, which, z);
       return q.h1.duration() + q.h2.duration();
     }, time);
   }
+  // Solved in the junction's offset w = vj - v (pair.hpp, pair_dist_slope_w), the bracket's ends
+  // as offsets formed from the same terms as lo and hi, without v: o - v = a|a| / (2 jmax),
+  // vt - v, the thresholds' velocity changes, vmax - v.
+  const T dvt = f.vt - f.v;
+  T wlo = max(T(f.a * abs(f.a) / (2 * f.jmax)), dvt);
+  T whi = f.vmax - f.v;
+  const T w_trap1 = (f.amax * f.amax - f.a * f.a / 2) / f.jmax;
+  const T w_trap2 = dvt + f.amax * f.amax / f.jmax;
+  if (sh.trap1) wlo = max(wlo, w_trap1); else whi = min(whi, w_trap1);
+  if (sh.trap2) wlo = max(wlo, w_trap2); else whi = min(whi, w_trap2);
+  if (wlo > whi) whi = wlo;  // one point, as the bracket in vj above
   // crossings evaluates P in Dual<T>: a variable (d = 1) or a constant (d = 0)
-  auto p = [&f](const Dual<T>& vj) {
-    const Dual<T> r = pair_dist_slope(f, vj.x);
-    return vj.d == T(0) ? Dual<T>(r.x) : Dual<T>(r.x, r.d * vj.d);
+  auto p = [&f](const Dual<T>& w) {
+    const Dual<T> r = pair_dist_slope_w(f, w.x);
+    return w.d == T(0) ? Dual<T>(r.x) : Dual<T>(r.x, r.d * w.d);
   };
-  // P's one extremum is the dip, in closed form (pair.hpp)
+  // P's one extremum is the dip, in closed form (pair.hpp), found in vj: it lies where vj + x1
+  // x2 / (2 jmax) = 0, inside the bracket only where the velocities are of the order of their
+  // changes, so that vj - v keeps their precision
   auto dip = [&](T& e) {
-    e = dip_junction(f, lo, hi);
+    const T vd = dip_junction(f, lo, hi);
+    e = vd <= lo ? wlo : (vd >= hi ? whi : T(vd - f.v));
     return true;
   };
-  const int n = crossings_with(p, lo, hi, f.d, f.eps_p, dip, xs);
-  return earliest(xs, n, after, [&f](const T& vj) { return pair_time(f, vj); }, time);
+  const int n = crossings_with(p, wlo, whi, f.d, f.eps_p, dip, xs, &snap);
+  return earliest(xs, n, after, [&f](const T& w) { return pair_time_w(f, w); }, time);
 }
 
 // Ramp: the end acceleration u of the first arc, in the frame of ramp.hpp (u' in [a', 0]).
@@ -131,7 +145,7 @@ bool solve_ramp(const Context<T>& c, const Shape& sh, const T& after, T& time) {
   T cuts[kRampCuts];
   const int nc = ramp_cuts(c.v, c.a, c.vt, c.amax, c.jmax, false, cuts);
   T xs[2 * (kRampCuts + 1)];
-  const int n = crossings_pieces<kRampCuts>(x, lo, hi, cuts, nc, T(c.pt - c.p), c.eps_p, xs);
+  const int n = crossings_pieces<kRampCuts>(x, lo, hi, cuts, nc, T(c.pt - c.p), c.eps_p, xs, &c.eps_d);
   return earliest(xs, n, after, [&](const T& um) {
     const Ramp<T> r = ramp(c.v, c.a, T(m * um), c.vt, c.amax, c.jmax);
     return r.ok ? r.duration() : std::numeric_limits<T>::quiet_NaN();
@@ -161,7 +175,7 @@ bool solve_time(Profile prof, const Context<T>& c, const T& after, T& time) {
   const Frame<T> f =
       Frame<T>::make(sh.s1, c.v, c.a, c.vt, T(c.pt - c.p), c.vmax, c.amax, c.jmax, c.eps_p, c.eps_v);
   if (sh.zero) return solve_cruise(f, after, time);
-  return solve_junction(f, sh, after, time);
+  return solve_junction(f, sh, after, time, c.eps_d);
 }
 
 }  // namespace otg::type4

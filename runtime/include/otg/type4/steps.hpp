@@ -10,6 +10,7 @@
 #include <otg/generated/type4/trees.hpp>
 #include <otg/end_check.hpp>
 #include <otg/status.hpp>
+#include <otg/sync.hpp>
 #include <otg/tree_support.hpp>
 #include <otg/type4/context.hpp>
 #include <otg/units.hpp>
@@ -486,7 +487,7 @@ Status step2_synced_normalized(const Trees& trees, const DofProblem<T>& q, const
     }
     missed = missed || s == Status::imprecise;
   };
-  const T slack = t_precision + sync_precision + num::tol(t_sync);
+  const T slack = sync_within(t_precision, sync_precision) + num::tol(t_sync);
   for (const T& anchor : {t_begin, t_min}) {
     if (!(anchor > T(0)) || t_sync < anchor) continue;
     for (const T& at : {anchor, T(anchor - num::tol(anchor))})

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <otg/problem.hpp>
+#include <otg/units.hpp>
 #include <otg/verify/message.hpp>
 #include <otg/verify/type4_inputs.hpp>
 #include <otg/verify/type4_oracle.hpp>
@@ -31,17 +32,21 @@ inline double time_tol(double t) { return 1e-9 * (1 + std::fabs(t)); }
 inline double loose_time_tol(double t) { return 1e-6 * (1 + std::fabs(t)); }
 
 // The position slack of the backward-stability comparison (type4_checks.hpp): 1000 eps of the
-// position scale 1 + |p| + |pt| + (v_peak + |vt| + vmax) phase. v_peak = |v| + a^2 / (2 jmax) is
-// the speed a state may reach before it is braked, phase the longest phase: a velocity change
-// across the range with its ramps, after the brake (|a| / jmax + v_peak / amax), or the whole
-// motion t when it is longer. This is the runtime's eps_p (type4/context.hpp) with the motion's
-// duration added: the rounding of a position integrated at speed v_peak over such a phase.
+// position scale 1 + |p| + |pt| + (v_peak + |vt| + vmax) phase, and 2000 eps of the motion's path
+// (otg::motion_scale). v_peak = |v| + a^2 / (2 jmax) is the speed a state may reach before it is
+// braked, phase the longest phase: a velocity change across the range with its ramps, after the
+// brake (|a| / jmax + v_peak / amax), or the whole motion t when it is longer. This is the
+// runtime's eps_p (type4/context.hpp) with the motion's duration added: the rounding of a
+// position integrated at speed v_peak over such a phase. The runtime forms eps_p in the DOF's
+// units (units.hpp), whose unit of length, at most twice the path, is its floor: 1000 eps of the
+// unit (a path of 63600 m in units of 2^17 m: eps_p 2.96e-8 m where the phase term is 1.7e-8 m).
 inline double position_slack(const Draw& d, double t) {
   const double v_peak = std::fabs(d.v) + d.a * d.a / (2 * d.jmax);
   const double brake = std::fabs(d.a) / d.jmax + v_peak / d.amax;
   const double phase = std::fmax(t, 2 * d.vmax / d.amax + 2 * d.amax / d.jmax + brake);
+  const double path = otg::motion_scale(problem(d)).path;
   return 1000 * std::numeric_limits<double>::epsilon() *
-         (1 + std::fabs(d.p) + std::fabs(d.pt) + (v_peak + std::fabs(d.vt) + d.vmax) * phase);
+         (1 + std::fabs(d.p) + std::fabs(d.pt) + (v_peak + std::fabs(d.vt) + d.vmax) * phase + 2 * path);
 }
 
 // The velocity slack of the same comparison: 1000 eps of the velocity scale 1 + |v| + |vt| +

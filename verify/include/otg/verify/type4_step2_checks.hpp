@@ -607,7 +607,7 @@ inline Failure check_sync(const SyncCase& c, SyncStats& stats, bool& applicable)
   if (ts < t_lo - tol) return message("[wrong] t_sync ", ts, " before the largest t_min ", t_lo);
   // the candidates: the largest t_min and every t_end after it; t_sync is the first that lies in
   // no interval (a time past a DOF's t_begin by no more than its time precision plus that of a
-  // DOF whose t_min or t_end t_sync is counts as t_begin: both times are that precise)
+  // DOF whose t_min or t_end t_sync is, up to its own, counts as t_begin: otg::sync_within)
   std::vector<double> cand{t_lo};
   double set_precision = 0;
   for (std::size_t k = 0; k < n; ++k) {
@@ -619,7 +619,7 @@ inline Failure check_sync(const SyncCase& c, SyncStats& stats, bool& applicable)
   for (std::size_t k = 0; k < n; ++k) {
     const auto& tk = tr.timing[k];
     if (!tk.has_interval) continue;
-    if (tk.t_begin + tk.t_precision + set_precision + tol < ts && ts < tk.t_end - tol)
+    if (tk.t_begin + sync_within(tk.t_precision, set_precision) + tol < ts && ts < tk.t_end - tol)
       return message("[wrong] t_sync ", ts, " inside the interval (", tk.t_begin, ", ", tk.t_end, ") of DOF ", k);
     if (tk.t_end > t_lo) cand.push_back(tk.t_end);
     at_end = at_end || std::fabs(ts - tk.t_end) <= tol;
