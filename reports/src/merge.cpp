@@ -17,9 +17,13 @@ std::uint64_t u64(const nlohmann::json& j, const char* k) { return j.value(k, st
 
 // The type4 parts of a check: failures by kind and the oracle's fallbacks are added.
 void merge_check_extras(nlohmann::json& m, const nlohmann::json& c) {
-  if (c.contains("failed_by_kind"))
+  if (c.contains("failed_by_kind")) {
+    // a shard without failures of a check has no counts by kind for it
+    auto& by_kind = m["failed_by_kind"];
+    if (!by_kind.is_object()) by_kind = nlohmann::json::object();
     for (const auto& [kind, n] : c.at("failed_by_kind").items())
-      m["failed_by_kind"][kind] = m["failed_by_kind"].value(kind, std::uint64_t{0}) + n.get<std::uint64_t>();
+      by_kind[kind] = by_kind.value(kind, std::uint64_t{0}) + n.get<std::uint64_t>();
+  }
   if (c.contains("oracle") && m.contains("oracle")) {
     auto& o = m["oracle"];
     for (const char* k : {"cpp_bin_float_50", "nearby_targets", "even_readings", "inconclusive"})

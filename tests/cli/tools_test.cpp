@@ -61,6 +61,22 @@ TEST(CliVerify, ShardsMergeIntoTheUnshardedRun) {
   for (std::size_t i = 0; i < a.at("trees").size(); ++i) EXPECT_EQ(a["trees"][i]["edges"], b["trees"][i]["edges"]);
 }
 
+// A check that failed in one shard only: the other has no failures by kind for it, and merging
+// them aborted ("cannot use value() with null"). The merged counts are the failing shard's.
+TEST(CliReport, MergesFailuresByKindPresentInOneShardOnly) {
+  const auto s0 = temp_path("k0.json"), s1 = temp_path("k1.json"), merged = temp_path("k.json");
+  ASSERT_LE(run_otg({"verify", "--family", "type4", "--samples", "40", "--shard", "0/2", "--quiet", "--output", s0.string()}).status, 1);
+  ASSERT_LE(run_otg({"verify", "--family", "type4", "--samples", "40", "--shard", "1/2", "--quiet", "--output", s1.string()}).status, 1);
+  auto a = read_json(s0), b = read_json(s1);
+  for (auto& c : a["checks"]) c.erase("failed_by_kind");
+  for (auto& c : b["checks"]) c["failed_by_kind"] = {{"wrong", 2}};
+  const auto fa = write_temp_file("k0m.json", a.dump()), fb = write_temp_file("k1m.json", b.dump());
+  const auto r = run_otg({"report", "merge", fa.string(), fb.string(), "--output", merged.string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const auto& c : read_json(merged).at("checks"))
+    EXPECT_EQ(c.at("failed_by_kind").value("wrong", 0), 2) << c.at("name");
+}
+
 TEST(CliVerify, UsageErrors) {
   EXPECT_EQ(run_otg({"verify", "--samples", "0"}).status, 2);
   EXPECT_EQ(run_otg({"verify", "--shard", "3/3"}).status, 2);
@@ -251,12 +267,17 @@ TEST(CliVerifyType4, ShortRunDocument) {
 // carried from the end (motions of 1e6 s), and the boundary segments scale with the motion (sides
 // left 1e-5 of it apart), and since the verifier's position slack holds the DOF's unit of length,
 // synchronize counts another DOF's time precision only up to the DOF's own, and the junction of
-// two halves is solved in its offset from the start velocity: each replay applies and passes.
+// two halves is solved in its offset from the start velocity, and a dip's velocities are held to
+// vmax to their own rounding: each replay applies and passes.
 TEST(CliVerifyType4, FormerWholeDomainFailuresPass) {
   const std::pair<const char*, const char*> cases[] = {
       {"step2_outside", "{\"choice\":5,\"input\":{\"current_acceleration\":[-1.998525562921403e-08],\"current_position\":[19115.77895849521],\"current_velocity\":[-0.007316873337903015],\"max_acceleration\":[1.2236240377799592e-08],\"max_jerk\":[17040722.334091626],\"max_velocity\":[0.003281073808130771],\"target_position\":[19115.780670902357],\"target_velocity\":[-0.003281073808130771]},\"u\":0.86822}"},
       {"step2_outside", "{\"choice\":3,\"input\":{\"current_acceleration\":[-5.031770837714211e-08],\"current_position\":[562.1963219482757],\"current_velocity\":[0.13436557036586053],\"max_acceleration\":[1.945969369586351e-07],\"max_jerk\":[9279744.095807629],\"max_velocity\":[0.13436557036586053],\"target_position\":[682.9276573425393],\"target_velocity\":[0]},\"u\":0.592418}"},
       {"step2_outside", "{\"choice\":3,\"input\":{\"current_acceleration\":[5.605082672395559e-08],\"current_position\":[0],\"current_velocity\":[-0.15573139671063063],\"max_acceleration\":[5.6101697223219944e-08],\"max_jerk\":[71962128.42530249],\"max_velocity\":[0.17782794100389226],\"target_position\":[-120702.47197806444],\"target_velocity\":[0.1778279280168576]},\"u\":0.647501}"},
+      // a dip profile whose velocity left vmax by 8e-10 of it, within the dip's acceleration
+      // tolerance (amax + jmax t), which its velocity check used (dip.hpp)
+      {"step2_outside", "{\"choice\":5,\"input\":{\"current_acceleration\":[0.00046046986425381806],\"current_position\":[0],\"current_velocity\":[0.26794644530938994],\"max_acceleration\":[0.0013461826842792355],\"max_jerk\":[1718.5730615896227],\"max_velocity\":[0.26794644538096507],\"target_position\":[0.21874638466681293],\"target_velocity\":[-0.26684518549044933]},\"u\":0.161126}"},
+      {"step2_outside", "{\"choice\":0,\"input\":{\"current_acceleration\":[5.175916860853613e-07],\"current_position\":[0],\"current_velocity\":[7.3597658907546],\"max_acceleration\":[1.8096725547887912e-06],\"max_jerk\":[0.0001302950749387467],\"max_velocity\":[7.359765891782656],\"target_position\":[14965733.492360046],\"target_velocity\":[0]},\"u\":0.443867}"},
       {"step2_inside", "{\"choice\":5,\"input\":{\"current_acceleration\":[-2.6911578612442576e-05],\"current_position\":[3641765.690046626],\"current_velocity\":[1.0201480369658898e-05],\"max_acceleration\":[37505589.85027232],\"max_jerk\":[7.946502054299814e-06],\"max_velocity\":[5.286497120655025e-06],\"target_position\":[3641765.689910372],\"target_velocity\":[5.286497120655025e-06]},\"u\":0.998401}"},
       {"step2_inside", "{\"choice\":0,\"input\":{\"current_acceleration\":[-18.416665866735464],\"current_position\":[31201537.857633337],\"current_velocity\":[-0.004268365861027936],\"max_acceleration\":[24.529912553724458],\"max_jerk\":[484538.1758736253],\"max_velocity\":[0.19919571873380323],\"target_position\":[31201537.857633337],\"target_velocity\":[-0.004618362619317876]},\"u\":0.730725}"},
       {"step2_inside", "{\"choice\":5,\"input\":{\"current_acceleration\":[0.05099636072723267],\"current_position\":[6.559156602785205],\"current_velocity\":[-1.862171817654123e-07],\"max_acceleration\":[0.09955521165236872],\"max_jerk\":[4735436.311364922],\"max_velocity\":[2.7030619551613604e-07],\"target_position\":[6.559156602785205],\"target_velocity\":[-1.8594258945369854e-07]},\"u\":0.738685}"},

@@ -172,4 +172,43 @@ TEST(Type4SyncCases, AnIntervalTakenWithinACoarsePrecisionHoldsStrictlyWhereStep
   EXPECT_GT(tr.duration, otg::kMaxDuration);
 }
 
+// A DOF whose target the reachable positions approach to 2.8e-4 m (at 13444.13 s; eps_p 7.6e-4
+// m, the motion's tolerance 1.1e-4 m) and leave again: Step 1 takes the touch for t_min, with an
+// interval from 7.8e-7 s after it to 7.3e7 s, and tree 2 has no profile within the motion's
+// tolerance at t_min. The window [t_min, t_begin], within the DOF's time precision, is part of
+// the interval (calculator.hpp), and t_sync is its end, the cpp_bin_float_50 oracle's t_min
+// (73149192.618004531 s), beyond the maximum duration: refused. Likewise a DOF on its target
+// at v = vt = -727356 with a beyond amax (the oracle's t_min 1.8925e13 s). Before, calculate
+// failed with `imprecise` (whole-domain sync cases 708240 and 562871 of seed 6).
+TEST(Type4SyncCases, AWindowAtTMinWithoutAPreciseProfileIsPartOfTheInterval) {
+  struct Case {
+    double p, v, a, pt, vt, vmax, amax, jmax, t_end;
+  };
+  const Case cases[] = {
+      {19.45897678745966, -8.354908905464864, -4.98545398248217e-08, -112346.31740251003,
+       -8.361052247565304, 18.175568344503898, 4.5695349145590075e-07, 0.1203505280151437, 73149192.618004531},
+      {-0.0001242384429934383, -727356.4621288809, -1.8225942675906937e-06, -0.0001242384429934383,
+       -727356.4621288809, 6072842.251351576, 1.5373331779237135e-07, 2.3394835725608516e-07, 18925148369345.176},
+  };
+  for (const Case& c : cases) {
+    otg::Input<1> in;
+    in.current_position = {c.p};
+    in.current_velocity = {c.v};
+    in.current_acceleration = {c.a};
+    in.target_position = {c.pt};
+    in.target_velocity = {c.vt};
+    in.max_velocity = {c.vmax};
+    in.max_acceleration = {c.amax};
+    in.max_jerk = {c.jmax};
+    otg::Trajectory<1> tr;
+    otg::Diagnostic diag;
+    EXPECT_EQ(otg::calculate(in, tr, diag), otg::Result::error_invalid_input);
+    EXPECT_EQ(diag.code, otg::ErrorCode::out_of_range) << otg::error_code_name(diag.code);
+    EXPECT_STREQ(diag.field, "duration");
+    EXPECT_TRUE(tr.timing[0].closed);
+    EXPECT_EQ(tr.timing[0].t_begin, tr.timing[0].t_min);
+    EXPECT_NEAR(tr.duration, c.t_end, 1e-9 * c.t_end);
+  }
+}
+
 }  // namespace

@@ -136,9 +136,10 @@ Result calculate_in(const Input<N, T>& in, Trajectory<N, T>& out, Diagnostic& di
   // held to the motion's own tolerance (end_check.hpp): the solvers' precision is relative to
   // their DOF's units, which follow the limits' ratios, so where the motion is far smaller than
   // that unit a profile can miss its target by the motion itself. Such a miss inside the interval
-  // makes it strict, one at t_begin itself closes it ([t_begin, t_end), DofTiming::closed), and
-  // anywhere else the calculation fails with `imprecise`: no trajectory is returned that misses
-  // its target. Each retry makes one DOF stricter, so there are at most 2 n.
+  // makes it strict, one at t_begin itself closes it ([t_begin, t_end), DofTiming::closed), as
+  // does one in a window [t_min, t_begin] within the DOF's time precision (then [t_min, t_end)),
+  // and anywhere else the calculation fails with `imprecise`: no trajectory is returned that
+  // misses its target. Each retry makes one DOF stricter, so there are at most 2 n.
   for (;;) {
     const SyncTime<T> sync = synchronize<T>(n, [&](std::size_t k) -> const DofTiming<T>& {
       return out.timing[k];
@@ -192,6 +193,16 @@ Result calculate_in(const Input<N, T>& in, Trajectory<N, T>& out, Diagnostic& di
             continue;
           }
           if (missed && !tk.closed && !(t_sync < tk.t_begin)) {
+            tk.closed = true;
+            retry = true;
+            continue;
+          }
+          // a window [t_min, t_begin] within the DOF's time precision whose profile misses: the
+          // target touches the positions reachable there within the solvers' precision only
+          // (the reachable set at its closest 2.8e-4 m short, eps_p 7.6e-4 m, the motion's
+          // tolerance 1.1e-4 m); the window is part of the interval, [t_min, t_end)
+          if (missed && !tk.closed && !(t_sync < tk.t_min) && tk.t_begin - tk.t_min <= tk.t_precision) {
+            tk.t_begin = tk.t_min;
             tk.closed = true;
             retry = true;
             continue;

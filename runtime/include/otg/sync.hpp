@@ -19,8 +19,10 @@ struct DofTiming {
   bool strict = false;   // set by calculate where the DOF had no profile at such a time: then
                          // only t_begin itself is t_begin
   bool closed = false;   // set by calculate where the DOF's profile at t_begin itself misses the
-                         // target beyond the motion's tolerance (end_check.hpp): the interval is
-                         // [t_begin, t_end), and t_end the first time reached precisely after it
+                         // target beyond the motion's tolerance (end_check.hpp), or one in a
+                         // window [t_min, t_begin] within t_precision (t_begin then is t_min):
+                         // the interval is [t_begin, t_end), and t_end the first time reached
+                         // precisely after it
 };
 
 // t_sync and the time precision of the DOF whose t_min or t_end it is (0 with no enabled DOF).

@@ -14,6 +14,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 
 #include <otg/type4/half.hpp>
 
@@ -65,7 +66,15 @@ void dip_phases(Dip<S>& d, const S& v, const S& a, const S& amax, const S& jmax,
   if (ad < S(0) && d.ok) {  // the velocity peaks where a passes 0 and is lowest where it returns
     const S v_peak = v + (d.x1 * d.x1 - a * a) / (S(2) * jmax) + d.x1 * d.h1 + d.x1 * d.x1 / (S(2) * jmax);
     const S v_low = v_peak - ad * ad / jmax;
-    d.ok = !(v_peak > vmax + tol) && !(v_low < S(-1) * vmax - tol);
+    // to the rounding of these velocities, not to `tol`, which is one of accelerations (amax +
+    // jmax t: 4e-5 units where a dip's velocity left vmax by 8e-10 of it). The terms are up to
+    // |v|, amax times the duration and amax^2 / jmax.
+    using E = typename scalar_of<S>::type;
+    using std::abs;
+    const E A = scalar_value(amax), J = scalar_value(jmax);
+    const E vtol = E(256) * std::numeric_limits<E>::epsilon() *
+                   (E(abs(scalar_value(v))) + scalar_value(vmax) + A * scalar_value(d.duration()) + A * A / J);
+    d.ok = !(scalar_value(v_peak) > scalar_value(vmax) + vtol) && !(scalar_value(v_low) < -scalar_value(vmax) - vtol);
   }
 }
 
