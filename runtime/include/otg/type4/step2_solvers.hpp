@@ -292,7 +292,10 @@ bool solve_cruise_family(Context<T>& c, const Shape& sh) {
     const int np = admissible(time, lo, hi, t, ttol, root_tol, time_extremum, pieces);
     for (int k = 0; k < np; ++k) {
       T r[2];
-      const int n = crossings_with(x, pieces[k][0], pieces[k][1], f.d, f.eps_p, kMonotone, r);
+      // (an end within eps_p but not within eps_d of the target is no crossing where X changes
+      // sign on the piece, crossings_from: a cruise of 3920 s after a brake from 487 amax took
+      // the end and missed the motion's tolerance by 1.6 times)
+      const int n = crossings_with(x, pieces[k][0], pieces[k][1], f.d, f.eps_p, kMonotone, r, &c.eps_d);
       for (int i = 0; i < n; ++i)
         if (take(r[i], pieces[k][0], pieces[k][1])) return true;
     }

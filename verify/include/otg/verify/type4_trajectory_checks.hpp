@@ -156,7 +156,10 @@ inline int first_checked_segment(const DofTrajectory<double>& tr, const DofProbl
 
 // |j| <= jmax on every segment; |a| <= amax and |v| <= vmax (relative kLimitRel) on every segment
 // from `first` on (v at the ends and at its extremum inside the segment), the ends evaluated at
-// absolute times: up to the time rounding (above) times jmax, resp. amax. "" or the violation.
+// absolute times: up to the time rounding dt (above) times jmax for a, and for v what the segment
+// moves by over dt, amax dt + jmax dt^2 / 2 (a segment of 2.9e-15 s at t = 2.7e6 s, whose end in
+// absolute times lies up to an ulp of t, 4.7e-10 s, beyond it: 3.5e-12 m/s at jmax = 3.3e7).
+// "" or the violation.
 inline std::string limit_violation(const DofTrajectory<double>& tr, const DofProblem<double>& q,
                                    int first) {
   char buf[200];
@@ -180,7 +183,7 @@ inline std::string limit_violation(const DofTrajectory<double>& tr, const DofPro
       const double tau = -s.a / s.j;  // where the acceleration passes 0
       if (tau > 0 && tau < d) vpeak = std::fmax(vpeak, std::fabs(s.at(s.t0 + tau).v));
     }
-    if (vpeak > q.vmax * (1 + kLimitRel) + q.amax * dt) {
+    if (vpeak > q.vmax * (1 + kLimitRel) + q.amax * dt + q.jmax * dt * dt / 2) {
       std::snprintf(buf, sizeof buf, "segment %d: |v| = %.17g > vmax = %.17g", i, vpeak, q.vmax);
       return buf;
     }
