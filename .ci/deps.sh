@@ -2,7 +2,7 @@
 # Install the Debian packages otg needs, if any is missing (run as root on Debian 12).
 set -euo pipefail
 pkgs=(g++ cmake make libeigen3-dev libboost-dev librapidcheck-dev nlohmann-json3-dev graphviz
-      googletest libgtest-dev libbenchmark-dev pkg-config chromium)
+      googletest libgtest-dev libbenchmark-dev pkg-config chromium python3 python3-jsonschema)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -65,3 +65,19 @@ add_test(NAME generated_headers_up_to_date
           -DFAMILIES=${_otg_families}
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/fresh_generated
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_generated.cmake)
+
+# Every tree file names its schema and is valid against trees/schema/ (JSON Schema 2020-12, with
+# Python's jsonschema: Debian python3-jsonschema, installed by .ci/deps.sh); a fixture with a
+# missing $schema, an unknown field and an unknown `computes` is rejected with all three named.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME trees_match_schema
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/validate_trees_schema.py ${PROJECT_SOURCE_DIR})
+  add_test(NAME trees_schema_rejects_a_bad_tree
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/validate_trees_schema.py ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/schema_bad)
+  set_tests_properties(trees_schema_rejects_a_bad_tree PROPERTIES
+                       PASS_REGULAR_EXPRESSION "field \\$schema is null.*\n.*'colour' was unexpected.*\n.*'t_max' is not one of.*\n1 tree files checked against .*, 3 problems")
+else()
+  message(WARNING "otg: no Python 3 interpreter: the tree schema tests are not run")
+endif()
