@@ -235,6 +235,11 @@ TEST(Type4Slopes, JunctionInTheVanishingPeakIsTheJunctionInVj) {
     ASSERT_TRUE(near_rel(pz.d, pv.d * 2 * z / f.jmax, 1e-9)) << "z " << z << " vj " << vj;  // dP/dz
     const auto q = otg::type4::pair_at_z(f, which, z);
     ASSERT_TRUE(near_rel(q.h1.duration() + q.h2.duration(), otg::type4::pair_time(f, vj), 1e-12));
+    // the junction as its offset from v (what Step 1 solves in): the same family
+    const Dual<double> pw = otg::type4::pair_dist_slope_w(f, vj - f.v);
+    ASSERT_TRUE(near_rel(pw.x, pv.x, 1e-12)) << "vj " << vj;
+    ASSERT_TRUE(near_rel(pw.d, pv.d, 1e-9)) << "vj " << vj;
+    ASSERT_TRUE(near_rel(otg::type4::pair_time_w(f, vj - f.v), otg::type4::pair_time(f, vj), 1e-12)) << "vj " << vj;
     ++checked;
   }
   EXPECT_GT(checked, 2000);

@@ -89,9 +89,9 @@ int crossings_from(const F& f, const T& lo, const T& hi, const Dual<T>& ylo, con
   // of it, so the end's time can be off by far more than the motion's own tolerance allows where
   // ftol (the solvers' precision, relative to the DOF's units) is far coarser than that (a brake
   // from 487 amax with the target 2.8e-13 m away: t_min 7.8e-10 of itself early, and Step 2
-  // found no profile within the motion's tolerance at it). Within snap_tol the end is the root, as within ftol without a sign change: the
-  // states fed back online lie on a family's end up to rounding, and their crossing proper
-  // would move the time by a cube root of that rounding.
+  // found no profile within the motion's tolerance at it). Within snap_tol the end is the root,
+  // as within ftol without a sign change: the states fed back online lie on a family's end up to
+  // rounding, and their crossing proper would move the time by a cube root of that rounding.
   if (!interior) {
     // monotone (or an extremum within ftol of the ends): an end on the target is the root;
     // otherwise there is none (no sign change)

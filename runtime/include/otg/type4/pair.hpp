@@ -113,10 +113,8 @@ PairZ<T> pair_at_z(const Frame<T>& f, Vanishing which, const T& z) {
   if (which == Vanishing::half2) {
     const T vj = f.vt + dv;
     const T xr = f.a > T(0) ? f.a : T(0);
-    // half 1 changes the velocity by (vt - v) + dv, formed without the rounding of vj: where
-    // the velocities are far larger than their changes (a cruise at 2.2e6 m/s corrected by
-    // 1e-2 m/s), an ulp of vj is a large part of that change (t_min 4e-9 s early, the target
-    // 8.8e-3 m out of reach, 1.3 times the motion's tolerance)
+    // half 1 changes the velocity by (vt - v) + dv, formed without the rounding of vj (as in
+    // pair_at_w)
     const T dvt = f.vt - f.v, dv1 = dvt + dv;
     const T dv1_err = difference_error(f.vt, f.v, dvt) + difference_error(dvt, T(-dv), dv1);
     const Half<T> h1 = both ? half_peak(1, f.v, f.a, T(sqrt(z * z + xr * xr)), f.amax, f.jmax)
