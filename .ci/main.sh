@@ -31,8 +31,22 @@ build/cli/otg report html "$out/verify-type2.json" --output "$out" --source-root
 echo "== verification, Type IV ($samples cases per check)"
 build/cli/otg verify --family type4 --samples "$samples" --seed 1 --quiet --output "$out/verify-type4.json" || status=$?
 build/cli/otg report html "$out/verify-type4.json" --output "$out/type4" --source-root .
+echo "== verification on the whole documented domain ($samples cases per check, both families)"
+# Only the checks' failures count here: the hard-domain runs above hit every edge, while the
+# whole domain's draws leave a few that its steering does not reach (1B.018 -> 1B.081 at 20000).
+for family in type2 type4; do
+  doc="$out/verify-$family-whole.json"
+  build/cli/otg verify --family "$family" --domain whole --samples "$samples" --seed 1 --quiet \
+    --output "$doc" || true
+  python3 -c 'import json, sys
+d = json.load(open(sys.argv[1]))
+bad = [c["name"] + " " + str(c["failed"]) for c in d["checks"] if c["failed"]]
+print("whole domain, " + sys.argv[2] + ": " + (", ".join(bad) + " failed" if bad else "no check failed"))
+sys.exit(1 if bad else 0)' "$doc" "$family" || status=1
+  build/cli/otg report html "$doc" --output "$out/$family-whole" --source-root .
+done
 echo "== mutation testing"
 build/cli/otg verify --mutants --seed 1 --output "$out/mutants-type2.json" 2>"$out/mutants-type2.log" || status=$?
 grep -E "^tree|UNEXPLAINED" "$out/mutants-type2.log"
-echo "report: $out/index.html (Type II), $out/type4/index.html (Type IV)"
+echo "report: $out/index.html (Type II), $out/type4/index.html (Type IV), $out/type2-whole/ and $out/type4-whole/ (the whole domain)"
 exit $status

@@ -91,17 +91,22 @@ TEST(CliVerify, UsageErrors) {
   EXPECT_NE(h.out.find("--domain D"), std::string::npos);
 }
 
-// --domain whole draws the whole documented domain (its failures are README "Open"); the
-// document says which inputs were drawn.
+// --domain whole draws the whole documented domain (README "Whole-domain record (issue 21)"); the
+// document says which inputs were drawn, and no check fails (a short run: edges may stay unhit,
+// which the exit status counts).
 TEST(CliVerify, WholeDomainRunIsRecorded) {
   for (const char* family : {"type2", "type4"}) {
     const auto res = temp_path(std::string("whole-") + family + ".json");
-    const auto r = run_otg({"verify", "--family", family, "--domain", "whole", "--samples", "100", "--seed", "3",
+    const auto r = run_otg({"verify", "--family", family, "--domain", "whole", "--samples", "3000", "--seed", "3",
                             "--quiet", "--output", res.string()});
     EXPECT_TRUE(r.status == 0 || r.status == 1) << family << ": " << r.err;
     const nlohmann::json doc = read_json(res);
     EXPECT_EQ(doc.at("domain"), "whole") << family;
     EXPECT_FALSE(doc.at("checks").empty()) << family;
+    for (const auto& c : doc.at("checks")) {
+      EXPECT_GT(c.at("cases").get<int>(), 0) << family << " " << c.at("name");
+      EXPECT_EQ(c.at("failed"), 0) << family << " " << c.at("name") << " " << c.dump().substr(0, 2000);
+    }
   }
   const auto res = temp_path("hard.json");
   ASSERT_EQ(run_otg({"verify", "--samples", "100", "--quiet", "--output", res.string()}).status, 0);
@@ -268,7 +273,8 @@ TEST(CliVerifyType4, ShortRunDocument) {
 // left 1e-5 of it apart), and since the verifier's position slack holds the DOF's unit of length,
 // synchronize counts another DOF's time precision only up to the DOF's own, and the junction of
 // two halves is solved in its offset from the start velocity, and a dip's velocities are held to
-// vmax to their own rounding: each replay applies and passes.
+// vmax to their own rounding, and since the boundary check tries every target within the motion's
+// tolerance in the exact reach: each replay applies and passes.
 TEST(CliVerifyType4, FormerWholeDomainFailuresPass) {
   const std::pair<const char*, const char*> cases[] = {
       {"step2_outside", "{\"choice\":5,\"input\":{\"current_acceleration\":[-1.998525562921403e-08],\"current_position\":[19115.77895849521],\"current_velocity\":[-0.007316873337903015],\"max_acceleration\":[1.2236240377799592e-08],\"max_jerk\":[17040722.334091626],\"max_velocity\":[0.003281073808130771],\"target_position\":[19115.780670902357],\"target_velocity\":[-0.003281073808130771]},\"u\":0.86822}"},
@@ -303,13 +309,39 @@ TEST(CliVerifyType4, FormerWholeDomainFailuresPass) {
       // (8e-13 of the path): t_min 1.5e-4 s early is the exact one of a target within it, which
       // the slack counts once it holds the DOF's unit of length (position_slack)
       {"step1_oracle", "{\"input\":{\"current_acceleration\":[857.1446308720454],\"current_position\":[0],\"current_velocity\":[2.377518746949811],\"max_acceleration\":[340.1073362987033],\"max_jerk\":[114.09431361281017],\"max_velocity\":[0.8107668811927476],\"target_position\":[36206.889589474005],\"target_velocity\":[0]}}"},
-      {"boundary", "{\"choice\":0,\"input\":{\"current_acceleration\":[-4.751239864903121],\"current_position\":[0],\"current_velocity\":[-2388.089417826954],\"max_acceleration\":[6.298889649585602],\"max_jerk\":[25026493.257310826],\"max_velocity\":[7127.348587796078],\"target_position\":[-0.0021218368773417155],\"target_velocity\":[-2388.089417826954]},\"relative_segment\":0.1,\"u\":0.274222}"},
+      // a DOF at rest with its target 4.2e-313 m (subnormal) away: its unit of length 2^-1040
+      // overflowed the factor 2^1040 (seed 7); a path below 2^-1020 is solved in the caller's
+      // units and reached within the end check's floor
+      {"sync", "{\"input\":{\"current_acceleration\":[0,0],\"current_position\":[1.166573213310827e-08,0],\"current_velocity\":[0,0],\"max_acceleration\":[66.3571920083052,4.88643358116632e-08],\"max_jerk\":[0.0008838284964498689,149.5106053860104],\"max_velocity\":[2281770.704744348,2425046.105962309],\"target_position\":[1.166573213310827e-08,-4.2009685611e-313],\"target_velocity\":[0,0]}}"},
+      // a profile without a cruise retimed by 1.2e-7 s: the shift went to its hold at amax and
+      // the end left vt = vmax by 1.75e-11 m/s (seed 7; Step2Motion.ARetimedProfileWithoutACruise...)
+      {"step2_outside", "{\"choice\":6,\"input\":{\"current_acceleration\":[0.00014385335661724614],\"current_position\":[-50.070738855862764],\"current_velocity\":[9.145580030022414],\"max_acceleration\":[0.00014294994743600225],\"max_jerk\":[0.08480080988896915],\"max_velocity\":[12.027517570006909],\"target_position\":[213379.69542656848],\"target_velocity\":[12.027517570006909]},\"u\":0.860486}"},
+      // sides whose accelerations differ by 0.01 (amax 0.2) at v = 86074: the motion's tolerance
+      // (1e-6 m) is a seventh of the reachable span at t_sync, and the targets within it, tried
+      // although every move by a fraction of the slack (0.17 m) fails, move the low side's
+      // trajectory by more than that
+      {"boundary", "{\"choice\":3,\"input\":{\"current_acceleration\":[-0.18315725002443467],\"current_position\":[-50.474497034104644],\"current_velocity\":[86073.66502935087],\"max_acceleration\":[0.20729651455085232],\"max_jerk\":[94.49830092823548],\"max_velocity\":[169949.54257413303],\"target_position\":[945.3180624918252],\"target_velocity\":[86073.66502935087]},\"relative_segment\":0.1,\"u\":0.886258}"},
   };
   for (const auto& [check, c] : cases) {
     const auto s = run_otg({"verify", "--family", "type4", "--replay", check, "--case", c});
     EXPECT_EQ(s.status, 0) << check << ": " << s.out << s.err;
     EXPECT_NE(s.out.find("\"applicable\":true"), std::string::npos) << check << ": " << s.out;
     EXPECT_NE(s.out.find("\"failed\":false"), std::string::npos) << check << ": " << s.out;
+  }
+  // Boundaries where the reachable positions at t_sync span less than the motion's tolerance of
+  // the target: every member of the duration is right, and the boundary check does not apply. A
+  // cruise at -vmax corrected by 3e-8 m/s (1.5e-13 m reachable by cpp_bin_float_50, the long-double
+  // reach spanned 6.9e-8 m; the tolerance 1.8e-11 m), one side with a first triangle to +amax, one
+  // without; and v = vt = -2388 (passed since the boundary segments scale with the motion).
+  const char* discarded[] = {
+      "{\"choice\":3,\"input\":{\"current_acceleration\":[0.0013677889543472863],\"current_position\":[0],\"current_velocity\":[-3801.333736686293],\"max_acceleration\":[0.034660913140420725],\"max_jerk\":[39610.28799081239],\"max_velocity\":[3801.333736686293],\"target_position\":[-0.017600986101707357],\"target_velocity\":[-3801.333736686293]},\"relative_segment\":0.1,\"u\":0.563241}",
+      "{\"choice\":0,\"input\":{\"current_acceleration\":[-4.751239864903121],\"current_position\":[0],\"current_velocity\":[-2388.089417826954],\"max_acceleration\":[6.298889649585602],\"max_jerk\":[25026493.257310826],\"max_velocity\":[7127.348587796078],\"target_position\":[-0.0021218368773417155],\"target_velocity\":[-2388.089417826954]},\"relative_segment\":0.1,\"u\":0.274222}",
+  };
+  for (const char* c : discarded) {
+    const auto s = run_otg({"verify", "--family", "type4", "--replay", "boundary", "--case", c});
+    EXPECT_EQ(s.status, 0) << s.out << s.err;
+    EXPECT_NE(s.out.find("\"applicable\":false"), std::string::npos) << s.out;
+    EXPECT_NE(s.out.find("\"failed\":false"), std::string::npos) << s.out;
   }
 }
 

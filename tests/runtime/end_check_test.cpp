@@ -104,7 +104,7 @@ TEST(EndCheck, NoSegmentsEndsAtTheStart) {
   EXPECT_FALSE(otg::ends_within_motion(none, {0.0, 1.0, 0.1}, 0.0, 1.0, true));  // a != 0
 }
 
-// README "Open (issue 21)": DOF 0 on its target at v = vt = -vmax = -8.6e6, amax = 1.1e-7 (its
+// README "Whole-domain record (issue 21)": DOF 0 on its target at v = vt = -vmax = -8.6e6, amax = 1.1e-7 (its
 // units 2^70 m, position precision 1.3e9 m), with a DOF 1 of 3.17 s. DOF 0's Step 2 profile at
 // 3.17 s (within its time precision, 156 s, of its t_begin 0), its t_begin profile retimed,
 // cruises 2.7e7 m past the target; the end check makes DOF 0's interval (0, 3.1e14 s) strict,

@@ -3,6 +3,7 @@
 // triangle and a trapezoid half are taken to that tolerance (eps_d, trees/type4/family.json).
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -76,6 +77,44 @@ TEST(Step2Motion, CalculateSynchronizesToATrapezoidDecidedToTheMotion) {
                                     in.max_acceleration[k], in.max_jerk[k]};
     EXPECT_TRUE(otg::ends_within_motion(tr.dof[k], {q.p, q.v, q.a}, q.pt, q.vt, true)) << "DOF " << k;
     EXPECT_NEAR(end_of(tr.dof[k]).p, q.pt, position_tol(q) + 1e-9 * std::fabs(q.v) * tr.duration) << "DOF " << k;
+  }
+}
+
+// A profile solved at t_begin and retimed to a t_sync 1.2e-7 s (1.2e-9 s) later, within the
+// DOF's time precision (whole-domain step2_outside cases of seed 7): it has no cruise, so the
+// shift goes to a cruise inserted where its acceleration is 0, at its end. That end, evaluated at
+// the absolute time t_begin, carried jmax times the rounding of t_begin - t0 in acceleration,
+// which was not taken for 0: the shift stretched the last hold at amax instead, and the end left
+// vt = vmax by amax times the shift (1.75e-11 m/s, segment velocities above vmax; 1.9e-8 m/s off
+// vt). Integrated for their own durations the segments end at vt to a few ulps and stay at or
+// below vmax to a few ulps.
+TEST(Step2Motion, ARetimedProfileWithoutACruiseKeepsItsEndVelocity) {
+  struct Case {
+    otg::DofProblem<double> q;
+    double t_sync, t_begin, t_precision;
+  };
+  const Case cases[] = {
+      {{-50.070738855862764, 9.145580030022414, 0.00014385335661724614, 213379.69542656848, 12.027517570006909,
+        12.027517570006909, 0.00014294994743600225, 0.08480080988896915},
+       20160.466738008712, 20160.466737885999, 1.43e-7},
+      {{0, -8715.946706906901, -3.5834898981164263, -3128112.6605812013, -13088.834803071462, 13626.991969948675,
+        15.24136978392124, 1182.1484033803438},
+       286.9193447781924, 286.91934477696134, 1.42e-9},
+  };
+  for (const Case& c : cases) {
+    otg::DofTrajectory<double> tr;
+    otg::gen::type4::Profile prof{};
+    const otg::NoProbe none;
+    ASSERT_EQ(otg::type4::step2_synced(otg::type4::GeneratedTrees{}, c.q, c.t_sync, c.t_begin, c.t_begin,
+                                       c.t_precision, c.t_precision, tr, prof, none),
+              otg::Status::ok);
+    const double ulps = 8 * std::numeric_limits<double>::epsilon() * c.q.vmax;
+    EXPECT_NEAR(end_of(tr).v, c.q.vt, ulps);
+    for (int k = 0; k < tr.count; ++k) {
+      const auto& g = tr.segments[static_cast<std::size_t>(k)];
+      EXPECT_LE(std::fabs(g.at_local(g.duration).v), c.q.vmax + ulps) << "segment " << k;
+    }
+    EXPECT_NEAR(end_of(tr).p, c.q.pt, position_tol(c.q));
   }
 }
 

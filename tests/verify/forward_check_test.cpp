@@ -299,17 +299,16 @@ TEST(ForwardCheck, RandomTypeTwoProblems) {
 }
 
 struct WholeDomainTally {
-  int checked = 0, without_segments = 0, refused = 0, imprecise = 0;
+  int checked = 0, without_segments = 0, refused = 0;
 };
 
 // `ds` in calculations of 1 and then of 3 DOFs: a calculation returns trajectories whose segments
 // end at their targets to the motion's own tolerance (forward_check without the family's
-// contract), or refuses the duration (out_of_range), or (where `imprecise_allowed`) refuses a
-// profile that misses (`imprecise`); no other error. The DOFs left without segments (Step 1 took
-// them for on their target) are counted: their start must be the target to the same tolerance.
+// contract), or refuses the duration (out_of_range); no other error. The DOFs left without
+// segments (Step 1 took them for on their target) are counted: their start must be the target to
+// the same tolerance.
 template <class Draw, class Fill>
-void whole_domain_calculations(const std::vector<Draw>& ds, Fill&& fill, bool imprecise_allowed,
-                               WholeDomainTally& t) {
+void whole_domain_calculations(const std::vector<Draw>& ds, Fill&& fill, WholeDomainTally& t) {
   for (std::size_t n : {std::size_t{1}, std::size_t{3}}) {
     for (std::size_t i = 0; i + n <= ds.size(); i += n) {
       otg::Input<0> in(n);
@@ -317,11 +316,11 @@ void whole_domain_calculations(const std::vector<Draw>& ds, Fill&& fill, bool im
       otg::Trajectory<0> tr(n);
       otg::Diagnostic diag;
       if (otg::calculate(in, tr, diag) != otg::Result::finished) {
-        if (imprecise_allowed && diag.code == otg::ErrorCode::imprecise) {
-          ++t.imprecise;
-          continue;
-        }
-        ASSERT_EQ(diag.code, otg::ErrorCode::out_of_range) << otg::error_code_name(diag.code) << " at DOF " << diag.dof;
+        ASSERT_EQ(diag.code, otg::ErrorCode::out_of_range)
+            << otg::error_code_name(diag.code) << " at DOF " << diag.dof << " of p " << in.current_position[0] << " v "
+            << in.current_velocity[0] << " a " << in.current_acceleration[0] << " pt " << in.target_position[0]
+            << " vt " << in.target_velocity[0] << " vmax " << in.max_velocity[0] << " amax "
+            << in.max_acceleration[0] << " jmax " << in.max_jerk[0] << " (DOF 0 of " << n << ")";
         ASSERT_STREQ(diag.field, "duration");
         ++t.refused;
         continue;
@@ -348,22 +347,23 @@ TEST(ForwardCheck, TypeTwoWholeDomainCalculationsHoldTheMotionsTolerance) {
   const auto ds = draws(otg::verify::type2::whole_domain(), 20261224, 30000);
   otg::verify::sampled_domain() = otg::verify::Domain::hard;
   WholeDomainTally t;
-  whole_domain_calculations(ds, [](auto& in, std::size_t k, const auto& d) { fill_type2(in, k, d); }, false, t);
+  whole_domain_calculations(ds, [](auto& in, std::size_t k, const auto& d) { fill_type2(in, k, d); }, t);
   std::printf("Type II whole domain: %d trajectories checked, %d DOFs without segments, %d durations refused\n",
               t.checked, t.without_segments, t.refused);
   EXPECT_GT(t.checked, 20000);
 }
 
-// Type IV on its whole domain (type4_inputs.hpp, whole_domain()): the Step 2 profiles that miss
-// by more than the motion's tolerance are refused (`imprecise`, README "Open": counted).
+// Type IV on its whole domain (type4_inputs.hpp, whole_domain()): never `imprecise` (3 of 27629
+// were, before tree 1C's touches, eps_p's velocity range and the units of tiny paths and of a
+// DOF at rest were fixed: README "Whole-domain record (issue 21)").
 TEST(ForwardCheck, TypeFourWholeDomainCalculationsHoldTheMotionsTolerance) {
   otg::verify::sampled_domain() = otg::verify::Domain::whole;
   const auto ds = draws(otg::verify::type4::whole_domain(), 20261224, 40000);
   otg::verify::sampled_domain() = otg::verify::Domain::hard;
   WholeDomainTally t;
-  whole_domain_calculations(ds, [](auto& in, std::size_t k, const auto& d) { fill_type4(in, k, d); }, true, t);
-  std::printf("Type IV whole domain: %d trajectories checked, %d DOFs without segments, %d durations refused, "
-              "%d imprecise\n", t.checked, t.without_segments, t.refused, t.imprecise);
+  whole_domain_calculations(ds, [](auto& in, std::size_t k, const auto& d) { fill_type4(in, k, d); }, t);
+  std::printf("Type IV whole domain: %d trajectories checked, %d DOFs without segments, %d durations refused\n",
+              t.checked, t.without_segments, t.refused);
   EXPECT_GT(t.checked, 20000);
 }
 

@@ -366,6 +366,24 @@ TEST(Type4Oracle, FeasibleAndSimpleCases) {
 // other unreachable amax. t_min in closed form: the triangle from v0 to -vmax (duration
 // 2 sqrt(dv / jmax), mean velocity (v0 + vf) / 2), then the cruise at -vmax. Both oracles agree
 // on the one interval: the fixed-duration one finds no profile inside it.
+// A brake from a = -694 amax at rest: the velocity runs to -77270 m/s before a is back within
+// amax, and the brake (type4_brake.hpp) turns a to +amax and holds it for 1286 s until ramping
+// a to 0 would land on +vmax; from there a triangle of peak sqrt(jmax vmax) below 0 ends at rest.
+// In closed form (40 digits) the first duration that ends at rest is (amax - a0) / jmax + h +
+// amax / jmax + 2 sqrt(vmax / jmax) = 1289.5221913251794 s. The brake's end state carries rounding
+// of 77270 m/s, which the main profile's velocity check (|v| <= vmax = 2.8e-6) counts: with the
+// brake's velocity out of its scales the fixed-duration oracle found no trajectory to rest up to
+// 1289.528 s (and the verifier called the runtime's t_min, right within its precision, wrong).
+TEST(Type4Oracle, BrakeFromFarBeyondTheAccelerationLimitReachesRestInClosedFormTime) {
+  const t4::Type4Problem<MP> q{0, MP(-7.853461374315525e-09), MP(-41730.7317356766), MP(-49868276.18056607), 0,
+                               MP(2.818902144406192e-06), MP(60.09412278382428), MP(11268.652852168254)};
+  const t4::Type4Reach<MP> reach(q);
+  const MP t_first("1289.522191325179382961456556554744337031");
+  EXPECT_TRUE(reach.at(MP(t_first * MP(1 + 1e-12))).ok);
+  EXPECT_TRUE(reach.at(MP(t_first + MP(2e-3))).ok);
+  EXPECT_FALSE(reach.at(MP(t_first * MP(1 - 1e-12))).ok);
+}
+
 TEST(Type4Oracle, AccelerationLimitOutOfReach) {
   const LD v0 = -0.49234645594588944L, V = 0.9295483835840392L, J = 8.95991727639127e-08L;
   const LD pf = -3836.4691531276508L;

@@ -175,10 +175,12 @@ const std::vector<Case> kCases = {
 
 double time_tol(double t) { return 1e-9 * (1 + std::fabs(t)); }
 
-TEST(Type4Step1Cases, EachPassesTheOracleCheck) {
+// Every case applies to the oracle check (check_step1) and passes it, with no leaf-domain
+// violation.
+void expect_oracle_check_passes(const std::vector<Case>& cases) {
   t4::Probes probes;
   t4::Step1Stats stats;
-  for (const auto& c : kCases) {
+  for (const auto& c : cases) {
     bool applicable = true;
     const auto f = t4::check_step1(c.d, probes, stats, applicable);
     EXPECT_TRUE(applicable) << c.why;
@@ -188,6 +190,8 @@ TEST(Type4Step1Cases, EachPassesTheOracleCheck) {
                 probes.t1c.domain_violation_count,
             0u);
 }
+
+TEST(Type4Step1Cases, EachPassesTheOracleCheck) { expect_oracle_check_passes(kCases); }
 
 // The double path against the cpp_bin_float_50 path (check_precision) on every case, and on the
 // cases where only the double path once failed (no_solution; cpp_bin_float_50 succeeded).
@@ -234,6 +238,32 @@ TEST(Type4Step1Cases, KnownResults) {
   expect_times(2, 0.0, 0.0, 6.0);
   // case 3: the three PosTriNegTri solutions
   expect_times(3, 2.1303669993121019, 2.4439692547304213, 3.0910817641394908);
+}
+
+// Tree 1C's end where a family only touches the target within eps_p (whole-domain cases of seed
+// 6): at a coordinate of 1.5e6 m (eps_p 4.1e-8 m) a pair family's member ends 3.1e-8 m short of
+// the target 7e-4 s after t_begin and turns away; the target is out of reach up to 1.6057 s, the
+// long-double oracle's t_end (cpp_bin_float_50 has the touch 3.1e-8 m beyond reach, no window
+// at all before 1.6057 s). 1C's touch was taken for the end: a t_sync in between had no profile.
+const std::vector<Case> kTouchCases = {
+  {"a touch 7e-4 s after t_begin at 1.5e6 m",
+   {1455700.3955082793, -3.67908497440033e-05, 4.364102166909525e-05, 1455700.3954745377,
+    -0.00010118217054780764, 0.00010118217250351559, 0.00013175284442145204, 0.42207730415700473}},
+  {"a touch 2e-5 s after t_begin at 1.5e4 m",
+   {-15307.772527049769, -1.5495182931017332e-05, -0.0009405928939378698, -15307.772527359848,
+    -3.9717989169115886e-05, 4.1330627596683274e-05, 0.0021575854265263204, 329.5732843789001}},
+  {"a touch 1.5e-7 s after t_begin at 7 m",
+   {-6.9903029842534785, -3.466150167376521e-07, -0.011588651506998374, -6.99030298442578,
+    -2.027794776505582e-06, 2.027794776505582e-06, 0.011588627411717121, 226585.4403184538}},
+};
+
+TEST(Type4Step1Cases, ATouchOfTheTargetDoesNotEndTheInterval) {
+  expect_oracle_check_passes(kTouchCases);
+  const auto r = otg::type4::step1(t4::problem(kTouchCases[0].d));
+  ASSERT_EQ(r.status, otg::Status::ok);
+  ASSERT_TRUE(r.has_interval);
+  EXPECT_NEAR(r.t_begin, 0.48916079966924209, time_tol(0.49));
+  EXPECT_NEAR(r.t_end, 1.6057137792774914, time_tol(1.6057));
 }
 
 // Each measure-zero edge of the Step 1 trees (the last four cases) is taken by its case, and by

@@ -110,9 +110,27 @@ const std::vector<Case> kSingleCases = {
    "[t_min, t_begin] (6.9e-11 s wide)",
    {{-9.20968, 3.813241198734428, 0.006366109240603751, 31.430578345722644, 1.8700011199123867,
      3.8216947876046095, 0.14106783461717246, 0.28449327187296797}}},
+  {"a stop over 9.4e7 m whose target lies 0.19 m short of where the brake to rest ends (DOF 3 of "
+   "whole-domain case 57945, vmax 150 times the speed): with eps_p 0.67 m (the velocity range up "
+   "to the lowered vmax, squared) Step 1 took the stop for reached, 531 s early, and Step 2 had no "
+   "profile within the motion's tolerance (0.094 m) there",
+   {{-4.1205956526102244e-05, 23.177349666770898, 1.4436402049045583e-06, 94416776.26793468, 0,
+     3433.68143211419, 2.8448803136149986e-06, 2.206378414239736e-08}}},
 };
 
 TEST(Type4SyncCases, SingleDofsReachTheirTargets) { expect_sync_passes(kSingleCases); }
+
+// The stop above: the target 0.19 m short of the rest position of the brake (closed form, 50
+// digits: the brake to rest takes 8147249.549 s and ends 0.18901 m beyond the target), so the
+// DOF overshoots and comes back, NegTrapZeroPosTrap, 8147780.944 s by the cpp_bin_float_50
+// oracle (time_tol of the properties, 1e-9 (1 + t) = 8e-3 s).
+TEST(Type4SyncCases, AStopJustBeyondTheTargetTurnsBack) {
+  const t4::Draw& d = kSingleCases.back().dofs[0];
+  const auto r = otg::type4::step1(t4::problem(d));
+  ASSERT_EQ(r.status, otg::Status::ok);
+  EXPECT_NEAR(r.t_min, 8147780.9440581473, 1e-9 * (1 + 8147780.9440581473));
+  EXPECT_FALSE(r.has_interval);
+}
 
 // Whole-domain inputs (otg verify --domain whole): DOF 0 is on its target, moving at v = vt =
 // 2.1e-9 m/s at the coordinate -0.25 m, where an ulp (2.8e-17 m) is more than it travels in the
@@ -178,17 +196,22 @@ TEST(Type4SyncCases, AnIntervalTakenWithinACoarsePrecisionHoldsStrictlyWhereStep
 // tolerance at t_min. The window [t_min, t_begin], within the DOF's time precision, is part of
 // the interval (calculator.hpp), and t_sync is its end, the cpp_bin_float_50 oracle's t_min
 // (73149192.618004531 s), beyond the maximum duration: refused. Likewise a DOF on its target
-// at v = vt = -727356 with a beyond amax (the oracle's t_min 1.8925e13 s). Before, calculate
-// failed with `imprecise` (whole-domain sync cases 708240 and 562871 of seed 6).
+// at v = vt = -727356 with a beyond amax (the oracle's t_min 1.8925e13 s), which Step 1 now
+// finds as its t_min itself (`closed` does not apply: its eps_p counts velocities up to those
+// of the motion, kMotionSpeedBound, not up to its vmax lowered to kReachBound). Before,
+// calculate failed with `imprecise` (whole-domain sync cases 708240 and 562871 of seed 6).
 TEST(Type4SyncCases, AWindowAtTMinWithoutAPreciseProfileIsPartOfTheInterval) {
   struct Case {
     double p, v, a, pt, vt, vmax, amax, jmax, t_end;
+    bool closed;
   };
   const Case cases[] = {
       {19.45897678745966, -8.354908905464864, -4.98545398248217e-08, -112346.31740251003,
-       -8.361052247565304, 18.175568344503898, 4.5695349145590075e-07, 0.1203505280151437, 73149192.618004531},
+       -8.361052247565304, 18.175568344503898, 4.5695349145590075e-07, 0.1203505280151437, 73149192.618004531,
+       true},
       {-0.0001242384429934383, -727356.4621288809, -1.8225942675906937e-06, -0.0001242384429934383,
-       -727356.4621288809, 6072842.251351576, 1.5373331779237135e-07, 2.3394835725608516e-07, 18925148369345.176},
+       -727356.4621288809, 6072842.251351576, 1.5373331779237135e-07, 2.3394835725608516e-07, 18925148369345.176,
+       false},
   };
   for (const Case& c : cases) {
     otg::Input<1> in;
@@ -205,8 +228,8 @@ TEST(Type4SyncCases, AWindowAtTMinWithoutAPreciseProfileIsPartOfTheInterval) {
     EXPECT_EQ(otg::calculate(in, tr, diag), otg::Result::error_invalid_input);
     EXPECT_EQ(diag.code, otg::ErrorCode::out_of_range) << otg::error_code_name(diag.code);
     EXPECT_STREQ(diag.field, "duration");
-    EXPECT_TRUE(tr.timing[0].closed);
-    EXPECT_EQ(tr.timing[0].t_begin, tr.timing[0].t_min);
+    EXPECT_EQ(tr.timing[0].closed, c.closed);
+    if (c.closed) EXPECT_EQ(tr.timing[0].t_begin, tr.timing[0].t_min);
     EXPECT_NEAR(tr.duration, c.t_end, 1e-9 * c.t_end);
   }
 }

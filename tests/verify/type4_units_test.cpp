@@ -37,10 +37,20 @@ otg::DofProblem<double> scaled(const otg::DofProblem<double>& q, const Scale& s)
 }
 
 RC_GTEST_PROP(Type4Units, PowerOfTwoUnitsGiveTheScaledResultBitForBit, ()) {
-  const t4::Draw d = *t4::problems();
-  const Scale s{std::ldexp(1.0, *rc::gen::inRange(-20, 21)), std::ldexp(1.0, *rc::gen::inRange(-12, 13))};
+  // the whole documented domain too (whole_domain, verify/TYPE4_INPUTS.md), lengths and times
+  // scaled by 2^-20 .. 2^20 (1e-6 .. 1e6): the invariance holds wherever no value under- or
+  // overflows
+  const t4::Draw d = *rc::gen::oneOf(t4::problems(), t4::whole_domain());
+  const Scale s{std::ldexp(1.0, *rc::gen::inRange(-20, 21)), std::ldexp(1.0, *rc::gen::inRange(-20, 21))};
+  RC_LOG() << t4::to_json(d) << " scaled by " << s.len << " (length), " << s.time << " (time)\n";
   const otg::DofProblem<double> q{d.p, d.v, d.a, d.pt, d.vt, d.vmax, d.amax, d.jmax};
   const auto qs = scaled(q, s);
+  // (no value under- or overflows: every nonzero input, scaled or not, at least 1e-100, so that
+  // the products units_of forms in the caller's units, such as jmax path^2, stay normal; a
+  // target 8.9e-308 from the start scaled by 2^-20 is subnormal, with fewer digits)
+  for (const auto* x : {&q, &qs})
+    for (const double v : {x->p, x->v, x->a, x->pt, x->vt, x->vmax, x->amax, x->jmax})
+      RC_PRE(v == 0 || (std::fabs(v) >= 1e-100 && std::fabs(v) <= 1e100));
   const auto r = otg::type4::step1(q), rs = otg::type4::step1(qs);
   RC_ASSERT(r.status == rs.status);
   if (r.status != otg::Status::ok) return;
@@ -93,6 +103,26 @@ void expect_jerk_only_rest_to_rest(double d, double vmax, double amax, double jm
   const auto end = tr.at(0, tr.duration);
   EXPECT_EQ(end.p, d);
   EXPECT_EQ(end.v, 0);
+}
+
+// Rest to rest over distances near the bottom of the double range (whole-domain draws at p = 0):
+// 2e-306 is a motion of 1.4e-101 s (its path^2, formed for the speed scale, underflowed to 0,
+// and the DOF was taken for at rest: `imprecise`); 4.3e-316 (subnormal) lies below a path of
+// 2^-1020, which is solved in the caller's units, and within the end check's floor (min / eps,
+// 1e-292) of the start: reached at once (its unit 2^-1046 had overflowed the factor 2^1046:
+// `no_solution`).
+TEST(Type4Units, RestToRestAtTheBottomOfTheDoubleRange) {
+  expect_jerk_only_rest_to_rest(2.0138143508906024e-306, 25.638699960002164, 1.103488978895702e-08,
+                                0.02244998214836829);
+  otg::Input<1> in;
+  in.target_position[0] = -4.2966446064194527e-316;
+  in.max_velocity[0] = 60324815.178021841;
+  in.max_acceleration[0] = 9.1706474911493238e-06;
+  in.max_jerk[0] = 36898439.545129627;
+  otg::Trajectory<1> tr;
+  otg::Diagnostic diag;
+  ASSERT_EQ(otg::calculate(in, tr, diag), otg::Result::finished) << otg::error_code_name(diag.code);
+  EXPECT_EQ(tr.duration, 0);
 }
 
 TEST(Type4Units, FarTargetUnderATinyJerkLimitIsNotReached) {

@@ -112,10 +112,14 @@ MotionScale<T> motion_scale(const DofProblem<T>& q) {
   m.path = abs(T(q.pt - q.p)) + w * (ta + stop_time(w, q.amax, q.jmax)) / 2 +
            wt * stop_time(wt, q.amax, q.jmax) / 2;
   // the peak speed of a rest-to-rest motion over the path: at most vmax, sqrt(amax path) and
-  // (jerk) cbrt(jmax path^2)
-  T travel = sqrt(T(q.amax * m.path));
+  // (jerk) cbrt(jmax path^2). Below a path of 1e-100 the products are split into roots of their
+  // factors: amax path and path^2 underflow to 0 there (a target 2e-306 from the start is a
+  // motion of 1.4e-101 s, not none)
+  const bool tiny = m.path < T(1e-100);
+  T travel = tiny ? T(sqrt(q.amax) * sqrt(m.path)) : T(sqrt(T(q.amax * m.path)));
   if (jerk) {
-    const T by_jerk = cbrt(T(q.jmax * m.path * m.path));
+    const T cp = tiny ? T(cbrt(m.path)) : T(0);
+    const T by_jerk = tiny ? T(cbrt(q.jmax) * cp * cp) : T(cbrt(T(q.jmax * m.path * m.path)));
     if (by_jerk < travel) travel = by_jerk;
   }
   if (q.vmax < travel) travel = q.vmax;
@@ -131,9 +135,23 @@ MotionScale<T> motion_scale(const DofProblem<T>& q) {
 template <class T>
 Units units_of(const DofProblem<T>& q) {
   using units_detail::exponent_of;
+  using std::isfinite;
   const MotionScale<T> m = motion_scale(q);
   Units u;
-  if (!(m.path > T(0)) || !(m.speed > T(0))) return u;  // at rest at the target
+  // A path below 2^-1020 (9e-308, near the subnormal range) is solved in the caller's units: its
+  // unit 2^len would leave the range of the factors 2^-len, and the end check's floor (min / eps
+  // = 1e-292, end_check.hpp) is that of the caller's units.
+  if (m.path > T(0) && !(m.path > pow2<T>(-1020))) return u;
+  if (!(m.path > T(0)) || !(m.speed > T(0))) {
+    // at rest at the target: no motion to scale with; the limits' own time and length (amax /
+    // jmax and amax^3 / jmax^2, Type II vmax / amax and vmax^2 / amax) keep the trees' choice of
+    // the (empty) profile the same in units scaled by powers of two
+    const bool jerk = static_cast<bool>(isfinite(q.jmax));
+    const T t = jerk ? T(q.amax / q.jmax) : T(q.vmax / q.amax);
+    u.time = exponent_of(t);
+    u.len = exponent_of(jerk ? T(t * t * q.amax) : T(t * q.vmax));
+    return u;
+  }
   u.len = exponent_of(m.path);
   u.time = exponent_of(T(m.path / m.speed));
   return u;
@@ -154,6 +172,12 @@ Units units_for(const DofProblem<T>& q, const Units& chain) {
 // Bound of the velocities (normalized units) and factor of the accelerations that count as out
 // of reach: a limit beyond is never active.
 inline constexpr double kReachBound = 64;
+
+// Bound of the velocities the profiles of a problem pass in its units (units_of, or the coarser
+// ones of units_for): the speed is below 2 there, and a profile's peak is at most sqrt(2) of it
+// (the current speed plus the rest-to-rest peak over the path, both within the speed). The
+// precisions scale with velocities up to this, not up to a limit beyond it.
+inline constexpr double kMotionSpeedBound = 4;
 
 // q in the units u, with the limits no profile of it reaches lowered. In normalized units every
 // profile's velocities stay below about 4 (twice the speed scale over twice the path), so a

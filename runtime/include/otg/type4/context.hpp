@@ -15,6 +15,7 @@
 #include <otg/type4/half.hpp>
 #include <otg/type4/pair.hpp>
 #include <otg/type4/ramp.hpp>
+#include <otg/units.hpp>
 
 namespace otg::type4 {
 
@@ -127,12 +128,17 @@ struct Context : PhaseLog<T> {
   // are differences pt - p, and a motion of a few hundred ulps at a far coordinate keeps its
   // surfaces apart. q is in the DOF's own units (units.hpp), where the limits out of the motion's
   // reach are lowered: each ratio is bounded by the motion's own scales, none by an unused limit.
+  // The velocity range is that of the profiles, up to vmax and kMotionSpeedBound (units.hpp):
+  // vmax lowered to kReachBound is still 16 times that, and the range enters squared (with it, a
+  // stop over 9.4e7 m whose vmax is 150 times its speed would have eps_p 0.67 m, 7 times the
+  // motion's tolerance, and a target 0.19 m short of the stop would count as reached).
   static T position_precision(const DofProblem<T>& q) {
     using std::abs;
     const T v_peak = abs(q.v) + q.a * q.a / (2 * q.jmax);
     const T brake = abs(q.a) / q.jmax + v_peak / q.amax;
-    return num::position_precision(q.p, q.pt, T((v_peak + abs(q.vt) + q.vmax) *
-                                                (2 * q.vmax / q.amax + 2 * q.amax / q.jmax + brake)));
+    const T range = q.vmax < T(kMotionSpeedBound) ? T(q.vmax) : T(kMotionSpeedBound);
+    return num::position_precision(q.p, q.pt, T((v_peak + abs(q.vt) + range) *
+                                                (2 * range / q.amax + 2 * q.amax / q.jmax + brake)));
   }
 
   void negate() noexcept {

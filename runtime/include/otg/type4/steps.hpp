@@ -189,12 +189,15 @@ DofStep1<T> step1_normalized(const Trees& trees, const DofProblem<T>& q, P1A& pa
   // profile may reach the target: on the direct change with a beyond amax, PosRampNegTri's root at
   // t_min was t_min's own profile (PosRampNegTrap, its hold 0), and an interval of 1.17 s was
   // reported where the oracle, and tree 2, reach the target all along.
-  auto reached_midway = [&](const T& t0, const T& t1) {
+  // (`exact`: within the precision of the problem; otherwise within the motion's tolerance, as
+  // synchronize accepts it)
+  auto reached_midway = [&](const T& t0, const T& t1, bool need_exact = true) {
     DofTrajectory<T> traj;
     Profile prof{};
     const NoProbe n;
     bool exact = false;
-    return step2_normalized(trees, q, T(t0 + (t1 - t0) / 2), traj, prof, n, &exact) == Status::ok && exact;
+    return step2_normalized(trees, q, T(t0 + (t1 - t0) / 2), traj, prof, n, &exact) == Status::ok &&
+           (exact || !need_exact);
   };
   if (b.status == Status::ok && c.status == Status::ok && b.lone_ramp_root && c.profile != Profile::None &&
       c.time > b.time && reached_midway(b.time, c.time))
@@ -248,6 +251,25 @@ DofStep1<T> step1_normalized(const Trees& trees, const DofProblem<T>& q, P1A& pa
         r.t_end = e.time;
         end_profile = e.profile;
       }
+    }
+    // 1C's end may be a touch: a family whose end comes within eps_p of the target and turns away
+    // again, the target out of reach right after it. In exact arithmetic a Type IV DOF has one
+    // interval and every duration after its end reaches the target; tree 2 decides midway between
+    // the end and 1C's next solution, and where it does not reach the target there, the interval
+    // goes on to that solution. E.g. at a coordinate of 1.5e6 m (eps_p 4.1e-8 m), a pair family's
+    // member 3.1e-8 m short of the target 7e-4 s after t_begin, then out of reach up to 1.6 s.
+    // (Intervals are rare: 0.5% of the reference rows' DOFs have one.) The probe records the
+    // run of 1C only where its solution becomes the end: coverage counts the runs that decide.
+    for (int k = 0; k < 4 && r.t_end > r.t_begin; ++k) {
+      const NoProbe quiet;
+      const auto e = run_time_tree(trees.t1c, q, quiet, r.t_end, end_profile, &memo, Stage::t_end);
+      r.solves += e.solves;
+      if (!(e.status == Status::ok && e.profile != Profile::None && e.time > r.t_end) ||
+          reached_midway(r.t_end, e.time, false))
+        break;
+      (void)run_time_tree(trees.t1c, q, pc, r.t_end, end_profile, &memo, Stage::t_end);
+      r.t_end = e.time;
+      end_profile = e.profile;
     }
     r.has_interval = r.t_end > r.t_begin;
     r.profile_begin = reopened ? r.profile_min : b.profile;
@@ -354,13 +376,19 @@ void retime(DofTrajectory<T>& traj, const T& at, const T& t_sync, const T& amax)
     return;
   }
   for (int i = traj.count; i >= 1; --i) {
-    // the start of segment i, or (i = count) the end of the last one at `at`
+    // the start of segment i, or (i = count) the end of the last one, integrated for its own
+    // duration: evaluated at the absolute time `at` its acceleration would carry jmax times the
+    // rounding of at - t0 (5e-9 units at t = 0.15, jmax = 1.8e8), and the shift would go to the
+    // last hold at amax, moving the end velocity by amax times the shift (beyond vt = vmax)
+    const Segment<T>& last = traj.segments[static_cast<std::size_t>(traj.count - 1)];
     const MotionState<T> x = i < traj.count ? MotionState<T>{traj.segments[static_cast<std::size_t>(i)].p,
                                                              traj.segments[static_cast<std::size_t>(i)].v,
                                                              traj.segments[static_cast<std::size_t>(i)].a}
-                                            : traj.segments[static_cast<std::size_t>(i - 1)].at(at);
+                                            : last.at_local(last.duration);
     if (!(abs(x.a) <= num::tol(amax))) continue;
-    const T t0 = i < traj.count ? traj.segments[static_cast<std::size_t>(i)].t0 : at;
+    // (at the end: at `at`, or at the last segment's start where that lies after `at`, a phase
+    // shorter than an ulp of the absolute times rounding its start past it)
+    const T t0 = i < traj.count ? traj.segments[static_cast<std::size_t>(i)].t0 : (at > last.t0 ? at : last.t0);
     for (int k = traj.count; k > i; --k)
       traj.segments[static_cast<std::size_t>(k)] = traj.segments[static_cast<std::size_t>(k - 1)];
     ++traj.count;

@@ -63,7 +63,7 @@ struct BrakedProblem {
   explicit BrakedProblem(const Type4Problem<T>& q)
       : q_(q),
         brake_(brake(State<T>{q.p0, q.v0, q.a0}, q.vmax, q.amax, q.jmax)),
-        check_(brake_.end, q.vf, q.vmax, main_amax(q, brake_.end), q.jmax) {
+        check_(brake_.end, q.vf, q.vmax, main_amax(q, brake_.end), q.jmax, brake_velocity(q, brake_)) {
     q_.amax = check_.A;
     for (const auto& ph : brake_.phases) brake_time_ += ph.duration;
   }
@@ -82,6 +82,14 @@ struct BrakedProblem {
     const T W = w0 > q.vmax ? w0 : q.vmax;
     const T reach = T(4) * sqrt(T(q.jmax * W));
     return reach < q.amax ? reach : T(q.amax);
+  }
+
+  // A bound of |v| along the brake (0 without one): |v0| + a0^2 / (2 jmax). The brake's jerk
+  // turns a towards 0 and beyond at full rate from the start, so v moves in the direction of a0
+  // by at most a0^2 / (2 jmax) before it turns back.
+  static T brake_velocity(const Type4Problem<T>& q, const Brake<T>& b) {
+    using std::abs;
+    return b.phases.empty() ? T(0) : T(abs(q.v0) + q.a0 * q.a0 / (2 * q.jmax));
   }
 
   Type4Problem<T> q_;

@@ -157,20 +157,23 @@ bool velocity_ok(const Profile<T>& prof, const State<T>& s0, const T& V, const T
 // a = 0, |a| <= A and the velocity limit (velocity_ok). Tolerances, relative to the problem's
 // scales (eps = machine epsilon of T): limits and negative durations lim_tol = 1e4 eps (a root
 // at a family boundary, e.g. x1 = amax, is off by rounding only), final state tol = 1e5 eps
-// (see type4_oracle.hpp). The final position is left to the caller.
+// (see type4_oracle.hpp). The final position is left to the caller. `v_brake`: the largest
+// velocity of the brake that led to s0 (0 without one); s0 carries its rounding (a brake from
+// 694 amax passes 7.7e4 m/s and ends at 0.16 m/s, a few eps of 7.7e4 off, and the main profile
+// then peaks at vmax plus that rounding), so it is one of the velocity scales.
 template <class T>
 struct MainCheck {
   T vf{}, V{}, A{}, J{};
   T lim_tol{}, tol{};
   T vscale{}, tscale{}, rscale{};  // scales of velocities, durations and squared accelerations
 
-  MainCheck(const State<T>& s0, const T& vf_, const T& V_, const T& A_, const T& J_)
+  MainCheck(const State<T>& s0, const T& vf_, const T& V_, const T& A_, const T& J_, const T& v_brake = T(0))
       : vf(vf_), V(V_), A(A_), J(J_) {
     using std::abs;
     const T eps = std::numeric_limits<T>::epsilon();
     lim_tol = T(10000) * eps;
     tol = T(100000) * eps;
-    vscale = V + abs(s0.v) + abs(vf) + A * A / J;
+    vscale = V + abs(s0.v) + abs(vf) + A * A / J + v_brake;
     tscale = A / J + vscale / A;
     rscale = A * A + J * vscale;
   }

@@ -478,20 +478,26 @@ Failure check_boundary(const Trees& trees, const BoundaryCase& bc, P& pr, bool& 
   // of a few 1e-10 shifts the junction across the range: the members the precision admits.
   // The runtime takes every target within the motion's own tolerance m of pt for reached
   // (end_check.hpp): the trajectories to those targets, inside the positions reachable at t_sync
-  // (by the oracle), are as right as the one found. Where the reachable positions span no more
-  // than the rounding of the segments' positions at the coordinates (64 eps (|p| + |pt|),
-  // type4/steps.hpp; a motion of 9 ulps, 6.7e-8 m at 4.8e7 m) the target does not fix the
-  // trajectory at all (its velocities differ by vmax on the two sides): eq. 31 says nothing
-  // there, and the case is discarded.
+  // (by the oracle, in cpp_bin_float_50: in long double a reachable span of 1.5e-13 m came out
+  // 6.9e-8 m, its terms reaching vmax^2 / amax = 4e8 m), are as right as the one found. They are
+  // tried whether or not the moves by fractions of s succeed (s, from the limits' ratios, may
+  // exceed the reachable span a billion times, and all of them fail). Where the reachable
+  // positions span no more than m, or than the rounding of the segments' positions at the
+  // coordinates (64 eps (|p| + |pt|), type4/steps.hpp; a motion of 9 ulps, 6.7e-8 m at 4.8e7 m),
+  // every member of the duration ends on the target: the target does not fix the trajectory (a
+  // cruise at -vmax corrected by 3e-8 m/s, 1.5e-13 m reachable and m = 1.8e-11 m, has members with
+  // a first triangle to +amax and members without one, and at the fold of the reachable positions
+  // two members of a family reach the same target), eq. 31 says nothing there, and the case is
+  // discarded.
   const double s_move = position_slack(dl, tl);
   std::vector<double> targets;
   for (double move : {-2.0, 2.0, -0.5, 0.5, -1.0 / 8, 1.0 / 8, -1.0 / 32, 1.0 / 32, -1.0 / 128, 1.0 / 128})
     targets.push_back(dl.pt + move * s_move);
   const double m = motion_tolerances({dl.p, dl.v, dl.a}, dl.pt, dl.vt, false, ra).p;
-  if (m > s_move / 128) {
-    const ReachAt w = reach_at(dl, tl, 0.0);
+  {
+    const ReachAt w = reach_at<Big>(dl, tl, 0.0);
     const double rounding = 64 * std::numeric_limits<double>::epsilon() * (std::fabs(dl.p) + std::fabs(dl.pt));
-    if (w.ok && w.pmax - w.pmin <= 2 * rounding) {
+    if (w.ok && w.pmax - w.pmin <= std::fmax(2 * rounding, m)) {
       applicable = false;
       return {};
     }
