@@ -10,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <otg/codegen/suggest.hpp>
+
 namespace otg::cli {
 
 namespace {
@@ -59,22 +61,6 @@ std::optional<double> non_finite_literal(const json& v) {
   if (s == "inf") return kInf;
   if (s == "-inf") return -kInf;
   return std::nullopt;
-}
-
-// Levenshtein distance, for "did you mean" hints.
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
 }
 
 bool is_known_key(std::string_view key) {
@@ -274,12 +260,8 @@ ParsedProblem parsed_problem(const json& value, Failure f) {
 
 std::string unknown_field_message(std::string_view key, std::span<const std::string_view> known) {
   std::string m = "unknown field " + json_string(key);
-  std::string_view best;
-  std::size_t best_distance = 4;  // suggest only close matches
-  for (std::string_view k : known) {
-    const std::size_t d = edit_distance(key, k);
-    if (d < best_distance) { best = k; best_distance = d; }
-  }
+  // suggest only close matches: up to 3 edits
+  const std::string_view best = otg::codegen::closest_name(key, {known.begin(), known.end()}, 4);
   if (!best.empty()) return m + " (did you mean \"" + std::string(best) + "\"?)";
   m += " (known fields: ";
   for (std::size_t i = 0; i < known.size(); ++i) m += (i ? ", " : "") + std::string(known[i]);

@@ -12,6 +12,7 @@ add_library(otg_codegen_lib STATIC
   src/read_json.cpp
   src/load.cpp
   src/functions.cpp
+  src/suggest.cpp
   src/validate.cpp
   src/cpp_text.cpp
   src/emit_cpp.cpp

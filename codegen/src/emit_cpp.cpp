@@ -72,6 +72,40 @@ bool has_domain_predicate(const Tree& t) {
   return false;
 }
 
+// The family functions as a concept every evaluate() asserts (trees/FORMAT.md, "functions"): a
+// function declared in family.json and not implemented by the context is named by the
+// static_assert, not by an error deep in the generated code (or by nothing, where no tree calls
+// it yet).
+std::string function_signatures(const Family& f) {
+  std::string out;
+  for (const FamilyFunction& fn : f.functions) {
+    out += (out.empty() ? "" : ", ") + fn.name + "(";
+    for (std::size_t k = 0; k < fn.args.size(); ++k) out += (k ? ", " : "") + fn.args[k];
+    out += ")";
+  }
+  return out;
+}
+
+std::string family_functions_concept(const Family& f) {
+  std::ostringstream out;
+  out << "// The family functions of " << f.file << ".\n"
+      << "// The context of the trees implements each as a const member taking Scalar arguments and\n"
+      << "// returning a value convertible to Scalar; every evaluate() asserts it.\n"
+      << "template <class Ctx>\n";
+  if (f.functions.empty()) {
+    out << "concept FamilyFunctions = true;  // the family declares none\n\n";
+    return out.str();
+  }
+  out << "concept FamilyFunctions = requires(const Ctx& c, const typename Ctx::Scalar& x) {\n";
+  for (const FamilyFunction& fn : f.functions) {
+    out << "  { c." << fn.name << "(";
+    for (int k = 0; k < fn.arity(); ++k) out << (k ? ", x" : "x");
+    out << ") } -> std::convertible_to<typename Ctx::Scalar>;\n";
+  }
+  out << "};\n\n";
+  return out.str();
+}
+
 class TreeEmitter {
  public:
   TreeEmitter(const Family& f, const Tree& t) : family_(f), tree_(t), edges_(edge_list(t)) {
@@ -87,6 +121,7 @@ class TreeEmitter {
 
   std::string run() {
     out_ << banner(tree_.file, tree_.sha256) << "#pragma once\n\n"
+         << "#include <type_traits>\n\n"
          << "#include <otg/tree_support.hpp>\n"
          << "#include <otg/generated/" << family_.name << "/profiles.hpp>\n\n"
          << version_check(tree_.file) << "\n"
@@ -196,6 +231,10 @@ class TreeEmitter {
          << "  // Returns the leaf's candidates, or an error (node -1) when a phase action fails.\n"
          << "  template <class Ctx, class Probe>\n"
          << "  static otg::LeafRef<Profile> evaluate(Ctx& c, Probe& probe) {\n";
+    if (!family_.functions.empty())
+      out_ << "    static_assert(FamilyFunctions<std::remove_cv_t<Ctx>>,\n"
+           << "                  \"the context must implement every family function of " << family_.file << ": "
+           << function_signatures(family_) << "\");\n";
     if (has_decision(tree_)) out_ << "    using T = typename Ctx::Scalar;\n";
     if (tree_.root_index != 0) out_ << "    goto " << label(tree_.nodes[static_cast<std::size_t>(tree_.root_index)]) << ";\n";
     int edge = 0;
@@ -276,7 +315,7 @@ class TreeEmitter {
 
 std::string profiles_header(const Family& f) {
   std::ostringstream out;
-  out << banner(f.file, f.sha256) << "#pragma once\n\n#include <cstdint>\n\n#include <otg/tree_support.hpp>\n\n"
+  out << banner(f.file, f.sha256) << "#pragma once\n\n#include <concepts>\n#include <cstdint>\n\n#include <otg/tree_support.hpp>\n\n"
       << version_check(f.file) << "\n"
       << "namespace otg::gen::" << f.name << " {\n\n"
       << comment("Profiles of family " + f.name + ": " + f.doc, "")
@@ -295,7 +334,7 @@ std::string profiles_header(const Family& f) {
       << "    case Profile::None: return Profile::None;\n";
   for (const NamedText& p : f.profiles)
     out << "    case Profile::" << p.name << ": return Profile::" << mirror_profile_name(p.name) << ";\n";
-  out << "  }\n  return p;\n}\n\n}  // namespace otg::gen::" << f.name << "\n";
+  out << "  }\n  return p;\n}\n\n" << family_functions_concept(f) << "}  // namespace otg::gen::" << f.name << "\n";
   return out.str();
 }
 

@@ -227,6 +227,51 @@ bool parse_kind(const std::string& s, otg::TreeKind& kind) {
   return false;
 }
 
+// family.json "profiles": name -> description (a profile of every tree kind), or name ->
+// {"doc": description, "computes": [tree kinds]}: the kinds of tree whose leaves may name it
+// (a Step 2 shape that Step 1's solvers do not solve: "computes": ["profile"]).
+void load_profiles(Reader& r, const Json& j, Family& family) {
+  auto it = j.find("profiles");
+  if (it == j.end()) {
+    r.error(r.top("profiles"), "missing");
+    return;
+  }
+  if (!it->is_object()) {
+    r.error(r.top("profiles"), std::string("must be an object of name: description, not ") + json_type(*it));
+    return;
+  }
+  for (const auto& [name, value] : it->items()) {
+    const std::string subject = "profile '" + name + "'";
+    unsigned kinds = kAllTreeKinds;
+    std::string doc;
+    if (value.is_string()) {
+      doc = value.get<std::string>();
+    } else if (value.is_object()) {
+      if (r.check_object(value, subject, "the profile", {"doc", "computes"})) {
+        r.string(value, "doc", subject, true, doc);
+        if (auto c = value.find("computes"); c != value.end()) {
+          std::vector<std::string> names;
+          if (r.string_list(*c, subject, "field 'computes'", names)) {
+            kinds = 0;
+            for (const std::string& k : names) {
+              otg::TreeKind kind{};
+              if (parse_kind(k, kind)) kinds |= kind_bit(kind);
+              else r.error(subject, "field 'computes': unknown tree kind '" + k + "'; the kinds are " +
+                                      tree_kinds_text(kAllTreeKinds));
+            }
+            if (names.empty()) r.error(subject, "field 'computes' must name at least one tree kind");
+          }
+        }
+      }
+    } else {
+      r.error(r.top("profiles"), "the value of '" + name + "' must be a description or an object {doc, computes}, not " +
+                                     json_type(value));
+    }
+    family.profiles.push_back({name, doc});
+    family.profile_kinds.push_back(kinds);
+  }
+}
+
 void load_tree(const fs::path& path, const fs::path& source_root, Family& family, Diagnostics& diags) {
   Tree tree;
   tree.path = path;
@@ -277,7 +322,7 @@ Family load_family(const fs::path& dir, const fs::path& source_root, Diagnostics
   r.named_texts(j, "variables", family.variables);
   if (auto s = j.find("step2_variables"); s != j.end())
     r.string_list(*s, r.top("step2_variables"), "the list", family.step2_variables);
-  r.named_texts(j, "profiles", family.profiles);
+  load_profiles(r, j, family);
   if (auto fn = j.find("functions"); fn != j.end()) load_functions(r, *fn, family);
   auto trees = j.find("trees");
   if (trees == j.end()) r.error(r.top("trees"), "missing");

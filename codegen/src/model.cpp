@@ -30,6 +30,20 @@ bool Family::has_profile(const std::string& p) const {
          std::any_of(profiles.begin(), profiles.end(), [&](const NamedText& n) { return n.name == p; });
 }
 
+bool Family::profile_applies(const std::string& p, otg::TreeKind kind) const {
+  if (p == "None") return true;
+  for (std::size_t k = 0; k < profiles.size(); ++k)
+    if (profiles[k].name == p) return k >= profile_kinds.size() || (profile_kinds[k] & kind_bit(kind)) != 0;
+  return false;
+}
+
+std::string tree_kinds_text(unsigned kinds) {
+  std::string out;
+  for (otg::TreeKind k : {otg::TreeKind::t_min, otg::TreeKind::t_begin, otg::TreeKind::t_end, otg::TreeKind::profile})
+    if (kinds & kind_bit(k)) out += (out.empty() ? "" : ", ") + std::string(tree_kind_name(k));
+  return out;
+}
+
 const FamilyFunction* Family::find_function(const std::string& name) const {
   for (const FamilyFunction& f : functions)
     if (f.name == name) return &f;

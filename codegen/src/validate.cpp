@@ -4,8 +4,11 @@
 #include <cctype>
 #include <map>
 #include <set>
+#include <string>
+#include <vector>
 
 #include "otg/codegen/functions.hpp"
+#include "otg/codegen/suggest.hpp"
 
 namespace otg::codegen {
 namespace {
@@ -16,6 +19,16 @@ bool is_tree_name(const std::string& s) {
 }
 
 std::string in_quotes(const std::string& s) { return "'" + s + "'"; }
+
+// "; did you mean 'X'?" for the closest known name within a third of the name's length (at least
+// one edit), "" when none is that close: a typo, not a different name (a name of one or two
+// letters is never taken for a typo).
+std::string did_you_mean(const std::string& name, const std::vector<std::string>& known) {
+  if (name.size() < 3) return "";
+  const std::vector<std::string_view> views(known.begin(), known.end());
+  const std::string_view best = closest_name(name, views, std::max<std::size_t>(1, name.size() / 3) + 1, true);
+  return best.empty() ? "" : "; did you mean " + in_quotes(std::string(best)) + "?";
+}
 
 void check_family_header(const Family& f, Diagnostics& diags) {
   auto error = [&](const std::string& subject, const std::string& problem) { diags.push_back({f.file, subject, problem}); };
@@ -35,11 +48,20 @@ void check_family_header(const Family& f, Diagnostics& diags) {
     else if (!is_identifier(p.name)) error("field profiles", "profile name " + in_quotes(p.name) + " is not an identifier");
     names.insert(p.name);
   }
-  for (const NamedText& p : f.profiles) {
+  for (std::size_t k = 0; k < f.profiles.size(); ++k) {
+    const NamedText& p = f.profiles[k];
     std::string m = mirror_profile_name(p.name);
-    if (p.name != "None" && !names.count(m))
+    if (p.name != "None" && !names.count(m)) {
       error("field profiles", "profile " + in_quotes(p.name) + " has no mirror image " + in_quotes(m) +
                                   " (the profile set must be closed under swapping Pos and Neg)");
+      continue;
+    }
+    // a DOF solved mirrored (sign < 0) takes the mirror image: both apply to the same trees
+    for (std::size_t i = 0; i < f.profiles.size() && i < f.profile_kinds.size() && k < f.profile_kinds.size(); ++i)
+      if (f.profiles[i].name == m && f.profile_kinds[i] != f.profile_kinds[k] && k < i)
+        error("field profiles", "profile " + in_quotes(p.name) + " is for trees that compute " +
+                                    tree_kinds_text(f.profile_kinds[k]) + ", its mirror image " + in_quotes(m) + " for " +
+                                    tree_kinds_text(f.profile_kinds[i]) + "; they must agree");
   }
   std::set<std::string> files;
   for (const std::string& t : f.tree_files)
@@ -79,7 +101,11 @@ class TreeChecker {
       if (r.kind == ExprKind::call) {
         std::string problem = call_problem(r, family_);
         if (problem.empty()) return;
-        if (!is_function(family_, r.name)) problem += at + "; the functions are " + known_functions_text(family_);
+        if (!is_function(family_, r.name)) {
+          std::vector<std::string> known = {"sqrt", "abs", "min", "max"};
+          for (const FamilyFunction& f : family_.functions) known.push_back(f.name);
+          problem += at + did_you_mean(r.name, known) + "; the functions are " + known_functions_text(family_);
+        }
         else problem += at;
         error(subject, what + ": " + problem);
         return;
@@ -92,6 +118,13 @@ class TreeChecker {
       int d = tree_.find_derived(r.name);
       if (d < 0) {
         std::string hint = is_function(family_, r.name) ? "; " + in_quotes(r.name) + " is a function, call it with (...)" : "";
+        if (hint.empty()) {
+          std::vector<std::string> known;
+          for (const NamedText& v : family_.variables) known.push_back(v.name);
+          for (int k = 0; k < derived_limit && k < static_cast<int>(tree_.derived.size()); ++k)
+            known.push_back(tree_.derived[static_cast<std::size_t>(k)].name);
+          hint = did_you_mean(r.name, known);
+        }
         error(subject, what + ": unknown variable or derived quantity " + in_quotes(r.name) + at + hint);
       } else if (d >= derived_limit) {
         error(subject, what + ": derived quantity " + in_quotes(r.name) +
@@ -163,7 +196,8 @@ class TreeChecker {
     }
     if (!edge.to.empty()) {
       edge.target = tree_.find_node(edge.to);
-      if (edge.target < 0) error(n.subject, std::string("edge '") + name + "' goes to unknown node " + in_quotes(edge.to));
+      if (edge.target < 0)
+        error(n.subject, std::string("edge '") + name + "' goes to unknown node " + in_quotes(edge.to) + did_you_mean(edge.to, node_ids()));
     }
     int all = static_cast<int>(tree_.derived.size());
     for (std::size_t k = 0; k < edge.actions.size(); ++k) {
@@ -175,14 +209,33 @@ class TreeChecker {
     }
   }
 
+  std::vector<std::string> node_ids() const {
+    std::vector<std::string> ids;
+    for (const Node& n : tree_.nodes) ids.push_back(n.id);
+    return ids;
+  }
+
+  std::string profile_kinds_text(const std::string& p) const {
+    for (std::size_t k = 0; k < family_.profiles.size() && k < family_.profile_kinds.size(); ++k)
+      if (family_.profiles[k].name == p) return tree_kinds_text(family_.profile_kinds[k]);
+    return tree_kinds_text(kAllTreeKinds);
+  }
+
   void check_leaf(Node& n) {
     if (!n.has_domain) error(n.subject, "leaf has no 'domain' (use [] when the profile needs no predicate)");
     if (n.leaf.empty()) error(n.subject, "leaf must list at least one profile");
     bool none_allowed = tree_.computes == otg::TreeKind::t_begin || tree_.computes == otg::TreeKind::t_end;
     for (const std::string& p : n.leaf) {
-      if (!family_.has_profile(p)) error(n.subject, "unknown profile " + in_quotes(p));
+      if (!family_.has_profile(p)) {
+        std::vector<std::string> known = {"None"};
+        for (const NamedText& q : family_.profiles) known.push_back(q.name);
+        error(n.subject, "unknown profile " + in_quotes(p) + did_you_mean(p, known));
+      }
       else if (p == "None" && !none_allowed)
         error(n.subject, "profile 'None' may only be a leaf of t_begin and t_end trees, this tree computes " + tree_.computes_text);
+      else if (!family_.profile_applies(p, tree_.computes))
+        error(n.subject, "profile " + in_quotes(p) + " is for trees that compute " + profile_kinds_text(p) + " (" +
+                             family_.file + ", its 'computes'), this tree computes " + tree_.computes_text);
     }
     n.domain.resize(n.domain_texts.size());
     for (std::size_t k = 0; k < n.domain_texts.size(); ++k)
@@ -256,7 +309,7 @@ class TreeChecker {
     if (tree_.root.empty()) return;  // reported by the loader
     tree_.root_index = tree_.find_node(tree_.root);
     if (tree_.root_index < 0) {
-      error("field root", "unknown node " + in_quotes(tree_.root));
+      error("field root", "unknown node " + in_quotes(tree_.root) + did_you_mean(tree_.root, node_ids()));
       return;
     }
     std::vector<int> state(tree_.nodes.size(), 0);  // 0 unseen, 1 on stack, 2 done

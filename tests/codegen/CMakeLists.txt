@@ -55,6 +55,13 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(otg_codegen_generated_functions_tests PRIVATE -Werror)
 endif()
 gtest_discover_tests(otg_codegen_generated_functions_tests TEST_PREFIX "codegen." DISCOVERY_TIMEOUT 30)
+# A context without one of the family's functions: the generated static_assert names the family
+# file and every function (the compilation is expected to fail with that message).
+add_test(NAME codegen_reports_a_missing_family_function
+         COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -I${PROJECT_SOURCE_DIR}/runtime/include
+                 -I${_otg_fn_include} ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/missing_function.cpp)
+set_tests_properties(codegen_reports_a_missing_family_function PROPERTIES
+  PASS_REGULAR_EXPRESSION "the context must implement every family function of tests/codegen/fixtures/fntest/family.json: reach_dist\\(vc\\), change_dist\\(vj, vk\\)")
 
 # runtime/include/otg/generated/<family>/ must equal a fresh generation.
 string(REPLACE ";" "," _otg_families "${OTG_TREE_FAMILIES}")

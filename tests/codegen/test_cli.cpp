@@ -67,7 +67,7 @@ TEST(Cli, ValidationErrorsExitWith1AndNameTheFile) {
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("fam/Q.json: node Q.001: if 'v > w': unknown variable or derived quantity 'w' (column 5)\n"),
             std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("fam/Q.json: node Q.001: edge 'else' goes to unknown node 'Q.009'\n"), std::string::npos)
+  EXPECT_NE(r.output.find("fam/Q.json: node Q.001: edge 'else' goes to unknown node 'Q.009'; did you mean 'Q.001'?\n"), std::string::npos)
       << r.output;
   EXPECT_FALSE(fs::exists(dir / "out")) << "nothing may be written when validation fails";
   fs::remove_all(dir);

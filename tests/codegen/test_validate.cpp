@@ -17,30 +17,42 @@ TEST_F(Validation, UnknownEdgeTarget) {
   Json t = tiny_tree();
   t["nodes"][0]["then"]["to"] = "X.099";
   expect_message(check(t), "X.json", "node X.001", "edge 'then' goes to unknown node 'X.099'");
+  // a typo of a node id is named (one edit in a third of the name), another id is not
+  const Diagnostics far = check(t);
+  EXPECT_EQ(all(far).find("did you mean"), std::string::npos) << all(far);
+  t["nodes"][0]["then"]["to"] = "X.02";
+  expect_message(check(t), "X.json", "node X.001", "edge 'then' goes to unknown node 'X.02'; did you mean 'X.002'?");
 }
 
 TEST_F(Validation, UnknownVariable) {
   Json t = tiny_tree();
   t["nodes"][0]["if"] = "v > vmx";
-  expect_message(check(t), "X.json", "node X.001", "unknown variable or derived quantity 'vmx' (column 5)");
+  expect_message(check(t), "X.json", "node X.001",
+                 "unknown variable or derived quantity 'vmx' (column 5); did you mean 'vmax'?");
 }
 
 TEST_F(Validation, UnknownDerived) {
   Json t = tiny_tree();
   t["nodes"][1]["domain"][1] = "pt - p >= d_stop";
   expect_message(check(t), "X.json", "node X.002", "unknown variable or derived quantity 'd_stop'");
+  t["derived"][0]["name"] = "d_brake";
+  t["nodes"][1]["domain"][1] = "pt - p >= d_brak";
+  expect_message(check(t), "X.json", "node X.002",
+                 "unknown variable or derived quantity 'd_brak' (column 11); did you mean 'd_brake'?");
 }
 
 TEST_F(Validation, UnknownFunction) {
   Json t = tiny_tree();
   t["nodes"][0]["then"]["actions"][0]["phase"]["duration"] = "sqr(v - vmax) / amax";
-  expect_message(check(t), "X.json", "node X.001", "unknown function 'sqr'");
+  expect_message(check(t), "X.json", "node X.001", "unknown function 'sqr' (column 1); did you mean 'sqrt'?");
 }
 
 TEST_F(Validation, UnknownProfile) {
   Json t = tiny_tree();
   t["nodes"][2]["leaf"] = Json::array({"NegPos", "PosPos"});
   expect_message(check(t), "X.json", "node X.003", "unknown profile 'PosPos'");
+  t["nodes"][2]["leaf"] = Json::array({"NegPos", "PosNg"});
+  expect_message(check(t), "X.json", "node X.003", "unknown profile 'PosNg'; did you mean 'PosNeg'?");
 }
 
 TEST_F(Validation, Step2VariableInStep1Tree) {
@@ -69,6 +81,51 @@ TEST_F(Validation, NoneLeafInProfileTree) {
   Json t = tiny_tree("profile");
   t["nodes"][2]["leaf"] = Json::array({"None"});
   expect_message(check(t), "X.json", "node X.003", "profile 'None' may only be a leaf");
+}
+
+// A profile restricted to Step 2 ("computes": ["profile"] in family.json) at a leaf of a Step 1
+// tree: Step 1's solvers do not solve that shape (a leaf must mean what it says).
+Json family_with_step2_only_zero() {
+  Json f = tiny_family();
+  for (const char* p : {"PosZeroNeg", "NegZeroPos"})
+    f["profiles"][p] = Json{{"doc", "Step 2 only"}, {"computes", Json::array({"profile"})}};
+  return f;
+}
+
+TEST_F(Validation, Step2OnlyProfileInAStep1Tree) {
+  for (const char* kind : {"t_min", "t_begin", "t_end"}) {
+    Json t = tiny_tree(kind);
+    t["nodes"][2]["leaf"] = Json::array({"NegZeroPos"});
+    expect_message(check(t, family_with_step2_only_zero()), "X.json", "node X.003",
+                   std::string("profile 'NegZeroPos' is for trees that compute profile (family.json, its 'computes'), "
+                               "this tree computes ") + kind);
+  }
+}
+
+TEST_F(Validation, Step2OnlyProfileInAProfileTreeIsFine) {
+  Json t = tiny_tree("profile");
+  t["nodes"][2]["leaf"] = Json::array({"NegZeroPos"});
+  Diagnostics d = check(t, family_with_step2_only_zero());
+  EXPECT_TRUE(d.empty()) << all(d);
+}
+
+TEST_F(Validation, ProfileComputesMustAgreeWithItsMirrorAndNameKnownKinds) {
+  Json f = tiny_family();
+  f["profiles"]["PosZeroNeg"] = Json{{"doc", ""}, {"computes", Json::array({"profile"})}};
+  expect_message(check(tiny_tree(), f), "family.json", "field profiles",
+                 "profile 'PosZeroNeg' is for trees that compute profile, its mirror image 'NegZeroPos' for t_min, "
+                 "t_begin, t_end, profile; they must agree");
+  f["profiles"]["NegZeroPos"] = Json{{"doc", ""}, {"computes", Json::array({"profiles"})}};
+  expect_message(check(tiny_tree(), f), "family.json", "profile 'NegZeroPos'",
+                 "field 'computes': unknown tree kind 'profiles'; the kinds are t_min, t_begin, t_end, profile");
+  f["profiles"]["NegZeroPos"] = Json{{"doc", ""}, {"computes", Json::array()}};
+  expect_message(check(tiny_tree(), f), "family.json", "profile 'NegZeroPos'",
+                 "field 'computes' must name at least one tree kind");
+  f["profiles"]["NegZeroPos"] = 3;
+  expect_message(check(tiny_tree(), f), "family.json", "field profiles",
+                 "the value of 'NegZeroPos' must be a description or an object {doc, computes}, not a number");
+  f["profiles"]["NegZeroPos"] = Json{{"doc", ""}, {"kinds", Json::array({"profile"})}};
+  expect_message(check(tiny_tree(), f), "family.json", "profile 'NegZeroPos'", "unknown field 'kinds' in the profile");
 }
 
 TEST_F(Validation, NoneLeafInTbeginAndTendTreesIsFine) {
@@ -208,7 +265,7 @@ TEST_F(Validation, TreeNameMustMatchFileName) {
 TEST_F(Validation, UnknownRoot) {
   Json t = tiny_tree();
   t["root"] = "X.000";
-  expect_message(check(t), "X.json", "field root", "unknown node 'X.000'");
+  expect_message(check(t), "X.json", "field root", "unknown node 'X.000'; did you mean 'X.001'?");
 }
 
 TEST_F(Validation, UnknownField) {

@@ -229,7 +229,9 @@ TEST(Type4SyncCases, AWindowAtTMinWithoutAPreciseProfileIsPartOfTheInterval) {
     EXPECT_EQ(diag.code, otg::ErrorCode::out_of_range) << otg::error_code_name(diag.code);
     EXPECT_STREQ(diag.field, "duration");
     EXPECT_EQ(tr.timing[0].closed, c.closed);
-    if (c.closed) EXPECT_EQ(tr.timing[0].t_begin, tr.timing[0].t_min);
+    if (c.closed) {
+      EXPECT_EQ(tr.timing[0].t_begin, tr.timing[0].t_min);
+    }
     EXPECT_NEAR(tr.duration, c.t_end, 1e-9 * c.t_end);
   }
 }

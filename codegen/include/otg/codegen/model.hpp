@@ -108,6 +108,9 @@ struct Family {
   std::vector<NamedText> variables;  // file order
   std::vector<std::string> step2_variables;
   std::vector<NamedText> profiles;   // file order, without the built-in None
+  // per profile (same order), the tree kinds whose leaves may name it: a bit per otg::TreeKind
+  // (kind_bit); every kind unless family.json restricts it ("computes")
+  std::vector<unsigned> profile_kinds;
   std::vector<FamilyFunction> functions;  // file order; optional in family.json
   std::vector<std::string> tree_files;
   std::vector<Tree> trees;           // in tree_files order (files that could be read)
@@ -115,6 +118,8 @@ struct Family {
   bool has_variable(const std::string& v) const;
   bool is_step2_variable(const std::string& v) const;
   bool has_profile(const std::string& p) const;  // None included
+  // Whether a leaf of a tree computing `kind` may name profile p (None: as has_profile).
+  bool profile_applies(const std::string& p, otg::TreeKind kind) const;
   const FamilyFunction* find_function(const std::string& name) const;  // nullptr when not declared
 };
 
@@ -132,6 +137,11 @@ std::vector<EdgeRef> edge_list(const Tree& tree);
 std::string node_text(const Node& node);       // predicate, or leaf profiles joined by ", "
 std::string actions_text(const EdgeSpec& edge);  // actions joined by "; ", "" when none
 const char* tree_kind_name(otg::TreeKind kind) noexcept;
+constexpr unsigned kind_bit(otg::TreeKind kind) noexcept { return 1u << static_cast<unsigned>(kind); }
+inline constexpr unsigned kAllTreeKinds = kind_bit(otg::TreeKind::t_min) | kind_bit(otg::TreeKind::t_begin) |
+                                          kind_bit(otg::TreeKind::t_end) | kind_bit(otg::TreeKind::profile);
+// The kinds of a bit set, joined by ", " ("t_min, t_begin").
+std::string tree_kinds_text(unsigned kinds);
 
 // Path relative to source_root with '/' separators (the absolute path when it is not below it).
 std::string display_path(const std::filesystem::path& path, const std::filesystem::path& source_root);
