@@ -235,38 +235,31 @@ DofStep1<T> step1_normalized(const Trees& trees, const DofProblem<T>& q, P1A& pa
       r.t_end = r.t_begin;
       r.t_begin = r.t_min;
     }
-    // An interval shorter than 1e-3 of its end where the hole opens so slowly that the family's
-    // end stays within eps_p of the target for that long: 1C's search takes the first duration
-    // the end comes back within eps_p, not the one where it crosses back. Tree 2 decides in the
-    // middle; where it reaches the target there, the interval ends at 1C's next solution. E.g.
-    // at a coordinate 3.5e9 times the motion: 1C's end 1.7e-4 s after t_begin = 1.54 s, the hole
-    // 1.7e-7 m deep there (eps_p 2e-7 m) and 2.5e-3 m at 3.4 s, its end at 16.7 s. (A real hole
-    // that short is infeasible in its middle; longer ones are left unprobed, at no cost.)
+    // 1C's end is the interval's end where tree 2 confirms it on both sides; otherwise the
+    // interval goes on to 1C's next solution (a few times at most):
+    // - before it, in the middle of an interval shorter than 1e-3 of its end: a hole that opens so
+    //   slowly that the family's end stays within eps_p of the target for that long, where 1C's
+    //   search takes the first duration the end comes back within eps_p, not the one where it
+    //   crosses back (at a coordinate 3.5e9 times the motion: 1C's end 1.7e-4 s after t_begin =
+    //   1.54 s, the hole 1.7e-7 m deep there, eps_p 2e-7 m, and its end at 16.7 s). A real hole that
+    //   short is infeasible in its middle; longer ones are left unprobed, at no cost.
+    // - after it, midway to 1C's next solution: a family whose end comes within eps_p of the
+    //   target and turns away again, the target out of reach right after it. In exact arithmetic
+    //   a Type IV DOF has one interval and every duration after its end reaches the target (at a
+    //   coordinate of 1.5e6 m, eps_p 4.1e-8 m, a pair family's member 3.1e-8 m short of the target
+    //   7e-4 s after t_begin, then out of reach up to 1.6 s). Intervals are rare (0.5% of the
+    //   reference rows' DOFs have one).
+    // The probe records a run of 1C only where its solution becomes the end: coverage counts the
+    // runs that decide.
     Profile end_profile = reopened ? b.profile : c.profile;
-    if (!reopened && r.t_end > r.t_begin && r.t_end - r.t_begin <= T(1e-3) * r.t_end &&
-        reached_midway(r.t_begin, r.t_end)) {
-      const auto e = run_time_tree(trees.t1c, q, pc, r.t_end, c.profile, &memo, Stage::t_end);
-      r.solves += e.solves;
-      if (e.status == Status::ok && e.profile != Profile::None && e.time > r.t_end) {
-        r.t_end = e.time;
-        end_profile = e.profile;
-      }
-    }
-    // 1C's end may be a touch: a family whose end comes within eps_p of the target and turns away
-    // again, the target out of reach right after it. In exact arithmetic a Type IV DOF has one
-    // interval and every duration after its end reaches the target; tree 2 decides midway between
-    // the end and 1C's next solution, and where it does not reach the target there, the interval
-    // goes on to that solution. E.g. at a coordinate of 1.5e6 m (eps_p 4.1e-8 m), a pair family's
-    // member 3.1e-8 m short of the target 7e-4 s after t_begin, then out of reach up to 1.6 s.
-    // (Intervals are rare: 0.5% of the reference rows' DOFs have one.) The probe records the
-    // run of 1C only where its solution becomes the end: coverage counts the runs that decide.
     for (int k = 0; k < 4 && r.t_end > r.t_begin; ++k) {
+      const bool no_hole = k == 0 && !reopened && r.t_end - r.t_begin <= T(1e-3) * r.t_end &&
+                           reached_midway(r.t_begin, r.t_end);
       const NoProbe quiet;
       const auto e = run_time_tree(trees.t1c, q, quiet, r.t_end, end_profile, &memo, Stage::t_end);
       r.solves += e.solves;
-      if (!(e.status == Status::ok && e.profile != Profile::None && e.time > r.t_end) ||
-          reached_midway(r.t_end, e.time, false))
-        break;
+      if (!(e.status == Status::ok && e.profile != Profile::None && e.time > r.t_end)) break;
+      if (!no_hole && reached_midway(r.t_end, e.time, false)) break;
       (void)run_time_tree(trees.t1c, q, pc, r.t_end, end_profile, &memo, Stage::t_end);
       r.t_end = e.time;
       end_profile = e.profile;
