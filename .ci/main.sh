@@ -48,5 +48,15 @@ done
 echo "== mutation testing"
 build/cli/otg verify --mutants --seed 1 --output "$out/mutants-type2.json" 2>"$out/mutants-type2.log" || status=$?
 grep -E "^tree|UNEXPLAINED" "$out/mutants-type2.log"
+# Type IV: recorded and summarized; its unexplained survivors (verify/MUTANTS_TYPE4.md, "Current
+# result") do not fail the job until the trees' remaining issues (one profile per leaf, the shared
+# brake prelude) are done. A failing baseline (the unmutated trees fail a check) does.
+build/cli/otg verify --mutants --family type4 --seed 1 --output "$out/mutants-type4.json" \
+  2>"$out/mutants-type4.log" || true
+grep -E "^tree|^baseline" "$out/mutants-type4.log"
+python3 -c 'import json, sys
+d = json.load(open(sys.argv[1]))
+print("type4 mutants: %d unexplained survivors (listed in %s)" % (d["unexplained"], sys.argv[1]))
+sys.exit(0 if d["baseline"]["passed"] else 1)' "$out/mutants-type4.json" || status=1
 echo "report: $out/index.html (Type II), $out/type4/index.html (Type IV), $out/type2-whole/ and $out/type4-whole/ (the whole domain)"
 exit $status

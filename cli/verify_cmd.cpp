@@ -87,20 +87,21 @@ failing case is recorded under "shrunk" with its own replay command.
   --replay CHECK --case JSON   rerun one check on one case and print the outcome (exit 1 if it
                                fails); with --family type4 for the type4 checks
 
-Mutation testing (--mutants, family type2 only): seeded faults are applied to copies of the JSON trees (every
-decision: flip the comparison, shift the threshold up and down by a relative 1e-3, swap the
-targets of then and else; every leaf: each other profile; every edge action: drop it), each
-mutant is validated, interpreted and run through step1_oracle, step2_outside, step2_inside and
-boundary (with the leaf-domain obligations) on N cases per check (the cases of 'otg verify' with
-the same seed). A mutant is killed when a check fails. Writes a JSON document (format
-otg-mutants-result/1, verify/RESULT_FORMAT.md) and prints a summary per tree and every survivor;
-survivors proven equivalent are listed with the proof in verify/MUTANTS.md.
+Mutation testing (--mutants, families type2 and type4): seeded faults are applied to copies of
+the JSON trees (every decision: flip the comparison, shift the threshold up and down by a
+relative 1e-3, swap the targets of then and else; every leaf: each other profile; every edge
+action: drop it), each mutant is validated, interpreted and run through step1_oracle,
+step2_outside, step2_inside and boundary (with the leaf-domain obligations) on N cases per check
+(the cases of 'otg verify' with the same family and seed). A mutant is killed when a check fails.
+Writes a JSON document (format otg-mutants-result/1, verify/RESULT_FORMAT.md) and prints a summary
+per tree and every survivor; survivors proven equivalent are listed with the proof in
+verify/MUTANTS.md (type2) or verify/MUTANTS_TYPE4.md (type4).
   --mutants              run the mutation test instead of the checks
-  --samples N            cases per check (default 20000 with --mutants: enough to reach
-                         the rarest edge, 1C.010, about 6 times)
+  --samples N            cases per check (default with --mutants: 20000 for type2, enough to
+                         reach its rarest edge, 1C.010, about 6 times; 2000 for type4)
   --mutant-filter PREFIX only the mutants whose id starts with PREFIX (e.g. 1A, 2.004, 1B.005:flip)
-  --trees DIR            the family's tree folder (default: trees/type2 of the source tree)
-  --equivalents FILE     the equivalence table (default: verify/MUTANTS.md of the source tree)
+  --trees DIR            the family's tree folder (default: trees/FAMILY of the source tree)
+  --equivalents FILE     the equivalence table (default: the family's, of the source tree)
   --jobs N               worker threads (default: one per core)
 
 Exit status: 0 no failure (and, for an unsharded run, every edge hit); 1 failures or edges never
@@ -111,6 +112,7 @@ Examples:
   otg verify --samples 100000 --seed 7 --output nightly.json
   otg verify --family type4 --time 480 --output type4.json
   otg verify --mutants --output mutants.json
+  otg verify --mutants --family type4 --mutant-filter 1A --output mutants-type4-1A.json
 )";
 }
 
@@ -208,7 +210,8 @@ void print_quality(const nlohmann::json& q, std::ostream& err) {
 
 int run_verify(std::span<const std::string_view> args, Streams io) {
   verify::RunOptions o;
-  verify::mutants::Options m = verify::mutants::default_options();
+  verify::mutants::Options m;
+  std::string trees_dir, equivalents;  // --trees, --equivalents ("" = the family's defaults)
   std::string output;
   bool quiet = false, mutants = false, samples_given = false, time_or_shard = false, mutant_only = false;
   bool time_given = false;
@@ -233,8 +236,8 @@ int run_verify(std::span<const std::string_view> args, Streams io) {
     }
     else if (name == "--output") output = value;
     else if (name == "--mutant-filter") { m.filter = value; mutant_only = true; }
-    else if (name == "--trees") { m.trees_dir = std::string(value); mutant_only = true; }
-    else if (name == "--equivalents") { m.equivalents = std::string(value); mutant_only = true; }
+    else if (name == "--trees") { trees_dir = std::string(value); mutant_only = true; }
+    else if (name == "--equivalents") { equivalents = std::string(value); mutant_only = true; }
     else if (name == "--jobs") {
       mutant_only = true;
       if (!parse_number(value, m.jobs) || m.jobs == 0)
@@ -297,22 +300,23 @@ int run_verify(std::span<const std::string_view> args, Streams io) {
     }
     if (r.contains("error")) {
       p.fail("unknown check '" + replay + "' (" +
-             (o.family == "type4" ? "step1_oracle, precision" : "step1_oracle, step2_outside, step2_inside, boundary, precision") + ")");
+             (o.family == "type4" ? "step1_oracle, precision, step2_outside, step2_inside, boundary, sync"
+                                  : "step1_oracle, step2_outside, step2_inside, boundary, precision") + ")");
       return kExitUsage;
     }
     io.out << r.dump() << "\n";
     return r.at("failed").get<bool>() ? kExitLineErrors : kExitOk;
   }
   if (mutants) {
-    if (o.family != "type2") {
-      p.fail("--mutants is available for the family type2 only");
-      return kExitUsage;
-    }
+    const verify::mutants::Options defaults = verify::mutants::default_options(o.family);
+    m.source_root = defaults.source_root;
+    m.trees_dir = trees_dir.empty() ? defaults.trees_dir : std::filesystem::path(trees_dir);
+    m.equivalents = equivalents.empty() ? defaults.equivalents : std::filesystem::path(equivalents);
     if (time_or_shard) {
       p.fail("--time and --shard do not apply to --mutants");
       return kExitUsage;
     }
-    m.samples = samples_given ? o.samples : 20000;
+    m.samples = samples_given ? o.samples : (o.family == "type4" ? 2000 : 20000);
     m.seed = o.seed;
     return run_mutants(m, output, quiet, io, p);
   }

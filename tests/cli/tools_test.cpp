@@ -5,6 +5,7 @@
 #include <utility>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "otg_process.hpp"
 
@@ -366,9 +367,34 @@ TEST(CliVerifyType4, ReplayAndUsage) {
          "\"target_velocity\":[-0.13604408439239568,0],\"max_velocity\":[9.6092299549795079,1],"
          "\"max_acceleration\":[2.249209071944172,1],\"max_jerk\":[7.6470299618090438,1]}}");
   EXPECT_EQ(run_otg({"verify", "--family", "type4", "--replay", "no_such_check", "--case", row}).status, 2);
-  EXPECT_EQ(run_otg({"verify", "--family", "type4", "--mutants"}).status, 2);
+  EXPECT_NE(run_otg({"verify", "--family", "type4", "--replay", "no_such_check", "--case", row}).err.find("sync"),
+            std::string::npos);
   const auto h = run_otg({"verify", "--help"});
   EXPECT_NE(h.out.find("type4"), std::string::npos);
+  EXPECT_NE(h.out.find("MUTANTS_TYPE4.md"), std::string::npos);
+}
+
+// `otg verify --mutants --family type4`: exit 0 where every mutant is killed or listed as
+// equivalent, 1 where one survives unexplained; the document names the family.
+TEST(CliVerifyType4, Mutants) {
+  const auto out = temp_path("mutants-type4.json");
+  const auto killed = run_otg({"verify", "--family", "type4", "--mutants", "--mutant-filter", "1A.033", "--samples",
+                               "300", "--quiet", "--output", out.string()});
+  EXPECT_EQ(killed.status, 0) << killed.err;
+  std::ifstream in(out);
+  const auto doc = nlohmann::json::parse(in);
+  EXPECT_EQ(doc.at("family"), "type4");
+  EXPECT_EQ(doc.at("unexplained"), 0);
+  EXPECT_GT(doc.at("trees").at(0).at("killed").get<int>(), 0);
+  const auto equivalent = run_otg({"verify", "--family", "type4", "--mutants", "--mutant-filter", "1A.002:swap",
+                                   "--samples", "300", "--quiet", "--output", out.string()});
+  EXPECT_EQ(equivalent.status, 0) << equivalent.err;
+  EXPECT_NE(equivalent.err.find("equivalent: both edges of 1A.002"), std::string::npos) << equivalent.err;
+  // a shift of the brake's threshold by 1e-3 relative: no case of 300 lies in the band it moves
+  const auto survivor = run_otg({"verify", "--family", "type4", "--mutants", "--mutant-filter", "1A.005:shift+",
+                                 "--samples", "300", "--quiet", "--output", out.string()});
+  EXPECT_EQ(survivor.status, 1) << survivor.err;
+  EXPECT_NE(survivor.err.find("UNEXPLAINED"), std::string::npos) << survivor.err;
 }
 
 }  // namespace

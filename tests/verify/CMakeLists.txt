@@ -115,3 +115,20 @@ target_link_libraries(otg_type4_units_test PRIVATE otg::verify rapidcheck_gtest 
 target_compile_options(otg_type4_units_test PRIVATE -Wall -Wextra)
 gtest_discover_tests(otg_type4_units_test
   PROPERTIES ENVIRONMENT "RC_PARAMS=max_success=${OTG_PROPERTY_SAMPLES} seed=20261224 max_size=100")
+
+# The tree interpreter on family type4 (family functions included) against the generated code.
+add_executable(otg_type4_interpreter_test type4_interpreter_test.cpp)
+target_link_libraries(otg_type4_interpreter_test PRIVATE otg::verify otg_tree_interpreter GTest::gtest_main)
+target_compile_definitions(otg_type4_interpreter_test PRIVATE
+  OTG_TYPE4_TREES_DIR="${PROJECT_SOURCE_DIR}/trees/type4" OTG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(otg_type4_interpreter_test PRIVATE -Wall -Wextra)
+add_test(NAME type4_interpreter_differential COMMAND otg_type4_interpreter_test)
+set_tests_properties(type4_interpreter_differential PROPERTIES TIMEOUT 600)
+
+add_executable(otg_type4_mutants_test type4_mutants_test.cpp)
+target_link_libraries(otg_type4_mutants_test PRIVATE otg_verify_run GTest::gtest_main)
+target_compile_definitions(otg_type4_mutants_test PRIVATE
+  OTG_TYPE4_TREES_DIR="${PROJECT_SOURCE_DIR}/trees/type4" OTG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(otg_type4_mutants_test PRIVATE -Wall -Wextra)
+add_test(NAME type4_mutants COMMAND otg_type4_mutants_test)
+set_tests_properties(type4_mutants PROPERTIES TIMEOUT 600)

@@ -13,7 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "type2_family.hpp"
+#include "interpreter_compare.hpp"
+#include "families.hpp"
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 
@@ -22,6 +23,10 @@
 #include <otg/verify/type2_checks.hpp>
 
 namespace {
+
+using otg::verify::test::bits;
+using otg::verify::test::expect_same_tables;
+using otg::verify::test::segments;
 
 namespace t2 = otg::verify::type2;
 namespace gen = otg::gen::type2;
@@ -36,7 +41,6 @@ const InterpretedTrees& interpreted() {
   return t;
 }
 
-std::uint64_t bits(double x) { return std::bit_cast<std::uint64_t>(x); }
 
 // Every probe call, with the context's state at node calls.
 struct RecordingProbe {
@@ -52,39 +56,6 @@ struct RecordingProbe {
 std::vector<std::uint64_t> state(const Ctx& c) {
   return {bits(c.p), bits(c.v), bits(c.pt), bits(c.vt), bits(c.vmax), bits(c.amax),
           bits(c.t), bits(c.eps_p), bits(c.elapsed), bits(c.sign)};
-}
-
-std::vector<std::uint64_t> segments(const otg::DofTrajectory<double>& tr) {
-  std::vector<std::uint64_t> r;
-  for (int k = 0; k < tr.count; ++k) {
-    const auto& s = tr.segments[static_cast<std::size_t>(k)];
-    for (double x : {s.t0, s.p, s.v, s.a, s.j, s.duration}) r.push_back(bits(x));
-  }
-  return r;
-}
-
-template <class Generated>
-void expect_same_tables(const TreeInterpreter& t) {
-  EXPECT_STREQ(t.name, Generated::name);
-  EXPECT_STREQ(t.sha256, Generated::sha256) << "the generated header is stale";
-  EXPECT_EQ(t.computes, Generated::computes);
-  ASSERT_EQ(t.node_count, Generated::node_count);
-  ASSERT_EQ(t.edge_count, Generated::edge_count);
-  EXPECT_EQ(t.root, Generated::root);
-  for (int i = 0; i < t.node_count; ++i) {
-    EXPECT_STREQ(t.nodes[i].id, Generated::nodes[i].id);
-    EXPECT_STREQ(t.nodes[i].doc, Generated::nodes[i].doc);
-    EXPECT_STREQ(t.nodes[i].text, Generated::nodes[i].text);
-    EXPECT_EQ(t.nodes[i].is_leaf, Generated::nodes[i].is_leaf);
-    ASSERT_EQ(t.domain_size(i), Generated::domain_size(i));
-    for (int k = 0; k < t.domain_size(i); ++k) EXPECT_STREQ(t.domain_text(i, k), Generated::domain_text(i, k));
-  }
-  for (int k = 0; k < t.edge_count; ++k) {
-    EXPECT_EQ(t.edges[k].from, Generated::edges[k].from);
-    EXPECT_EQ(t.edges[k].to, Generated::edges[k].to);
-    EXPECT_EQ(t.edges[k].branch, Generated::edges[k].branch);
-    EXPECT_STREQ(t.edges[k].actions, Generated::edges[k].actions);
-  }
 }
 
 TEST(Interpreter, TablesEqualTheGeneratedOnes) {

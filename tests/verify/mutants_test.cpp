@@ -2,7 +2,7 @@
 // equivalence table, and a small run (one node's mutants on 300 cases; CI time stays small).
 #include <set>
 
-#include "type2_family.hpp"
+#include "families.hpp"
 #include <gtest/gtest.h>
 
 #include <mutants.hpp>

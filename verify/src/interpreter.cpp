@@ -1,8 +1,10 @@
 // Loading a validated tree into the interpreter (verify/include/otg/verify/interpreter.hpp):
-// expressions become postfix programs over the Context's members, with every name resolved here.
+// expressions become postfix programs over the Context's members, with every name resolved here
+// (variables, family functions, profiles: per family, below).
 #include <otg/verify/interpreter.hpp>
 
 #include <stdexcept>
+#include <type_traits>
 
 #include <otg/codegen/model.hpp>
 
@@ -10,13 +12,14 @@ namespace otg::verify {
 
 namespace {
 
-using interp::Instr;
 using interp::Op;
 
-using Member = double interp::Ctx::*;
+template <class F>
+using Member = double F::Ctx::*;
 
-Member context_member(const std::string& name) {
-  using C = interp::Ctx;
+// The context members that are tree variables, by family (family.json "variables").
+Member<Type2Family> context_member(Type2Family, const std::string& name) {
+  using C = Type2Family::Ctx;
   if (name == "p") return &C::p;
   if (name == "v") return &C::v;
   if (name == "pt") return &C::pt;
@@ -28,6 +31,62 @@ Member context_member(const std::string& name) {
   return nullptr;
 }
 
+Member<Type4Family> context_member(Type4Family, const std::string& name) {
+  using C = Type4Family::Ctx;
+  if (name == "p") return &C::p;
+  if (name == "v") return &C::v;
+  if (name == "a") return &C::a;
+  if (name == "pt") return &C::pt;
+  if (name == "vt") return &C::vt;
+  if (name == "vmax") return &C::vmax;
+  if (name == "amax") return &C::amax;
+  if (name == "jmax") return &C::jmax;
+  if (name == "t") return &C::t;
+  if (name == "eps_p") return &C::eps_p;
+  if (name == "eps_v") return &C::eps_v;
+  if (name == "eps_d") return &C::eps_d;
+  return nullptr;
+}
+
+// The family functions of the context (family.json "functions") with their arity; nullptr when
+// the context has none of that name. The Type II context implements none.
+interp::Function<Type2Family::Ctx> context_function(Type2Family, const std::string&, int& arity) {
+  arity = 0;
+  return nullptr;
+}
+
+interp::Function<Type4Family::Ctx> context_function(Type4Family, const std::string& name, int& arity) {
+  using C = Type4Family::Ctx;
+  using Fn = interp::Function<C>;
+  struct Entry {
+    const char* name;
+    int arity;
+    Fn fn;
+  };
+  static const Entry table[] = {
+      {"reach_dist", 1, [](const C& c, const double* x) { return c.reach_dist(x[0]); }},
+      {"change_dist", 2, [](const C& c, const double* x) { return c.change_dist(x[0], x[1]); }},
+      {"ramp_dist", 1, [](const C& c, const double* x) { return c.ramp_dist(x[0]); }},
+      {"turn_junction", 1, [](const C& c, const double* x) { return c.turn_junction(x[0]); }},
+      {"ramp_peak", 1, [](const C& c, const double* x) { return c.ramp_peak(x[0]); }},
+      {"ramp_first_peak", 1, [](const C& c, const double* x) { return c.ramp_first_peak(x[0]); }},
+      {"ramp_low", 1, [](const C& c, const double* x) { return c.ramp_low(x[0]); }},
+      {"dip_junction", 1, [](const C& c, const double* x) { return c.dip_junction(x[0]); }},
+      {"pair_time", 1, [](const C& c, const double* x) { return c.pair_time(x[0]); }},
+      {"cruise_dist", 1, [](const C& c, const double* x) { return c.cruise_dist(x[0]); }},
+  };
+  for (const Entry& e : table)
+    if (name == e.name) {
+      arity = e.arity;
+      return e.fn;
+    }
+  arity = 0;
+  return nullptr;
+}
+
+gen::type2::Profile profile_of(Type2Family, const std::string& name) { return type2_profile(name); }
+gen::type4::Profile profile_of(Type4Family, const std::string& name) { return type4_profile(name); }
+
 interp::Compare compare_of(codegen::CompareOp op) {
   switch (op) {
     case codegen::CompareOp::less: return interp::Compare::less;
@@ -38,9 +97,12 @@ interp::Compare compare_of(codegen::CompareOp op) {
   throw std::invalid_argument("unknown comparison operator");
 }
 
+template <class F>
 class Compiler {
  public:
-  Compiler(const codegen::Tree& tree, interp::Storage& s) : tree_(tree), s_(s) {}
+  using Instr = interp::Instr<typename F::Ctx>;
+
+  Compiler(const codegen::Tree& tree, interp::Storage<F>& s) : tree_(tree), s_(s) {}
 
   interp::Code compile(const codegen::Expr& e) {
     interp::Code c;
@@ -93,16 +155,17 @@ class Compiler {
         }
         Instr i;
         i.op = Op::variable;
-        i.variable = context_member(e.name);
+        i.variable = context_member(F{}, e.name);
         if (!i.variable)
-          throw std::invalid_argument(tree_.file + ": variable '" + e.name + "' is not a member of the Type II context");
+          throw std::invalid_argument(tree_.file + ": variable '" + e.name + "' is not a member of the " + F::name +
+                                      " context");
         need(base + 1);
         push(i);
         return;
       }
       case ExprKind::negate:
         emit(e.args.at(0), base);
-        push({Op::negate, 0, nullptr});
+        push(Instr{Op::negate});
         return;
       case ExprKind::binary: {
         emit(e.args.at(0), base);
@@ -115,7 +178,7 @@ class Compiler {
           case '/': op = Op::div; break;
           default: throw std::invalid_argument(tree_.file + ": unknown operator");
         }
-        push({op, 0, nullptr});
+        push(Instr{op});
         return;
       }
       case ExprKind::power: {
@@ -127,20 +190,31 @@ class Compiler {
           case 4: op = Op::pow4; break;
           default: throw std::invalid_argument(tree_.file + ": exponent outside 2..4");
         }
-        push({op, 0, nullptr});
+        push(Instr{op});
         return;
       }
       case ExprKind::call: {
-        Op op;
+        Instr i;
         std::size_t arity = 1;
-        if (e.name == "sqrt") op = Op::sqrt;
-        else if (e.name == "abs") op = Op::abs;
-        else if (e.name == "min") op = Op::min, arity = 2;
-        else if (e.name == "max") op = Op::max, arity = 2;
-        else throw std::invalid_argument(tree_.file + ": unknown function '" + e.name + "'");  // see reject_family_functions
+        if (e.name == "sqrt") i.op = Op::sqrt;
+        else if (e.name == "abs") i.op = Op::abs;
+        else if (e.name == "min") i.op = Op::min, arity = 2;
+        else if (e.name == "max") i.op = Op::max, arity = 2;
+        else {
+          // a family function (Type II: rejected before, reject_family_functions)
+          int n = 0;
+          i.op = Op::call;
+          i.function = context_function(F{}, e.name, n);
+          if (!i.function)
+            throw std::invalid_argument(tree_.file + ": unknown function '" + e.name + "': the " + F::name +
+                                        " context implements no such family function");
+          if (n > interp::kMaxArity) throw std::invalid_argument(tree_.file + ": too many arguments of '" + e.name + "'");
+          i.arity = n;
+          arity = static_cast<std::size_t>(n);
+        }
         if (e.args.size() != arity) throw std::invalid_argument(tree_.file + ": wrong arity of '" + e.name + "'");
         for (std::size_t k = 0; k < e.args.size(); ++k) emit(e.args[k], base + static_cast<int>(k));
-        push({op, 0, nullptr});
+        push(i);
         return;
       }
     }
@@ -148,7 +222,7 @@ class Compiler {
   }
 
   const codegen::Tree& tree_;
-  interp::Storage& s_;
+  interp::Storage<F>& s_;
   int inline_depth_ = 0;
 };
 
@@ -196,17 +270,27 @@ gen::type2::Profile type2_profile(const std::string& name) {
   throw std::invalid_argument("unknown Type II profile '" + name + "'");
 }
 
-TreeInterpreter::TreeInterpreter(const codegen::Family& family, const codegen::Tree& tree) {
-  if (family.name != "type2")
-    throw std::invalid_argument("the interpreter evaluates Type II trees, not family '" + family.name + "'");
+gen::type4::Profile type4_profile(const std::string& name) {
+  for (int k = 0; k < gen::type4::kProfileCount; ++k) {
+    const auto p = static_cast<gen::type4::Profile>(k);
+    if (name == gen::type4::profile_name(p)) return p;
+  }
+  throw std::invalid_argument("unknown Type IV profile '" + name + "'");
+}
+
+template <class F>
+BasicTreeInterpreter<F>::BasicTreeInterpreter(const codegen::Family& family, const codegen::Tree& tree) {
+  if (family.name != F::name)
+    throw std::invalid_argument(std::string("this interpreter evaluates the trees of family ") + F::name +
+                                ", not of family '" + family.name + "'");
   if (tree.root_index < 0 || !tree.computes_valid)
     throw std::invalid_argument(tree.file + ": the tree was not validated");
-  reject_family_functions(family, tree);
-  auto s = std::make_shared<interp::Storage>();
+  if constexpr (std::is_same_v<F, Type2Family>) reject_family_functions(family, tree);
+  auto s = std::make_shared<interp::Storage<F>>();
   s->name = tree.name;
   s->source = tree.file;
   s->sha256 = tree.sha256;
-  Compiler compiler(tree, *s);
+  Compiler<F> compiler(tree, *s);
 
   const std::vector<codegen::EdgeRef> edge_refs = codegen::edge_list(tree);
   for (const codegen::Node& n : tree.nodes) {
@@ -242,7 +326,7 @@ TreeInterpreter::TreeInterpreter(const codegen::Family& family, const codegen::T
     x.leaf = n.is_leaf();
     if (x.leaf) {
       x.profile_begin = static_cast<int>(s->profiles.size());
-      for (const std::string& p : n.leaf) s->profiles.push_back(type2_profile(p));
+      for (const std::string& p : n.leaf) s->profiles.push_back(profile_of(F{}, p));
       x.profile_count = static_cast<int>(n.leaf.size());
       x.domain_begin = static_cast<int>(s->domain.size());
       if (n.domain.size() != n.domain_texts.size())
@@ -277,7 +361,8 @@ TreeInterpreter::TreeInterpreter(const codegen::Family& family, const codegen::T
   storage_ = std::move(s);
 }
 
-InterpretedTrees InterpretedTrees::from(const codegen::Family& family) {
+template <class F>
+BasicInterpretedTrees<F> BasicInterpretedTrees<F>::from(const codegen::Family& family) {
   const codegen::Tree* found[4] = {nullptr, nullptr, nullptr, nullptr};
   for (const codegen::Tree& t : family.trees) {
     const auto k = static_cast<std::size_t>(t.computes);
@@ -288,8 +373,13 @@ InterpretedTrees InterpretedTrees::from(const codegen::Family& family) {
   static const char* const kinds[4] = {"t_min", "t_begin", "t_end", "profile"};
   for (std::size_t k = 0; k < 4; ++k)
     if (!found[k]) throw std::invalid_argument(family.file + ": no tree computes " + kinds[k]);
-  return {TreeInterpreter(family, *found[0]), TreeInterpreter(family, *found[1]),
-          TreeInterpreter(family, *found[2]), TreeInterpreter(family, *found[3])};
+  return {BasicTreeInterpreter<F>(family, *found[0]), BasicTreeInterpreter<F>(family, *found[1]),
+          BasicTreeInterpreter<F>(family, *found[2]), BasicTreeInterpreter<F>(family, *found[3])};
 }
+
+template class BasicTreeInterpreter<Type2Family>;
+template class BasicTreeInterpreter<Type4Family>;
+template struct BasicInterpretedTrees<Type2Family>;
+template struct BasicInterpretedTrees<Type4Family>;
 
 }  // namespace otg::verify

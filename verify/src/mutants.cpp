@@ -1,11 +1,13 @@
 #include "mutants.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <atomic>
 #include <chrono>
 #include <fstream>
 #include <mutex>
 #include <optional>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -15,7 +17,13 @@
 
 #include <otg/codegen/validate.hpp>
 #include <otg/verify/interpreter.hpp>
+#include <otg/verify/random_gen.hpp>
+#include <otg/verify/step2_times.hpp>
 #include <otg/verify/type2_boundary_checks.hpp>
+#include <otg/verify/type4_checks.hpp>
+#include <otg/verify/type4_step2_checks.hpp>
+
+#include "steering.hpp"
 
 #ifndef OTG_SOURCE_DIR
 #define OTG_SOURCE_DIR "."
@@ -26,6 +34,7 @@ namespace otg::verify::mutants {
 namespace {
 
 namespace t2 = type2;
+namespace t4 = type4;
 using codegen::Family;
 using codegen::Node;
 using codegen::Tree;
@@ -66,6 +75,11 @@ std::string shifted(const SplitPredicate& p, bool up) {
 }
 
 std::string code_span(const std::string& s) { return "`" + s + "`"; }
+
+std::string upper(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return s;
+}
 
 }  // namespace
 
@@ -193,11 +207,11 @@ std::map<std::string, std::string> read_equivalents(const std::filesystem::path&
   return r;
 }
 
-Options default_options() {
+Options default_options(const std::string& family) {
   Options o;
   o.source_root = OTG_SOURCE_DIR;
-  o.trees_dir = o.source_root / "trees" / "type2";
-  o.equivalents = o.source_root / "verify" / "MUTANTS.md";
+  o.trees_dir = o.source_root / "trees" / family;
+  o.equivalents = o.source_root / "verify" / (family == "type2" ? "MUTANTS.md" : "MUTANTS_" + upper(family) + ".md");
   return o;
 }
 
@@ -207,17 +221,6 @@ namespace {
 // Checks
 
 const char* const kCheckNames[] = {"step1_oracle", "step2_outside", "step2_inside", "boundary"};
-
-using WithTime = std::tuple<t2::Draw, int, double>;
-using SegmentCase = std::tuple<t2::Draw, int, double, double>;
-
-// The cases of `otg verify --seed S --samples N` (verify/src/run.cpp): check k draws case i from
-// the i-th split of Random(seed * 0x9E3779B97F4A7C15 + k + 1) with size i % 101.
-struct Cases {
-  std::vector<t2::Draw> step1;
-  std::vector<WithTime> outside, inside;
-  std::vector<SegmentCase> boundary;
-};
 
 template <class Case>
 std::vector<Case> draw(const rc::Gen<Case>& gen, std::uint64_t seed, std::uint64_t salt, std::uint64_t n) {
@@ -231,41 +234,49 @@ std::vector<Case> draw(const rc::Gen<Case>& gen, std::uint64_t seed, std::uint64
   return r;
 }
 
-Cases draw_cases(std::uint64_t seed, std::uint64_t n) {
-  Cases c;
-  const auto with_time = rc::gen::tuple(t2::problems(), t2::uniform_int(0, 7), t2::unit());
-  const auto segments = rc::gen::tuple(t2::problems(), t2::uniform_int(0, 7), t2::unit(),
-                                       rc::gen::element(1e-6, 1e-3, 1e-1));
-  c.step1 = draw<t2::Draw>(t2::problems(), seed, 1, n);
-  c.outside = draw<WithTime>(with_time, seed, 2, n);
-  c.inside = draw<WithTime>(with_time, seed, 3, n);
-  c.boundary = draw<SegmentCase>(segments, seed, 4, n);
-  return c;
-}
+// The cases of the four checks (step1_oracle, step2_outside, step2_inside, boundary), each list of
+// its own length: a problem; with a duration choice and u in [0, 1); and a relative segment.
+template <class Draw>
+struct CaseLists {
+  using WithTime = std::tuple<Draw, int, double>;
+  using SegmentCase = std::tuple<Draw, int, double, double>;
+  std::vector<Draw> step1;
+  std::vector<WithTime> outside, inside;
+  std::vector<SegmentCase> boundary;
 
-struct Outcome {
-  bool killed = false;
-  std::string check;        // the check that failed, or "domain" for a leaf-domain violation
-  std::string during;       // domain: the check that was running
-  std::uint64_t case_index = 0;
-  std::string message;
-  std::uint64_t cases_run = 0;  // cases evaluated (all checks) until the kill or the end
+  std::size_t size(int check) const {
+    return check == 0 ? step1.size() : check == 1 ? outside.size() : check == 2 ? inside.size() : boundary.size();
+  }
+  // the n drawn cases of each check (salts 1-4, as verify/src/run.cpp and type4_run.cpp)
+  void draw(const rc::Gen<Draw>& problems, const rc::Gen<int>& which, const rc::Gen<double>& u, std::uint64_t seed,
+            std::uint64_t n) {
+    const auto with_time = rc::gen::tuple(problems, which, u);
+    const auto segments = rc::gen::tuple(problems, which, u, rc::gen::element(1e-6, 1e-3, 1e-1));
+    step1 = mutants::draw<Draw>(problems, seed, 1, n);
+    outside = mutants::draw<WithTime>(with_time, seed, 2, n);
+    inside = mutants::draw<WithTime>(with_time, seed, 3, n);
+    boundary = mutants::draw<SegmentCase>(segments, seed, 4, n);
+  }
 };
 
-// Cases of each check on which the unmutated trees fail (they would kill every mutant; they are
-// reported by the baseline and left out of the mutant runs).
-using Excluded = std::vector<std::vector<bool>>;  // [check][case]
+// The checks of one family on an interpreted tree set. Case i of check k is the case of
+// `otg verify [--family F] --seed S --samples N` (verify/src/run.cpp, type4_run.cpp): drawn from
+// the i-th split of Random(seed * 0x9E3779B97F4A7C15 + k + 1) with size i % 101.
+struct Type2Checks {
+  using Trees = InterpretedTrees;
+  using Probes = DynamicProbes;
+  struct Cases : CaseLists<t2::Draw> {
+    nlohmann::json extra() const { return nlohmann::json::object(); }
+  };
 
-// Runs the checks in order on `trees`. A mutant run (all == nullptr) stops at the first failure
-// or leaf-domain violation on a case not excluded; the baseline run (all != nullptr) runs every
-// case and appends every failure to *all, marking it in `excluded`.
-// skip_step1: the step1_oracle check is not run (it does not evaluate tree 2).
-Outcome run_checks(const InterpretedTrees& trees, const Cases& cases, bool skip_step1, Excluded& excluded,
-                   std::vector<Outcome>* all) {
-  Outcome o;
-  DynamicProbes pr(trees);
-  auto body = [&](int check, std::uint64_t i) -> t2::Failure {
-    bool applicable = true;
+  static Cases draw_cases(std::uint64_t seed, std::uint64_t n, const Trees&) {
+    Cases c;
+    c.draw(t2::problems(), t2::uniform_int(0, 7), t2::unit(), seed, n);
+    return c;
+  }
+
+  static t2::Failure run(int check, const Cases& cases, std::uint64_t i, const Trees& trees, Probes& pr,
+                         bool& applicable) {
     switch (check) {
       case 0: return t2::check_step1(trees, cases.step1[i], pr);
       case 1: {
@@ -283,17 +294,209 @@ Outcome run_checks(const InterpretedTrees& trees, const Cases& cases, bool skip_
             pr, applicable);
       }
     }
+  }
+};
+
+// Type IV: the checks of type4_run.cpp without `precision` (it runs the generated trees in
+// cpp_bin_float_50, which the interpreter does not evaluate) and `sync` (otg::calculate, on the
+// generated trees). The drawn cases reach the rare parts of the trees (the ends of inoperative
+// intervals, the measure-zero thresholds) a few times in 10^5 or never, so the case lists also
+// hold, after the drawn ones:
+//  - constructed problems, a tenth of N per check: on the Step 1 trees' measure-zero thresholds
+//    and in the ramp families' narrow target bands (type4_step2_checks.hpp,
+//    step1_threshold_problem and step1_ramp_problem, the three kinds of each), and on tree 2's
+//    (threshold_problem), in turn, at the durations of step2_times.hpp;
+//  - steered problems: for every edge of the four trees that no drawn or constructed case takes,
+//    the case the steering of `otg verify` finds for it (verify/src/steering.hpp, budget 10^5
+//    evaluations per edge), when the trees are the generated ones (the steering traces those).
+struct Type4Checks {
+  using Trees = Type4InterpretedTrees;
+  using Probes = Type4DynamicProbes;
+  struct Cases : CaseLists<t4::Draw> {
+    std::uint64_t drawn = 0, constructed = 0, steered_step1 = 0, steered_tree2 = 0;
+    std::vector<std::string> never_hit;  // edges neither drawn, constructed nor steered cases take
+    bool steering = false;
+    nlohmann::json extra() const {
+      return {{"drawn_cases_per_check", drawn},
+              {"constructed_cases_per_check", constructed},
+              {"steering", steering},
+              {"steered_step1_cases", steered_step1},
+              {"steered_tree2_cases", steered_tree2},
+              {"edges_never_hit", never_hit}};
+    }
   };
-  const std::uint64_t n = cases.step1.size();
+
+  static constexpr std::uint64_t kSteeringBudget = 100000;
+
+  static Cases draw_cases(std::uint64_t seed, std::uint64_t n, const Trees& trees) {
+    Cases c;
+    c.draw(t4::problems(), uniform_int(0, kStep2Times), unit(), seed, n);
+    c.drawn = n;
+    // constructed
+    std::mt19937_64 rng(seed * 1000003 + 9);
+    std::uniform_real_distribution<double> u01(0, 1);
+    c.constructed = n / 10;
+    for (std::uint64_t i = 0; i < c.constructed; ++i) {
+      const int kind = static_cast<int>(i % 7);
+      const double sgn = u01(rng) < 0.5 ? 1.0 : -1.0;
+      t4::Draw d;
+      if (kind < 3) {
+        const double u[5] = {u01(rng), u01(rng), u01(rng), u01(rng), u01(rng)};
+        d = t4::step1_threshold_problem(u, kind, sgn);
+      } else if (kind < 6) {
+        const double u[7] = {u01(rng), u01(rng), u01(rng), u01(rng), u01(rng), u01(rng), u01(rng)};
+        d = t4::step1_ramp_problem(u, kind - 3, sgn);
+      } else {
+        const double u[5] = {u01(rng), u01(rng), u01(rng), u01(rng), u01(rng)};
+        d = t4::threshold_problem(u, sgn);
+      }
+      const int which = static_cast<int>(i / 7 % kStep2Times);
+      const double u = u01(rng);
+      c.step1.push_back(d);
+      c.outside.emplace_back(d, which, u);
+      c.inside.emplace_back(d, which, u);
+      c.boundary.emplace_back(d, which, u, i % 2 == 0 ? 1e-6 : 1e-3);
+    }
+    // steered: the edges of the generated trees (the same as the interpreted ones when the
+    // hashes agree) that no case above takes
+    const otg::type4::GeneratedTrees generated;
+    c.steering = std::string(trees.t1a.sha256) == gen::type4::Tree1A::sha256 &&
+                 std::string(trees.t1b.sha256) == gen::type4::Tree1B::sha256 &&
+                 std::string(trees.t1c.sha256) == gen::type4::Tree1C::sha256 &&
+                 std::string(trees.t2.sha256) == gen::type4::Tree2::sha256;
+    if (!c.steering) return c;
+    t4::Probes probes;
+    const NoProbe none;
+    for (const t4::Draw& d : c.step1) (void)otg::type4::step1(generated, t4::problem(d), probes.t1a, probes.t1b, probes.t1c);
+    auto tree2 = [&](const t4::Draw& d, int which, double u) {
+      const auto q = t4::problem(d);
+      const auto r = otg::type4::step1(generated, q, none, none, none);
+      if (r.status != Status::ok) return;
+      DofTrajectory<double> tr;
+      gen::type4::Profile prof{};
+      (void)otg::type4::step2(generated, q, step2_time(r, which, u, otg::time_precision(q)), tr, prof, probes.t2);
+    };
+    for (const auto& x : c.outside) tree2(std::get<0>(x), std::get<1>(x), std::get<2>(x));
+    const auto s1 = steering::steer_type4(probes, seed, kSteeringBudget, [&](const t4::Draw& d) {
+      c.step1.push_back(d);
+      c.outside.emplace_back(d, 0, 0.5);
+      c.inside.emplace_back(d, 0, 0.5);
+      c.boundary.emplace_back(d, 0, 0.5, 1e-3);
+      ++c.steered_step1;
+      return std::optional<std::string>();
+    });
+    const auto s2 = steering::steer_tree2(probes, seed, kSteeringBudget, [&](const t4::Draw& d, int which, double u) {
+      c.outside.emplace_back(d, which, u);
+      c.boundary.emplace_back(d, which, u, 1e-6);
+      ++c.steered_tree2;
+      return std::optional<std::string>();
+    });
+    for (const auto* list : {&s1, &s2})
+      for (const auto& o : *list)
+        if (!o.hit) c.never_hit.push_back(o.tree + ": " + o.edge);
+    return c;
+  }
+
+  static t4::Failure run(int check, const Cases& cases, std::uint64_t i, const Trees& trees, Probes& pr,
+                         bool& applicable) {
+    t4::Step2Stats s2;
+    switch (check) {
+      case 0: {
+        t4::Step1Stats s1;
+        return t4::check_step1(trees, cases.step1[i], pr, s1, applicable);
+      }
+      case 1: {
+        const auto& x = cases.outside[i];
+        return t4::check_step2_outside(trees, std::get<0>(x), std::get<1>(x), std::get<2>(x), pr, s2, applicable);
+      }
+      case 2: {
+        const auto& x = cases.inside[i];
+        return t4::check_step2_inside(trees, std::get<0>(x), std::get<2>(x), pr, s2, applicable);
+      }
+      default: {
+        const auto& x = cases.boundary[i];
+        return t4::check_boundary(
+            trees, t4::boundary_case(trees, std::get<0>(x), std::get<1>(x), std::get<2>(x), std::get<3>(x)),
+            pr, applicable);
+      }
+    }
+  }
+};
+
+struct Outcome {
+  bool killed = false;
+  std::string check;        // the check that failed, or "domain" for a leaf-domain violation
+  std::string during;       // domain: the check that was running
+  std::uint64_t case_index = 0;
+  std::string message;
+  std::uint64_t cases_run = 0;  // cases evaluated (all checks) until the kill or the end
+};
+
+// Cases of each check on which the unmutated trees fail (they would kill every mutant; they are
+// reported by the baseline and left out of the mutant runs).
+using Excluded = std::vector<std::vector<bool>>;  // [check][case]
+
+// The nodes the unmutated trees' evaluations reach on each case of each check, as one bit per node
+// of the four trees (t1a's nodes first, then t1b, t1c, t2: Visits::base). A mutant of node N
+// evaluates every case whose evaluations do not reach N exactly as the unmutated trees do (the
+// evaluations and the checks are deterministic), so it runs only the cases that reach N: the
+// same verdicts as running all of them, in a fraction of the time.
+struct Visits {
+  int words = 0;
+  int base[4] = {0, 0, 0, 0};
+  std::vector<std::uint64_t> bits;  // [check][case][word]
+  std::uint64_t cases = 0;
+
+  template <class Trees>
+  Visits(const Trees& t, std::uint64_t n) : cases(n) {
+    base[1] = t.t1a.node_count;
+    base[2] = base[1] + t.t1b.node_count;
+    base[3] = base[2] + t.t1c.node_count;
+    words = (base[3] + t.t2.node_count + 63) / 64;
+    bits.assign(static_cast<std::size_t>(4 * n * static_cast<std::uint64_t>(words)), 0);
+  }
+  std::uint64_t* at(int check, std::uint64_t i) {
+    return bits.data() + (static_cast<std::uint64_t>(check) * cases + i) * static_cast<std::uint64_t>(words);
+  }
+  bool reached(int check, std::uint64_t i, int bit) const {
+    const std::uint64_t w = (static_cast<std::uint64_t>(check) * cases + i) * static_cast<std::uint64_t>(words);
+    return (bits[static_cast<std::size_t>(w + static_cast<std::uint64_t>(bit >> 6))] >> (bit & 63)) & 1u;
+  }
+};
+
+// Runs the checks in order on `trees`. A mutant run (all == nullptr) stops at the first failure
+// or leaf-domain violation on a case not excluded; the baseline run (all != nullptr) runs every
+// case and appends every failure to *all, marking it in `excluded`. A case the check discards
+// (applicable false) fails nothing.
+// skip_step1: the step1_oracle check is not run (it does not evaluate tree 2).
+// The baseline run records the nodes reached per case in `visits` (its trees' visit pointers are
+// set here); a mutant run of node bit `node_bit` (Visits) runs only the cases that reach it.
+template <class C>
+Outcome run_checks(const typename C::Trees& trees_in, const typename C::Cases& cases, bool skip_step1,
+                   Excluded& excluded, std::vector<Outcome>* all, Visits& visits, int node_bit = -1) {
+  Outcome o;
+  typename C::Trees trees = trees_in;  // (shares the interpreted storage; owns the visit pointers)
+  typename C::Probes pr(trees);
   std::uint64_t violations = 0;
   for (int check = 0; check < 4; ++check) {
     if (check == 0 && skip_step1) continue;
+    const std::uint64_t n = cases.size(check);
     for (std::uint64_t i = 0; i < n; ++i) {
       if (!all && excluded[static_cast<std::size_t>(check)][i]) continue;
+      if (!all && node_bit >= 0 && !visits.reached(check, i, node_bit)) continue;
+      if (all) {
+        std::uint64_t* v = visits.at(check, i);
+        int k = 0;
+        for (auto* t : {&trees.t1a, &trees.t1b, &trees.t1c, &trees.t2}) {
+          t->visits = v;
+          t->visit_base = visits.base[k++];
+        }
+      }
       ++o.cases_run;
-      const auto f = body(check, i);
+      bool applicable = true;
+      const auto f = C::run(check, cases, i, trees, pr, applicable);
       Outcome x;
-      if (f) {
+      if (f && applicable) {
         x.killed = true;
         x.check = kCheckNames[check];
         x.case_index = i;
@@ -325,25 +528,21 @@ struct Result {
   std::vector<std::string> diagnostics;
 };
 
-}  // namespace
-
-nlohmann::json run(const Options& o) {
-  codegen::Diagnostics diags;
-  const Family family = codegen::load_checked_family(o.trees_dir, o.source_root, diags);
-  if (!diags.empty()) {
-    std::string m = "the family " + o.trees_dir.string() + " does not validate:";
-    for (const auto& d : diags) m += "\n  " + d.to_string();
-    throw std::runtime_error(m);
-  }
+template <class C>
+nlohmann::json run_family(const Options& o, const Family& family) {
+  using Trees = typename C::Trees;
   const auto equivalents = read_equivalents(o.equivalents);
-  const Cases cases = draw_cases(o.seed, o.samples);
   const auto start = std::chrono::steady_clock::now();
+  const Trees original = Trees::from(family);
+  const typename C::Cases cases = C::draw_cases(o.seed, o.samples, original);
+  std::uint64_t most = 0;
+  for (int k = 0; k < 4; ++k) most = std::max<std::uint64_t>(most, cases.size(k));
 
   // baseline: the unmutated family, interpreted, on every case
-  const InterpretedTrees original = InterpretedTrees::from(family);
-  Excluded excluded(4, std::vector<bool>(static_cast<std::size_t>(o.samples), false));
+  Excluded excluded(4, std::vector<bool>(static_cast<std::size_t>(most), false));
   std::vector<Outcome> baseline_failures;
-  const Outcome baseline = run_checks(original, cases, false, excluded, &baseline_failures);
+  Visits visits(original, most);
+  const Outcome baseline = run_checks<C>(original, cases, false, excluded, &baseline_failures, visits);
 
   std::vector<Mutant> all = enumerate(family);
   std::vector<Mutant> selected;
@@ -352,7 +551,7 @@ nlohmann::json run(const Options& o) {
 
   // apply and validate (cheap, sequential), then run the valid ones on the workers
   std::vector<Result> results(selected.size());
-  std::vector<std::optional<InterpretedTrees>> mutated(selected.size());
+  std::vector<std::optional<Trees>> mutated(selected.size());
   for (std::size_t k = 0; k < selected.size(); ++k) {
     codegen::Diagnostics d;
     const Family f = apply(family, selected[k], d);
@@ -361,7 +560,7 @@ nlohmann::json run(const Options& o) {
       for (const auto& x : d) results[k].diagnostics.push_back(x.to_string());
       continue;
     }
-    mutated[k] = InterpretedTrees::from(f);
+    mutated[k] = Trees::from(f);
   }
   std::atomic<std::size_t> next{0};
   std::atomic<std::size_t> done{0};
@@ -370,7 +569,11 @@ nlohmann::json run(const Options& o) {
     for (std::size_t k; (k = next++) < selected.size();) {
       if (mutated[k]) {
         const bool tree2 = mutated[k]->t2.name == selected[k].tree;
-        results[k].outcome = run_checks(*mutated[k], cases, tree2, excluded, nullptr);
+        const Trees& t = *mutated[k];
+        const int which = t.t1a.name == selected[k].tree ? 0 : t.t1b.name == selected[k].tree ? 1
+                        : t.t1c.name == selected[k].tree ? 2 : 3;
+        results[k].outcome = run_checks<C>(t, cases, tree2, excluded, nullptr, visits,
+                                           o.skip_unreached ? visits.base[which] + selected[k].node_index : -1);
         results[k].status = results[k].outcome.killed ? "killed" : "survived";
       }
       const std::size_t d = ++done;
@@ -463,6 +666,7 @@ nlohmann::json run(const Options& o) {
           {"family", family.name},
           {"seed", o.seed},
           {"samples_per_check", o.samples},
+          {"cases", cases.extra()},
           {"filter", o.filter},
           {"checks", kCheckNames},
           {"equivalents_file", o.equivalents.generic_string()},
@@ -473,6 +677,22 @@ nlohmann::json run(const Options& o) {
           {"unexplained", unexplained},
           {"stale_equivalents", stale},
           {"unknown_equivalents", unknown}};
+}
+
+}  // namespace
+
+nlohmann::json run(const Options& o) {
+  codegen::Diagnostics diags;
+  const Family family = codegen::load_checked_family(o.trees_dir, o.source_root, diags);
+  if (!diags.empty()) {
+    std::string m = "the family " + o.trees_dir.string() + " does not validate:";
+    for (const auto& d : diags) m += "\n  " + d.to_string();
+    throw std::runtime_error(m);
+  }
+  if (family.name == "type2") return run_family<Type2Checks>(o, family);
+  if (family.name == "type4") return run_family<Type4Checks>(o, family);
+  throw std::runtime_error(o.trees_dir.string() + ": mutation testing has no checks for the family '" + family.name +
+                           "' (type2, type4)");
 }
 
 bool passed(const nlohmann::json& r) {

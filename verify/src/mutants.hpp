@@ -54,18 +54,22 @@ codegen::Family apply(const codegen::Family& family, const Mutant& m, codegen::D
 std::map<std::string, std::string> read_equivalents(const std::filesystem::path& file);
 
 struct Options {
-  std::filesystem::path trees_dir;    // the family's folder, e.g. trees/type2
+  std::filesystem::path trees_dir;    // the family's folder, e.g. trees/type2 (type2 or type4)
   std::filesystem::path source_root;  // for display paths
   std::filesystem::path equivalents;  // verify/MUTANTS.md
   std::uint64_t samples = 2000;       // cases per check
   std::uint64_t seed = 1;
   std::string filter;                 // run only mutants whose id starts with this ("" = all)
   unsigned jobs = 0;                  // worker threads; 0 = hardware concurrency
+  // a mutant runs only the cases on which the unmutated trees reach its node (the others give
+  // the unmutated result); false runs every case (the same verdicts, slower: the tests compare)
+  bool skip_unreached = true;
   std::function<void(const std::string&)> progress;  // may be empty; called from one thread at a time
 };
 
-// Defaults for this source tree: trees/type2, verify/MUTANTS.md.
-Options default_options();
+// Defaults for this source tree and a family: trees/<family> and its equivalence table,
+// verify/MUTANTS.md for type2, verify/MUTANTS_TYPE4.md for type4.
+Options default_options(const std::string& family = "type2");
 
 // Loads the family, runs the baseline (the unmutated trees, interpreted) and every selected mutant,
 // and returns the result document (format otg-mutants-result/1). Throws std::runtime_error when

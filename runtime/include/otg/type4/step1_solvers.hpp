@@ -152,9 +152,19 @@ bool solve_ramp(const Context<T>& c, const Shape& sh, const T& after, T& time) {
   }, time);
 }
 
-// Zero: cruise at s1 vmax between the two halves.
+// Zero: cruise at s1 vmax between the two halves. The name fixes the halves' shapes as it does
+// for the junction profiles (the trees decide them, e.g. 1A.030-032): a half 1 that is a
+// trapezoid at vmax where vmax >= v_trap1 (its peak reaches amax), half 2 where
+// vmax - vt >= amax^2 / jmax. Within the velocity precision of a threshold both names are the
+// one profile whose hold is 0.
 template <class T>
-bool solve_cruise(const Frame<T>& f, const T& after, T& time) {
+bool solve_cruise(const Frame<T>& f, const Shape& sh, const T& after, T& time) {
+  const T v_trap1 = f.v + (f.amax * f.amax - f.a * f.a / 2) / f.jmax;
+  const T v_trap2 = f.vt + f.amax * f.amax / f.jmax;
+  auto named = [&f](bool trap, const T& threshold) {
+    return trap ? !(f.vmax < threshold - f.eps_v) : !(f.vmax > threshold + f.eps_v);
+  };
+  if (!named(sh.trap1, v_trap1) || !named(sh.trap2, v_trap2)) return false;
   const Half<T> h1 = half(f.v, f.a, f.vmax, f.amax, f.jmax, f.vtol);
   const Half<T> h2 = half_after(f.v, f.a, f.vmax, f.vt, f.amax, f.jmax, f.vtol);
   T tc = (f.d - h1.dist - h2.dist) / f.vmax;
@@ -174,7 +184,7 @@ bool solve_time(Profile prof, const Context<T>& c, const T& after, T& time) {
   if (sh.ramp) return solve_ramp(c, sh, after, time);
   const Frame<T> f =
       Frame<T>::make(sh.s1, c.v, c.a, c.vt, T(c.pt - c.p), c.vmax, c.amax, c.jmax, c.eps_p, c.eps_v);
-  if (sh.zero) return solve_cruise(f, after, time);
+  if (sh.zero) return solve_cruise(f, sh, after, time);
   return solve_junction(f, sh, after, time, c.eps_d);
 }
 

@@ -1,12 +1,15 @@
 // A tree interpreter with exactly the semantics of the code otg-codegen generates
-// (codegen/src/emit_cpp.cpp, contract in runtime/include/otg/tree_support.hpp), for Type II trees
-// on otg::type2::Context<double>. It lets the verifier run the runtime's steps and the checks on
-// trees that were never compiled: mutated copies of the JSON trees (verify/src/mutants.hpp).
+// (codegen/src/emit_cpp.cpp, contract in runtime/include/otg/tree_support.hpp), for the trees of
+// family type2 on otg::type2::Context<double> and of family type4 on otg::type4::Context<double>
+// (the family functions of trees/type4/family.json included: the context's const members). It
+// lets the verifier run the runtime's steps and the checks on trees that were never compiled:
+// mutated copies of the JSON trees (verify/src/mutants.hpp).
 //
 // Semantics, identical to the generated code (checked bitwise by tests/verify/interpreter_test.cpp):
 //  - variables are the Context's members of the same name (resolved once, at load time);
 //    derived quantities are evaluated on the current context wherever they are used (they are
 //    inlined into the expressions that use them);
+//  - a family function call f(x, y) evaluates its arguments and calls c.f(x, y);
 //  - arithmetic in double, in the generated order: a literal N is double(N), a literal N/D is
 //    double(N) / double(D); x^2 = x*x, x^3 = x*x*x, x^4 = (x*x)*(x*x); sqrt and abs are std::;
 //    min(x, y) = y < x ? y : x, max(x, y) = x < y ? y : x (otg::fn);
@@ -28,8 +31,10 @@
 #include <vector>
 
 #include <otg/generated/type2/profiles.hpp>
+#include <otg/generated/type4/profiles.hpp>
 #include <otg/tree_support.hpp>
 #include <otg/type2/context.hpp>
+#include <otg/type4/context.hpp>
 
 namespace otg::codegen {
 struct Family;
@@ -38,17 +43,35 @@ struct Tree;
 
 namespace otg::verify {
 
+// The families the interpreter evaluates: their context in double and their profile enum.
+struct Type2Family {
+  using Ctx = otg::type2::Context<double>;
+  using Profile = gen::type2::Profile;
+  static constexpr const char* name = "type2";
+};
+struct Type4Family {
+  using Ctx = otg::type4::Context<double>;
+  using Profile = gen::type4::Profile;
+  static constexpr const char* name = "type4";
+};
+
 namespace interp {
 
-enum class Op : std::uint8_t { constant, variable, negate, add, sub, mul, div, pow2, pow3, pow4, sqrt, abs, min, max };
+enum class Op : std::uint8_t { constant, variable, negate, add, sub, mul, div, pow2, pow3, pow4, sqrt, abs, min, max, call };
 
-using Ctx = otg::type2::Context<double>;
+// A family function of the context, called on its arguments (at most kMaxArity).
+template <class Ctx>
+using Function = double (*)(const Ctx&, const double* args);
+inline constexpr int kMaxArity = 4;
 
 // One instruction of a postfix program.
+template <class Ctx>
 struct Instr {
   Op op = Op::constant;
-  double value = 0;              // constant
+  double value = 0;                 // constant
   double Ctx::*variable = nullptr;  // variable
+  Function<Ctx> function = nullptr;  // call
+  int arity = 0;                     // call
 };
 
 // A postfix program: instructions [begin, end) of the tree's code vector.
@@ -65,6 +88,7 @@ struct Predicate {
 
 struct Action {
   bool negate = false;
+  // phase (the two programs)
   Code u, duration;  // phase
 };
 
@@ -83,23 +107,25 @@ struct Node {
 };
 
 // Everything the interpreter points into; shared between copies, never modified after loading.
+template <class F>
 struct Storage {
   std::string name, source, sha256;
   std::vector<std::string> node_ids, node_docs, node_texts, edge_actions, domain_texts;
   std::vector<otg::NodeInfo> node_info;
   std::vector<otg::EdgeInfo> edge_info;
-  std::vector<Instr> code;
+  std::vector<Instr<typename F::Ctx>> code;
   std::vector<Node> nodes;
   std::vector<Action> actions;
   std::vector<Predicate> domain;
-  std::vector<gen::type2::Profile> profiles;
+  std::vector<typename F::Profile> profiles;
   int max_stack = 0;
 };
 
 // Postfix evaluation; the stack depth was bounded at load time (kMaxStack).
 inline constexpr int kMaxStack = 64;
 
-inline double run(const Instr* ip, const Instr* end, const Ctx& c) {
+template <class Ctx>
+double run(const Instr<Ctx>* ip, const Instr<Ctx>* end, const Ctx& c) {
   double st[kMaxStack];
   int sp = 0;
   for (; ip != end; ++ip) {
@@ -118,6 +144,11 @@ inline double run(const Instr* ip, const Instr* end, const Ctx& c) {
       case Op::abs: st[sp - 1] = otg::fn::abs<double>(st[sp - 1]); break;
       case Op::min: --sp; st[sp - 1] = otg::fn::min<double>(st[sp - 1], st[sp]); break;
       case Op::max: --sp; st[sp - 1] = otg::fn::max<double>(st[sp - 1], st[sp]); break;
+      case Op::call:
+        sp -= ip->arity;
+        st[sp] = ip->function(c, st + sp);
+        ++sp;
+        break;
     }
   }
   return st[0];
@@ -139,17 +170,21 @@ inline bool is_less(Compare op) { return op == Compare::less || op == Compare::l
 
 // The profile of a profile name ("None" included); throws std::invalid_argument when unknown.
 gen::type2::Profile type2_profile(const std::string& name);
+gen::type4::Profile type4_profile(const std::string& name);
 
-class TreeInterpreter {
+template <class F>
+class BasicTreeInterpreter {
  public:
-  using Profile = gen::type2::Profile;
-  using Ctx = interp::Ctx;
+  using Family = F;
+  using Profile = typename F::Profile;
+  using Ctx = typename F::Ctx;
 
-  // `tree` must belong to `family` and both must have passed otg::codegen validation
-  // (load_checked_family, or validate_family without diagnostics). Throws std::invalid_argument
-  // for what the Type II context cannot evaluate (a variable it does not have, an unknown
-  // profile or function, a call of a family function: family.json "functions").
-  TreeInterpreter(const codegen::Family& family, const codegen::Tree& tree);
+  // `tree` must belong to `family` (of the family F) and both must have passed otg::codegen
+  // validation (load_checked_family, or validate_family without diagnostics). Throws
+  // std::invalid_argument for what the context cannot evaluate (a variable it does not have, an
+  // unknown profile or function; for Type II, any call of a family function: family.json
+  // "functions", which its context does not implement).
+  BasicTreeInterpreter(const codegen::Family& family, const codegen::Tree& tree);
 
   // The generated structs' interface.
   const char* name = "";
@@ -160,12 +195,23 @@ class TreeInterpreter {
   const otg::NodeInfo* nodes = nullptr;
   const otg::EdgeInfo* edges = nullptr;
 
+  // Optional record of the nodes evaluations reach (every evaluation, whatever the probe): bit
+  // visit_base + node of the words at `visits` is set. nullptr: nothing is recorded. The mutation
+  // test records the unmutated trees' visits per case: a mutant of a node can change the outcome
+  // of a case only where an evaluation reaches that node (evaluations are deterministic).
+  std::uint64_t* visits = nullptr;
+  int visit_base = 0;
+
   template <class Probe>
   otg::LeafRef<Profile> evaluate(Ctx& c, Probe& probe) const {
-    const interp::Storage& s = *storage_;
-    const interp::Instr* code = s.code.data();
+    const interp::Storage<F>& s = *storage_;
+    const interp::Instr<Ctx>* code = s.code.data();
     int i = root;
     for (;;) {
+      if (visits) {
+        const int bit = visit_base + i;
+        visits[bit >> 6] |= std::uint64_t{1} << (bit & 63);
+      }
       probe.node(i, c);
       const interp::Node& n = s.nodes[static_cast<std::size_t>(i)];
       if (n.leaf) {
@@ -211,9 +257,9 @@ class TreeInterpreter {
   // (otg::holds_within), or -1 when all hold (and for decision nodes).
   int violated_domain(int node, const Ctx& c, double tol) const {
     if (node < 0 || node >= node_count) return -1;
-    const interp::Storage& s = *storage_;
+    const interp::Storage<F>& s = *storage_;
     const interp::Node& n = s.nodes[static_cast<std::size_t>(node)];
-    const interp::Instr* code = s.code.data();
+    const interp::Instr<Ctx>* code = s.code.data();
     for (int k = n.domain_begin; k < n.domain_end; ++k) {
       const interp::Predicate& p = s.domain[static_cast<std::size_t>(k)];
       const double l = interp::run(code + p.lhs.begin, code + p.lhs.end, c);
@@ -228,31 +274,43 @@ class TreeInterpreter {
     if (node < 0 || node >= node_count) return 0;
     const interp::Node& n = storage_->nodes[static_cast<std::size_t>(node)];
     if (n.leaf) return 0;
-    const interp::Instr* code = storage_->code.data();
+    const interp::Instr<Ctx>* code = storage_->code.data();
     return interp::run(code + n.predicate.lhs.begin, code + n.predicate.lhs.end, c) -
            interp::run(code + n.predicate.rhs.begin, code + n.predicate.rhs.end, c);
   }
 
  private:
-  std::shared_ptr<const interp::Storage> storage_;
+  std::shared_ptr<const interp::Storage<F>> storage_;
 };
 
-// The four Type II trees of a validated family as a tree set (runtime/include/otg/type2/steps.hpp):
-// t1a computes t_min, t1b t_begin, t1c t_end, t2 the profile. Throws std::invalid_argument when
-// the family does not have exactly one tree of each kind.
-struct InterpretedTrees {
-  TreeInterpreter t1a, t1b, t1c, t2;
+using TreeInterpreter = BasicTreeInterpreter<Type2Family>;
+using Type4TreeInterpreter = BasicTreeInterpreter<Type4Family>;
+extern template class BasicTreeInterpreter<Type2Family>;
+extern template class BasicTreeInterpreter<Type4Family>;
 
-  static InterpretedTrees from(const codegen::Family& family);
+// The four trees of a validated family as a tree set (runtime/include/otg/type2/steps.hpp,
+// type4/steps.hpp): t1a computes t_min, t1b t_begin, t1c t_end, t2 the profile. Throws
+// std::invalid_argument when the family does not have exactly one tree of each kind.
+template <class F>
+struct BasicInterpretedTrees {
+  BasicTreeInterpreter<F> t1a, t1b, t1c, t2;
+
+  static BasicInterpretedTrees from(const codegen::Family& family);
 };
+
+using InterpretedTrees = BasicInterpretedTrees<Type2Family>;
+using Type4InterpretedTrees = BasicInterpretedTrees<Type4Family>;
+extern template struct BasicInterpretedTrees<Type2Family>;
+extern template struct BasicInterpretedTrees<Type4Family>;
 
 // The verifier's probe for an interpreted tree: counts every edge and leaf hit and checks the leaf
 // domains (the dynamic counterpart of CoverageProbe, probes.hpp; vectors sized by the tree).
+template <class F>
 class DynamicCoverageProbe {
-  const TreeInterpreter* tree_;
+  const BasicTreeInterpreter<F>* tree_;
 
  public:
-  explicit DynamicCoverageProbe(const TreeInterpreter& tree)
+  explicit DynamicCoverageProbe(const BasicTreeInterpreter<F>& tree)
       : tree_(&tree),
         edges(static_cast<std::size_t>(tree.edge_count), 0),
         leaves(static_cast<std::size_t>(tree.node_count), 0) {}
@@ -264,7 +322,7 @@ class DynamicCoverageProbe {
   std::uint64_t domain_violation_count = 0;
   double domain_tol = 1e-9;
 
-  void node(int i, const interp::Ctx& c) {
+  void node(int i, const typename F::Ctx& c) {
     if (!tree_->nodes[i].is_leaf) return;
     ++domain_checks;
     const int bad = tree_->violated_domain(i, c, domain_tol);
@@ -277,13 +335,14 @@ class DynamicCoverageProbe {
   void edge(int k) { ++edges[static_cast<std::size_t>(k)]; }
   void leaf(int i) { ++leaves[static_cast<std::size_t>(i)]; }
 
-  const TreeInterpreter& tree() const { return *tree_; }
+  const BasicTreeInterpreter<F>& tree() const { return *tree_; }
 };
 
-// Probes for an InterpretedTrees set, in the shape the checks expect (members t1a .. t2).
-struct DynamicProbes {
-  explicit DynamicProbes(const InterpretedTrees& t) : t1a(t.t1a), t1b(t.t1b), t1c(t.t1c), t2(t.t2) {}
-  DynamicCoverageProbe t1a, t1b, t1c, t2;
+// Probes for an interpreted tree set, in the shape the checks expect (members t1a .. t2).
+template <class F>
+struct BasicDynamicProbes {
+  explicit BasicDynamicProbes(const BasicInterpretedTrees<F>& t) : t1a(t.t1a), t1b(t.t1b), t1c(t.t1c), t2(t.t2) {}
+  DynamicCoverageProbe<F> t1a, t1b, t1c, t2;
 
   std::uint64_t domain_violation_count() const {
     return t1a.domain_violation_count + t1b.domain_violation_count + t1c.domain_violation_count +
@@ -291,10 +350,13 @@ struct DynamicProbes {
   }
   // The first violation recorded, "" when none.
   std::string first_domain_violation() const {
-    for (const DynamicCoverageProbe* p : {&t1a, &t1b, &t1c, &t2})
+    for (const DynamicCoverageProbe<F>* p : {&t1a, &t1b, &t1c, &t2})
       if (!p->domain_violations.empty()) return p->domain_violations.front();
     return "";
   }
 };
+
+using DynamicProbes = BasicDynamicProbes<Type2Family>;
+using Type4DynamicProbes = BasicDynamicProbes<Type4Family>;
 
 }  // namespace otg::verify

@@ -1,0 +1,105 @@
+// Mutation testing of the Type IV trees (verify/src/mutants.hpp, verify/MUTANTS_TYPE4.md): the
+// equivalence table names real mutants, each a swap of two edges with the same target; running
+// only the cases that reach a mutant's node gives the verdicts of running every case; the case
+// lists hold the constructed problems; and the mutants of the cruise leaves (a leaf's profile
+// names the halves' shapes, which the cruise solver once ignored) are killed.
+#include <map>
+#include <set>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "families.hpp"
+
+#include <otg/codegen/model.hpp>
+
+#include <mutants.hpp>
+
+namespace {
+
+namespace m = otg::verify::mutants;
+
+const otg::codegen::Family& family() { return otg::verify::test::type4_family(); }
+
+m::Options options(const std::string& filter, std::uint64_t samples) {
+  auto o = m::default_options("type4");
+  o.samples = samples;
+  o.filter = filter;
+  return o;
+}
+
+TEST(Type4Mutants, DefaultsAreTheFamilysFiles) {
+  const auto o = m::default_options("type4");
+  EXPECT_EQ(o.trees_dir.filename(), "type4");
+  EXPECT_EQ(o.equivalents.filename(), "MUTANTS_TYPE4.md");
+}
+
+TEST(Type4Mutants, EquivalentsAreSwapsOfEdgesWithOneTarget) {
+  const auto table = m::read_equivalents(m::default_options("type4").equivalents);
+  EXPECT_GE(table.size(), 16u);
+  std::map<std::string, const m::Mutant*> by_id;
+  const auto all = m::enumerate(family());
+  for (const auto& mu : all) by_id[mu.id] = &mu;
+  for (const auto& [id, reason] : table) {
+    ASSERT_TRUE(by_id.count(id)) << "table entry " << id << " is no mutant";
+    const m::Mutant& mu = *by_id[id];
+    ASSERT_EQ(mu.kind, m::Kind::swap) << id;
+    const auto& n = family().trees[static_cast<std::size_t>(mu.tree_index)].nodes[static_cast<std::size_t>(mu.node_index)];
+    EXPECT_EQ(n.then_edge.to, n.else_edge.to) << id;
+    EXPECT_FALSE(reason.empty()) << id;
+  }
+}
+
+// Skipping the cases that do not reach the mutated node changes no verdict (evaluations are
+// deterministic): the same status, check and case for every mutant of a few nodes, on both paths.
+TEST(Type4Mutants, RunningOnlyTheCasesThatReachTheNodeGivesTheSameVerdicts) {
+  for (const char* filter : {"1A.04", "1C.02", "2.10"}) {
+    auto fast = options(filter, 600), slow = options(filter, 600);
+    slow.skip_unreached = false;
+    const auto a = m::run(fast), b = m::run(slow);
+    ASSERT_EQ(a.at("mutants").size(), b.at("mutants").size()) << filter;
+    std::size_t killed = 0, skipped = 0;
+    for (std::size_t k = 0; k < a.at("mutants").size(); ++k) {
+      const auto& x = a.at("mutants")[k];
+      const auto& y = b.at("mutants")[k];
+      ASSERT_EQ(x.at("id"), y.at("id"));
+      EXPECT_EQ(x.at("status"), y.at("status")) << x.at("id");
+      if (x.at("status") == "killed" && y.at("status") == "killed") {
+        ++killed;
+        EXPECT_EQ(x.at("killed_by"), y.at("killed_by")) << x.at("id");
+        EXPECT_EQ(x.at("case_index"), y.at("case_index")) << x.at("id");
+      }
+      skipped += x.at("cases_run").get<std::uint64_t>() < y.at("cases_run").get<std::uint64_t>();
+    }
+    EXPECT_GT(killed, 0u) << filter;
+    EXPECT_GT(skipped, 0u) << filter << ": no mutant ran fewer cases";
+  }
+}
+
+TEST(Type4Mutants, CaseListsHoldConstructedProblems) {
+  const auto r = m::run(options("1A.001:flip", 500));
+  EXPECT_EQ(r.at("family"), "type4");
+  EXPECT_TRUE(r.at("baseline").at("passed").get<bool>()) << r.at("baseline").dump();
+  const auto& c = r.at("cases");
+  EXPECT_EQ(c.at("drawn_cases_per_check"), 500);
+  EXPECT_EQ(c.at("constructed_cases_per_check"), 50);
+  EXPECT_TRUE(c.at("steering").get<bool>());
+  EXPECT_EQ(r.at("mutants").size(), 1u);
+  EXPECT_EQ(r.at("mutants")[0].at("status"), "killed");
+}
+
+// A cruise leaf's profile names the halves' shapes: every other cruise shape at 1A.033 - 1A.036
+// is killed (step1_solvers.hpp, solve_cruise), as is every other valid profile.
+TEST(Type4Mutants, TheCruiseLeavesMeanTheirShapes) {
+  const auto r = m::run(options("1A.03", 2000));
+  std::size_t shape_mutants = 0;
+  for (const auto& x : r.at("mutants")) {
+    if (x.at("mutation") != "profile" || x.at("status") == "invalid") continue;
+    EXPECT_EQ(x.at("status"), "killed") << x.dump();
+    shape_mutants += x.at("description").get<std::string>().find("Zero") != std::string::npos &&
+                     x.at("id").get<std::string>().find("Zero") != std::string::npos;
+  }
+  EXPECT_GE(shape_mutants, 12u);
+}
+
+}  // namespace
