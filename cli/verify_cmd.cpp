@@ -4,9 +4,11 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include <mutants.hpp>
 #include <run.hpp>
+#include <watchdog.hpp>
 
 #include "option_parser.hpp"
 #include "tool_commands.hpp"
@@ -25,7 +27,7 @@ bool parse_number(std::string_view s, N& out) {
 
 std::string_view verify_help() noexcept {
   return R"(Usage: otg verify [--family NAME] [--domain hard|whole] [--samples N | --time SECONDS]
-                  [--seed S] [--shard I/N] [--output FILE] [--quiet]
+                  [--seed S] [--shard I/N] [--case-timeout SECONDS] [--output FILE] [--quiet]
        otg verify --mutants [--samples N] [--seed S] [--mutant-filter PREFIX] [--trees DIR]
                   [--equivalents FILE] [--jobs N] [--output FILE] [--quiet]
 
@@ -76,6 +78,10 @@ Options:
   --shard I/N      run only the cases i with i % N == I (0 <= I < N); the N shards of a run
                    together draw exactly the cases of the unsharded run. Merge their results
                    with 'otg report merge' or pass them all to 'otg report html'.
+  --case-timeout SECONDS
+                   a case of a check that runs longer than this is a hang: it is reported
+                   on standard error with the check, the case index and its replay command,
+                   and otg verify exits with status 1 at once (default 60; 0: no watchdog)
   --output FILE    write the result to FILE (default: standard output)
   --quiet          no progress line on standard error
   -h, --help       print this help
@@ -104,8 +110,8 @@ verify/MUTANTS.md (type2) or verify/MUTANTS_TYPE4.md (type4).
   --equivalents FILE     the equivalence table (default: the family's, of the source tree)
   --jobs N               worker threads (default: one per core)
 
-Exit status: 0 no failure (and, for an unsharded run, every edge hit); 1 failures or edges never
-hit; 2 usage error, or the document could not be written. With --mutants: 0 when every valid mutant is killed or listed as equivalent,
+Exit status: 0 no failure (and, for an unsharded run, every edge hit); 1 failures, edges never
+hit, or a case that hung (--case-timeout); 2 usage error, or the document could not be written. With --mutants: 0 when every valid mutant is killed or listed as equivalent,
 1 otherwise (or when the unmutated trees fail a check), 2 usage error or unreadable trees.
 
 Examples:
@@ -217,7 +223,9 @@ int run_verify(std::span<const std::string_view> args, Streams io) {
   bool time_given = false;
   std::string replay, replay_case;
   OptionParser p("verify", args, io.err);
-  const std::string_view with_value[] = {"--family", "--domain", "--samples", "--time", "--seed", "--shard",
+  double case_timeout = 60;
+  bool case_timeout_given = false;
+  const std::string_view with_value[] = {"--family", "--domain", "--samples", "--time", "--seed", "--shard", "--case-timeout",
                                          "--output", "--mutant-filter", "--trees", "--equivalents",
                                          "--jobs", "--replay", "--case"};
   const std::string_view flags[] = {"--quiet", "--help", "-h", "--mutants"};
@@ -252,6 +260,10 @@ int run_verify(std::span<const std::string_view> args, Streams io) {
       if (!parse_number(value, o.seconds) || !(o.seconds > 0))
         return p.fail("--time needs a positive number of seconds, not '" + std::string(value) + "'");
       o.samples = ~std::uint64_t{0} >> 1;  // the time budget decides
+    } else if (name == "--case-timeout") {
+      case_timeout_given = true;
+      if (!parse_number(value, case_timeout) || !(case_timeout >= 0))
+        return p.fail("--case-timeout needs a number of seconds >= 0, not '" + std::string(value) + "'");
     } else if (name == "--seed") {
       if (!parse_number(value, o.seed))
         return p.fail("--seed needs a non-negative integer, not '" + std::string(value) + "'");
@@ -279,6 +291,10 @@ int run_verify(std::span<const std::string_view> args, Streams io) {
   }
   if (!verify::known_family(o.family)) {
     p.fail("unknown family '" + o.family + "' (known: type2, type4)");
+    return kExitUsage;
+  }
+  if (case_timeout_given && (mutants || !replay.empty() || !replay_case.empty())) {
+    p.fail("--case-timeout applies to the checks' runs, not to --mutants or --replay");
     return kExitUsage;
   }
   if (!replay.empty() || !replay_case.empty()) {
@@ -327,7 +343,16 @@ int run_verify(std::span<const std::string_view> args, Streams io) {
   std::ofstream file;
   if (!open_output(output, file, p)) return kExitUsage;
   if (!quiet) o.progress = [&](const std::string& line) { io.err << "\r" << line << "   " << std::flush; };
+  std::optional<verify::Watchdog> watchdog;
+  if (case_timeout > 0) {
+    watchdog.emplace(case_timeout, [&](const std::string& message) {
+      if (!quiet) io.err << "\n";
+      io.err << "otg verify: " << message << std::endl;
+    });
+    o.watchdog = &*watchdog;
+  }
   const nlohmann::json result = verify::run_checks(o);
+  watchdog.reset();
   if (!quiet) io.err << "\n";
   if (!write_document(result, output, file, io)) return kExitUsage;
 

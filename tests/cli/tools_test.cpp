@@ -374,6 +374,24 @@ TEST(CliVerifyType4, ReplayAndUsage) {
   EXPECT_NE(h.out.find("MUTANTS_TYPE4.md"), std::string::npos);
 }
 
+// The per-case watchdog: a case that runs longer than --case-timeout is reported as a hang with
+// its check, index and replay command, and the run ends with status 1 at once (with a timeout of
+// 1 us every case counts as hung; the run would take minutes otherwise).
+TEST(CliVerify, ACaseThatHangsIsReportedWithItsReplay) {
+  for (const char* family : {"type2", "type4"}) {
+    const auto r = run_otg({"verify", "--family", family, "--samples", "1000000", "--case-timeout", "0.000001",
+                            "--quiet", "--output", temp_path("hang.json").string()});
+    EXPECT_EQ(r.status, 1) << family << ": " << r.err;
+    EXPECT_NE(r.err.find("[hang] check step1_oracle case "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("did not finish within 0.000001 s; replay: otg verify "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("--replay step1_oracle --case '{\"input\":"), std::string::npos) << r.err;
+  }
+  EXPECT_EQ(run_otg({"verify", "--case-timeout", "-1"}).status, 2);
+  EXPECT_EQ(run_otg({"verify", "--case-timeout", "soon"}).status, 2);
+  EXPECT_EQ(run_otg({"verify", "--mutants", "--case-timeout", "5"}).status, 2);
+  EXPECT_NE(run_otg({"verify", "--help"}).out.find("--case-timeout"), std::string::npos);
+}
+
 // `otg verify --mutants --family type4`: exit 0 where every mutant is killed or listed as
 // equivalent, 1 where one survives unexplained; the document names the family.
 TEST(CliVerifyType4, Mutants) {

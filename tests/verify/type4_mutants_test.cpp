@@ -102,4 +102,20 @@ TEST(Type4Mutants, TheCruiseLeavesMeanTheirShapes) {
   EXPECT_GE(shape_mutants, 12u);
 }
 
+// A failure names the nodes that decided it: the Step 1 leaves, and tree 2's leaf for a Step 2
+// check (type4_checks.hpp leaves_of, type4_step2_checks.hpp check_step2_with).
+TEST(Type4Mutants, AKillNamesTheLeaves) {
+  const auto a = m::run(options("1A.033:profile=PosTriZeroNegTri", 2000));
+  ASSERT_EQ(a.at("mutants").size(), 1u);
+  EXPECT_EQ(a.at("mutants")[0].at("status"), "killed");
+  EXPECT_NE(a.at("mutants")[0].at("message").get<std::string>().find("[leaves 1A.033, "), std::string::npos)
+      << a.at("mutants")[0].dump();
+  const auto b = m::run(options("2.110:profile=PosTriZeroNegTrap", 2000));
+  ASSERT_EQ(b.at("mutants").size(), 1u);
+  EXPECT_EQ(b.at("mutants")[0].at("status"), "killed");
+  EXPECT_NE(b.at("mutants")[0].at("message").get<std::string>().find("[leaf 2.110; Step 1 leaves 1A."),
+            std::string::npos)
+      << b.at("mutants")[0].dump();
+}
+
 }  // namespace

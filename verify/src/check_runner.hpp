@@ -12,11 +12,13 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <type_traits>
 
 #include <nlohmann/json.hpp>
 #include <rapidcheck.h>
 
 #include "run.hpp"
+#include "watchdog.hpp"
 
 namespace otg::verify::runner {
 
@@ -81,7 +83,20 @@ CheckCounts run_one(const std::string& name, const RunOptions& o, const rc::Gen<
     const auto shrinkable = gen(r, static_cast<int>(index % 101));
     const Case value = shrinkable.value();
     bool applicable = true;
+    // what the watchdog needs to describe this case if it hangs (it reads it while the case runs)
+    struct InFlight {
+      const std::remove_reference_t<Describe>* describe;
+      const Case* value;
+      const std::string* family_option;
+      const std::string* name;
+    } in_flight{&describe, &value, &family_option, &name};
+    if (o.watchdog)
+      o.watchdog->begin(name.c_str(), index, [](const void* p) {
+        const auto& f = *static_cast<const InFlight*>(p);
+        return replay_command(*f.family_option, *f.name, (*f.describe)(*f.value));
+      }, &in_flight);
     const auto failure = check(value, applicable, probes);
+    if (o.watchdog) o.watchdog->end();
     if (!applicable) { ++c.discarded; continue; }
     ++c.cases;
     if (failure) {

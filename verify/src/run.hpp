@@ -10,6 +10,8 @@
 
 namespace otg::verify {
 
+class Watchdog;  // watchdog.hpp
+
 struct RunOptions {
   std::string family = "type2";
   std::uint64_t samples = 10000;   // cases per check, over all shards
@@ -18,6 +20,9 @@ struct RunOptions {
   std::string domain = "hard";       // the inputs drawn: hard (the mixtures) or whole (random_gen.hpp)
   std::uint32_t shard = 0, shards = 1;  // this run draws the cases i with i % shards == shard
   std::function<void(const std::string&)> progress;  // called with a progress line, may be empty
+  // watches every case of the checks (a case that runs longer than its timeout is reported as a
+  // hang and ends the process, watchdog.hpp); nullptr: none
+  Watchdog* watchdog = nullptr;
 };
 
 // The families `otg verify` knows: type2 (Step 1 and Step 2 trees) and type4 (Step 1 trees).

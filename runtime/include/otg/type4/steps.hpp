@@ -153,6 +153,8 @@ struct DofStep1 {
   Profile profile_min = Profile::None;
   Profile profile_begin = Profile::None, profile_end = Profile::None;
   int solves = 0;  // profile solvers called by the three trees
+  // the leaves (node indices of trees 1A, 1B, 1C) whose solutions these are; -1: none reached
+  int leaf_min = -1, leaf_begin = -1, leaf_end = -1;
 };
 
 template <class Trees, class T, class P1A, class P1B, class P1C>
@@ -161,6 +163,7 @@ DofStep1<T> step1_normalized(const Trees& trees, const DofProblem<T>& q, P1A& pa
   FamilyMemo<T> memo;
   const auto a = run_time_tree(trees.t1a, q, pa, -std::numeric_limits<T>::infinity(), Profile::None, &memo);
   r.solves += a.solves;
+  r.leaf_min = a.leaf;
   if (a.status != Status::ok) { r.status = a.status; return r; }
   if (a.profile == Profile::None) { r.status = Status::inconsistent; return r; }
   r.t_min = a.time;
@@ -202,6 +205,8 @@ DofStep1<T> step1_normalized(const Trees& trees, const DofProblem<T>& q, P1A& pa
   if (b.status == Status::ok && c.status == Status::ok && b.lone_ramp_root && c.profile != Profile::None &&
       c.time > b.time && reached_midway(b.time, c.time))
     run_bc(false);
+  r.leaf_begin = b.leaf;
+  r.leaf_end = c.leaf;
   if (b.status != Status::ok) { r.status = b.status; return r; }
   if (c.status != Status::ok) { r.status = c.status; return r; }
   if ((b.profile == Profile::None) != (c.profile == Profile::None)) {
@@ -252,6 +257,7 @@ DofStep1<T> step1_normalized(const Trees& trees, const DofProblem<T>& q, P1A& pa
     // The probe records a run of 1C only where its solution becomes the end: coverage counts the
     // runs that decide.
     Profile end_profile = reopened ? b.profile : c.profile;
+    int end_leaf = reopened ? b.leaf : c.leaf;
     for (int k = 0; k < 4 && r.t_end > r.t_begin; ++k) {
       const bool no_hole = k == 0 && !reopened && r.t_end - r.t_begin <= T(1e-3) * r.t_end &&
                            reached_midway(r.t_begin, r.t_end);
@@ -263,10 +269,13 @@ DofStep1<T> step1_normalized(const Trees& trees, const DofProblem<T>& q, P1A& pa
       (void)run_time_tree(trees.t1c, q, pc, r.t_end, end_profile, &memo, Stage::t_end);
       r.t_end = e.time;
       end_profile = e.profile;
+      end_leaf = e.leaf;
     }
     r.has_interval = r.t_end > r.t_begin;
     r.profile_begin = reopened ? r.profile_min : b.profile;
     r.profile_end = end_profile;
+    r.leaf_begin = reopened ? -1 : b.leaf;  // (reopened: t_min's own solution opens it)
+    r.leaf_end = end_leaf;
   }
   return r;
 }

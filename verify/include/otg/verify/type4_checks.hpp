@@ -204,6 +204,20 @@ std::string claims_within_slack(const Draw& d, const R& r, const Ref& x) {
 // neither oracle is conclusive at pt, the result must equal one reading of an even boundary
 // list (interpretations above); if it equals none, the case is discarded (`applicable` false)
 // and counted in stats.inconclusive with an example: there is no reference to judge it by.
+// The leaves a Step 1 result came from, " [leaves 1A.xxx, 1B.xxx, 1C.xxx]" ("-": none reached),
+// for the failure messages: a failure names the nodes that decided it.
+template <class Trees, class R>
+std::string leaf_ids(const Trees& trees, const R& r) {
+  auto id = [](const auto& tree, int i) {
+    return i >= 0 && i < tree.node_count ? std::string(tree.nodes[i].id) : std::string("-");
+  };
+  return message(id(trees.t1a, r.leaf_min), ", ", id(trees.t1b, r.leaf_begin), ", ", id(trees.t1c, r.leaf_end));
+}
+template <class Trees, class R>
+std::string leaves_of(const Trees& trees, const R& r) {
+  return " [leaves " + leaf_ids(trees, r) + "]";
+}
+
 template <class Trees, class P>
 Failure check_step1(const Trees& trees, const Draw& d, P& pr, Step1Stats& stats, bool& applicable) {
   using Clock = std::chrono::steady_clock;
@@ -214,7 +228,7 @@ Failure check_step1(const Trees& trees, const Draw& d, P& pr, Step1Stats& stats,
   ++stats.calls;
   stats.solves += static_cast<std::uint64_t>(r.solves);
   stats.step1_seconds += std::chrono::duration<double>(t1 - t0).count();
-  if (r.status != Status::ok) return message("[incomplete] step 1 failed: ", status_name(r.status));
+  if (r.status != Status::ok) return message("[incomplete] step 1 failed: ", status_name(r.status), leaves_of(trees, r));
   const Ref o0 = solve_ref<LD>(d, LD(d.pt), "long double");
   stats.oracle_seconds += std::chrono::duration<double>(Clock::now() - t1).count();
   if (o0.conclusive() && compare(r, std::vector<Ref>{o0}, time_tol(o0.t_min)).empty()) return {};
@@ -259,7 +273,8 @@ Failure check_step1(const Trees& trees, const Draw& d, P& pr, Step1Stats& stats,
     ++stats.per_duration;
     return {};
   }
-  return message(close ? "[imprecise] " : "[wrong] ", f, " (position slack ", s, "); per duration: ", per_duration);
+  return message(close ? "[imprecise] " : "[wrong] ", f, " (position slack ", s, "); per duration: ", per_duration,
+                 leaves_of(trees, r));
 }
 
 inline Failure check_step1(const Draw& d, Probes& pr, Step1Stats& stats, bool& applicable) {

@@ -147,8 +147,8 @@ inline void note_oracle_disagreement(const Draw& d, double t, const ReachAt& o, 
 // profile found must be a valid trajectory. `expect_none`: t lies strictly inside the interval
 // of r (check_step2_inside).
 template <class Trees, class P, class R>
-Failure check_step2_with(const Trees& trees, const Draw& d, double t, const R& r, bool expect_none, P& pr,
-                         Step2Stats& stats) {
+Failure check_step2_at(const Trees& trees, const Draw& d, double t, const R& r, bool expect_none, P& pr,
+                       Step2Stats& stats) {
   const auto q = problem(d);
   DofTrajectory<double> tr;
   gen::type4::Profile prof{};
@@ -196,6 +196,22 @@ Failure check_step2_with(const Trees& trees, const Draw& d, double t, const R& r
                    expect_none ? message(" inside the trees' interval (", r.t_begin, ", ", r.t_end, ")") : "");
   stats.either += o.verdict == Verdict::either;
   return {};
+}
+
+// check_step2_at, its failures naming the nodes that decided them: tree 2's leaf at t (in the
+// DOF's units, as step2 runs it) and the Step 1 leaves of r.
+template <class Trees, class P, class R>
+Failure check_step2_with(const Trees& trees, const Draw& d, double t, const R& r, bool expect_none, P& pr,
+                         Step2Stats& stats) {
+  Failure f = check_step2_at(trees, d, t, r, expect_none, pr, stats);
+  if (!f) return f;
+  const auto q = problem(d);
+  const Units u = units_of(q);
+  auto c = otg::type4::Context<double>::from(normalized(q, u), to_units(t, u.time));
+  const NoProbe n;
+  const int leaf = trees.t2.evaluate(c, n).node;
+  return *f + message(" [leaf ", leaf >= 0 && leaf < trees.t2.node_count ? trees.t2.nodes[leaf].id : "-",
+                      "; Step 1 leaves ", leaf_ids(trees, r), "]");
 }
 
 // Durations outside the interval (step2_times.hpp: which in [0, kStep2Times), u in [0, 1)).
