@@ -28,7 +28,8 @@ bool parse_number(std::string_view s, N& out) {
 std::string_view verify_help() noexcept {
   return R"(Usage: otg verify [--family NAME] [--domain hard|whole] [--samples N | --time SECONDS]
                   [--seed S] [--shard I/N] [--case-timeout SECONDS] [--output FILE] [--quiet]
-       otg verify --mutants [--samples N] [--seed S] [--mutant-filter PREFIX] [--trees DIR]
+       otg verify --mutants [--family NAME] [--domain hard|whole] [--samples N] [--seed S]
+                  [--mutant-filter PREFIX] [--trees DIR]
                   [--equivalents FILE] [--jobs N] [--output FILE] [--quiet]
 
 Runs every check of a tree family on random inputs and writes the result document (JSON,
@@ -98,7 +99,7 @@ the JSON trees (every decision: flip the comparison, shift the threshold up and 
 relative 1e-3, swap the targets of then and else; every leaf: each other profile; every edge
 action: drop it), each mutant is validated, interpreted and run through step1_oracle,
 step2_outside, step2_inside and boundary (with the leaf-domain obligations) on N cases per check
-(the cases of 'otg verify' with the same family and seed). A mutant is killed when a check fails.
+(the cases of 'otg verify' with the same family, domain and seed). A mutant is killed when a check fails.
 Writes a JSON document (format otg-mutants-result/1, verify/RESULT_FORMAT.md) and prints a summary
 per tree and every survivor; survivors proven equivalent are listed with the proof in
 verify/MUTANTS.md (type2) or verify/MUTANTS_TYPE4.md (type4).
@@ -333,6 +334,7 @@ int run_verify(std::span<const std::string_view> args, Streams io) {
       return kExitUsage;
     }
     m.samples = samples_given ? o.samples : (o.family == "type4" ? 2000 : 20000);
+    m.domain = o.domain;
     m.seed = o.seed;
     return run_mutants(m, output, quiet, io, p);
   }
@@ -395,9 +397,14 @@ int run_verify(std::span<const std::string_view> args, Streams io) {
     for (const auto& e : t.at("edges")) u += e.at("hits").get<std::uint64_t>() == 0;
     unhit += u;
     failed += t.at("domain_violations").get<std::uint64_t>();
-    io.err << "tree " << t.at("tree").get<std::string>() << ": " << t.at("edges").size()
-           << " edges, " << u << " never hit, " << t.at("domain_violations")
-           << " leaf-domain violations\n";
+    // an edge is "never hit" only where every case evaluated the tree; where an earlier tree
+    // failed on some cases, they did not, and its unhit edges are "not hit" (with the count)
+    const std::uint64_t skipped = t.value("not_evaluated", std::uint64_t{0});
+    io.err << "tree " << t.at("tree").get<std::string>() << ": " << t.at("edges").size() << " edges, " << u
+           << (skipped > 0 && u > 0 ? " not hit (" + std::to_string(skipped) +
+                                          " cases stopped before this tree: an earlier tree failed)"
+                                    : std::string(" never hit"))
+           << ", " << t.at("domain_violations") << " leaf-domain violations\n";
   }
   if (result.contains("quality")) print_quality(result.at("quality"), io.err);
   if (result.contains("step2")) {

@@ -134,6 +134,9 @@ bool merge_results(const std::vector<nlohmann::json>& results, nlohmann::json& m
           for (auto& l : m["leaves"]) l["hits"] = l.at("hits").get<std::uint64_t>() + leaf_hits[l.at("node")];
           for (const char* k : {"domain_checks", "domain_violations"})
             m[k] = m.at(k).get<std::uint64_t>() + t.at(k).get<std::uint64_t>();
+          // (type4 Step 1 trees: the cases that stopped before the tree, optional)
+          if (m.contains("not_evaluated") || t.contains("not_evaluated"))
+            m["not_evaluated"] = m.value("not_evaluated", std::uint64_t{0}) + t.value("not_evaluated", std::uint64_t{0});
           for (const auto& x : t.at("domain_violation_examples"))
             if (m["domain_violation_examples"].size() < 20) m["domain_violation_examples"].push_back(x);
         }

@@ -374,6 +374,24 @@ TEST(CliVerifyType4, ReplayAndUsage) {
   EXPECT_NE(h.out.find("MUTANTS_TYPE4.md"), std::string::npos);
 }
 
+// Tree 2's leaf 2.031 lists 10 candidates; no case of the mutation run solves first with
+// PosTriDipPosTrap or NegRampPosTrapZero, but these whole-domain cases (far coordinates, extreme
+// limit ratios) need them: without the two, step 2 ends off the target or finds no profile.
+TEST(CliVerifyType4, Tree2sLateCandidatesAreNeeded) {
+  const char* cases[] = {
+      "{\"choice\":5,\"input\":{\"current_acceleration\":[-0.8478923281374213],\"current_position\":[-50033.85896078363],\"current_velocity\":[-1108.1817659739845],\"max_acceleration\":[1.6438265855585095],\"max_jerk\":[13592395.413072063],\"max_velocity\":[1.4308166985430977],\"target_position\":[-423572.8430735473],\"target_velocity\":[0.4486526072619678]},\"u\":0.070225}",
+      "{\"choice\":6,\"input\":{\"current_acceleration\":[-0.49344385801032115],\"current_position\":[-17068996.918803588],\"current_velocity\":[42.2528403998372],\"max_acceleration\":[0.3918790079927962],\"max_jerk\":[9301650.129229838],\"max_velocity\":[32.80469467663127],\"target_position\":[-17067198.806998823],\"target_velocity\":[-19.391183070303512]},\"u\":0.638045}",
+      "{\"choice\":1,\"input\":{\"current_acceleration\":[-0.45926461787895245],\"current_position\":[0.00032208314629076084],\"current_velocity\":[271.0553482974223],\"max_acceleration\":[2.655583734981771],\"max_jerk\":[0.024333792967168113],\"max_velocity\":[556.5292565741681],\"target_position\":[-44427.326255993874],\"target_velocity\":[-475.6855906471781]},\"u\":0.229671}",
+      "{\"choice\":3,\"input\":{\"current_acceleration\":[96.43912622028171],\"current_position\":[-0.010817925842431459],\"current_velocity\":[-4503.204100739778],\"max_acceleration\":[433.5667809500509],\"max_jerk\":[25930327.384008285],\"max_velocity\":[18443.358155746864],\"target_position\":[138935.14756121064],\"target_velocity\":[11863.98522741466]},\"u\":0.262367}",
+  };
+  for (const char* c : cases) {
+    const auto s = run_otg({"verify", "--family", "type4", "--replay", "step2_outside", "--case", c});
+    EXPECT_EQ(s.status, 0) << c << ": " << s.out << s.err;
+    EXPECT_NE(s.out.find("\"failed\":false"), std::string::npos) << s.out;
+    EXPECT_NE(s.out.find("\"applicable\":true"), std::string::npos) << s.out;
+  }
+}
+
 // The per-case watchdog: a case that runs longer than --case-timeout is reported as a hang with
 // its check, index and replay command, and the run ends with status 1 at once (with a timeout of
 // 1 us every case counts as hung; the run would take minutes otherwise).
@@ -402,12 +420,19 @@ TEST(CliVerifyType4, Mutants) {
   std::ifstream in(out);
   const auto doc = nlohmann::json::parse(in);
   EXPECT_EQ(doc.at("family"), "type4");
+  EXPECT_EQ(doc.at("domain"), "hard");
   EXPECT_EQ(doc.at("unexplained"), 0);
   EXPECT_GT(doc.at("trees").at(0).at("killed").get<int>(), 0);
   const auto equivalent = run_otg({"verify", "--family", "type4", "--mutants", "--mutant-filter", "1A.002:swap",
                                    "--samples", "300", "--quiet", "--output", out.string()});
   EXPECT_EQ(equivalent.status, 0) << equivalent.err;
   EXPECT_NE(equivalent.err.find("equivalent: both edges of 1A.002"), std::string::npos) << equivalent.err;
+  // the drawn cases of the whole documented domain
+  const auto whole = run_otg({"verify", "--family", "type4", "--mutants", "--domain", "whole", "--mutant-filter",
+                              "1A.033", "--samples", "300", "--quiet", "--output", out.string()});
+  EXPECT_LE(whole.status, 1) << whole.err;
+  std::ifstream in_whole(out);
+  EXPECT_EQ(nlohmann::json::parse(in_whole).at("domain"), "whole");
   // a shift of the brake's threshold by 1e-3 relative: no case of 300 lies in the band it moves
   const auto survivor = run_otg({"verify", "--family", "type4", "--mutants", "--mutant-filter", "1A.005:shift+",
                                  "--samples", "300", "--quiet", "--output", out.string()});

@@ -18,6 +18,7 @@
 #include <rapidcheck.h>
 
 #include <otg/codegen/model.hpp>
+#include <otg/codegen/validate.hpp>
 #include <otg/verify/interpreter.hpp>
 
 #include "interpreter_compare.hpp"
@@ -201,6 +202,49 @@ TEST(Type4Interpreter, ChecksOnEitherTreeSetAgree) {
   EXPECT_EQ(gp.t2.domain_checks, ip.t2.domain_checks);
   EXPECT_EQ(ip.domain_violation_count(), 0u);
   EXPECT_EQ(s2a.solved, s2b.solved);
+}
+
+// Where tree 1A fails, trees 1B and 1C do not run: step1 says where it stopped, and the check
+// counts those cases as not evaluated for 1B and 1C (their edges are "not hit" by them, not
+// "never hit"; verify/RESULT_FORMAT.md). A 1A whose every leaf names a ramp fails on most cases.
+TEST(Type4Interpreter, AStep1ThatStopsInTreeACountsTheLaterTreesAsNotEvaluated) {
+  otg::codegen::Family f = family();
+  for (auto& t : f.trees)
+    if (t.name == "1A")
+      for (auto& n : t.nodes)
+        if (n.is_leaf()) n.leaf = {"PosRampNegTri"};
+  otg::codegen::Diagnostics d;
+  otg::codegen::validate_family(f, d);
+  ASSERT_TRUE(d.empty()) << d[0].to_string();
+  const auto broken = Type4InterpretedTrees::from(f);
+  otg::verify::Type4DynamicProbes probes(broken);
+  t4::Step1Stats stats;
+  rc::Random random(3);
+  int stopped = 0;
+  for (int i = 0; i < 300; ++i) {
+    rc::Random r = random.split();
+    const t4::Draw dr = t4::problems()(r, i % 101).value();
+    const otg::NoProbe n;
+    const auto s1 = otg::type4::step1(broken, t4::problem(dr), n, n, n);
+    stopped += s1.stopped_at == 0;
+    if (s1.stopped_at == 0) EXPECT_NE(s1.status, otg::Status::ok);
+    bool applicable = true;
+    (void)t4::check_step1(broken, dr, probes, stats, applicable);
+  }
+  EXPECT_GT(stopped, 100);
+  EXPECT_EQ(stats.not_evaluated[0], 0u);
+  EXPECT_EQ(stats.not_evaluated[1], static_cast<std::uint64_t>(stopped));
+  EXPECT_GE(stats.not_evaluated[2], stats.not_evaluated[1]);
+  // the unbroken trees stop nowhere on the same cases
+  t4::Step1Stats fine;
+  t4::Probes gp;
+  rc::Random again(3);
+  for (int i = 0; i < 300; ++i) {
+    rc::Random r = again.split();
+    bool applicable = true;
+    (void)t4::check_step1(otg::type4::GeneratedTrees{}, t4::problems()(r, i % 101).value(), gp, fine, applicable);
+  }
+  EXPECT_EQ(fine.not_evaluated[1] + fine.not_evaluated[2], 0u);
 }
 
 // A call of a function the Type IV context does not implement is refused when the tree is loaded.

@@ -666,6 +666,7 @@ nlohmann::json run_family(const Options& o, const Family& family) {
           {"family", family.name},
           {"seed", o.seed},
           {"samples_per_check", o.samples},
+          {"domain", o.domain},
           {"cases", cases.extra()},
           {"filter", o.filter},
           {"checks", kCheckNames},
@@ -689,6 +690,9 @@ nlohmann::json run(const Options& o) {
     for (const auto& d : diags) m += "\n  " + d.to_string();
     throw std::runtime_error(m);
   }
+  if (o.domain != "hard" && o.domain != "whole")
+    throw std::runtime_error("unknown domain '" + o.domain + "' (hard, whole)");
+  sampled_domain() = o.domain == "whole" ? Domain::whole : Domain::hard;
   if (family.name == "type2") return run_family<Type2Checks>(o, family);
   if (family.name == "type4") return run_family<Type4Checks>(o, family);
   throw std::runtime_error(o.trees_dir.string() + ": mutation testing has no checks for the family '" + family.name +

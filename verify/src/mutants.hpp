@@ -59,6 +59,7 @@ struct Options {
   std::filesystem::path equivalents;  // verify/MUTANTS.md
   std::uint64_t samples = 2000;       // cases per check
   std::uint64_t seed = 1;
+  std::string domain = "hard";        // the drawn inputs: hard or whole (as otg verify --domain)
   std::string filter;                 // run only mutants whose id starts with this ("" = all)
   unsigned jobs = 0;                  // worker threads; 0 = hardware concurrency
   // a mutant runs only the cases on which the unmutated trees reach its node (the others give

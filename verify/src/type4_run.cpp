@@ -62,6 +62,13 @@ std::string domain_message(const t4::Probes& p) {
   return m;
 }
 
+// The Step 1 cases on which the tree was not evaluated because an earlier tree failed
+// (verify/RESULT_FORMAT.md, "not_evaluated").
+nlohmann::json with_not_evaluated(nlohmann::json tree, std::uint64_t n) {
+  tree["not_evaluated"] = n;
+  return tree;
+}
+
 }  // namespace
 
 nlohmann::json run(const RunOptions& o) {
@@ -224,7 +231,9 @@ nlohmann::json run(const RunOptions& o) {
     steering_failures += !s.failure.empty();
   }
   return {{"checks", checks},
-          {"trees", {tree_coverage_json(probes.t1a), tree_coverage_json(probes.t1b), tree_coverage_json(probes.t1c),
+          {"trees", {with_not_evaluated(tree_coverage_json(probes.t1a), stats.not_evaluated[0]),
+                     with_not_evaluated(tree_coverage_json(probes.t1b), stats.not_evaluated[1]),
+                     with_not_evaluated(tree_coverage_json(probes.t1c), stats.not_evaluated[2]),
                      tree_coverage_json(probes.t2)}},
           {"step2", step2_figures},
           {"steering", steering_json},

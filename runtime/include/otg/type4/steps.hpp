@@ -155,6 +155,8 @@ struct DofStep1 {
   int solves = 0;  // profile solvers called by the three trees
   // the leaves (node indices of trees 1A, 1B, 1C) whose solutions these are; -1: none reached
   int leaf_min = -1, leaf_begin = -1, leaf_end = -1;
+  // the tree (0: 1A, 1: 1B, 2: 1C) whose failure ended Step 1 before the later trees ran; -1: none
+  int stopped_at = -1;
 };
 
 template <class Trees, class T, class P1A, class P1B, class P1C>
@@ -164,8 +166,11 @@ DofStep1<T> step1_normalized(const Trees& trees, const DofProblem<T>& q, P1A& pa
   const auto a = run_time_tree(trees.t1a, q, pa, -std::numeric_limits<T>::infinity(), Profile::None, &memo);
   r.solves += a.solves;
   r.leaf_min = a.leaf;
-  if (a.status != Status::ok) { r.status = a.status; return r; }
-  if (a.profile == Profile::None) { r.status = Status::inconsistent; return r; }
+  if (a.status != Status::ok || a.profile == Profile::None) {
+    r.status = a.status != Status::ok ? a.status : Status::inconsistent;
+    r.stopped_at = 0;
+    return r;
+  }
   r.t_min = a.time;
   r.profile_min = a.profile;
   TreeTime<T> b, c;
@@ -207,8 +212,8 @@ DofStep1<T> step1_normalized(const Trees& trees, const DofProblem<T>& q, P1A& pa
     run_bc(false);
   r.leaf_begin = b.leaf;
   r.leaf_end = c.leaf;
-  if (b.status != Status::ok) { r.status = b.status; return r; }
-  if (c.status != Status::ok) { r.status = c.status; return r; }
+  if (b.status != Status::ok) { r.status = b.status; r.stopped_at = 1; return r; }
+  if (c.status != Status::ok) { r.status = c.status; r.stopped_at = 2; return r; }
   if ((b.profile == Profile::None) != (c.profile == Profile::None)) {
     r.status = Status::inconsistent;
     return r;

@@ -83,6 +83,9 @@ struct Step1Stats {
   std::uint64_t inconclusive = 0;  // cases where no oracle was conclusive (discarded)
   std::uint64_t per_duration = 0;  // cases passed by claims_within_slack (below)
   std::vector<std::string> inconclusive_examples;  // the first 20: problem and reason
+  // cases on which tree k (0 1A, 1 1B, 2 1C) was not evaluated: an earlier tree failed there
+  // (DofStep1::stopped_at), so its edges are not "never hit" by those cases
+  std::uint64_t not_evaluated[3] = {0, 0, 0};
 };
 
 // The oracle solves every one of its 40 families for every problem (type4_oracle.hpp).
@@ -227,6 +230,7 @@ Failure check_step1(const Trees& trees, const Draw& d, P& pr, Step1Stats& stats,
   const auto t1 = Clock::now();
   ++stats.calls;
   stats.solves += static_cast<std::uint64_t>(r.solves);
+  for (int k = r.stopped_at + 1; r.stopped_at >= 0 && k < 3; ++k) ++stats.not_evaluated[k];
   stats.step1_seconds += std::chrono::duration<double>(t1 - t0).count();
   if (r.status != Status::ok) return message("[incomplete] step 1 failed: ", status_name(r.status), leaves_of(trees, r));
   const Ref o0 = solve_ref<LD>(d, LD(d.pt), "long double");
