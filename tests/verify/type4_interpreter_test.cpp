@@ -227,7 +227,9 @@ TEST(Type4Interpreter, AStep1ThatStopsInTreeACountsTheLaterTreesAsNotEvaluated) 
     const otg::NoProbe n;
     const auto s1 = otg::type4::step1(broken, t4::problem(dr), n, n, n);
     stopped += s1.stopped_at == 0;
-    if (s1.stopped_at == 0) EXPECT_NE(s1.status, otg::Status::ok);
+    if (s1.stopped_at == 0) {
+      EXPECT_NE(s1.status, otg::Status::ok);
+    }
     bool applicable = true;
     (void)t4::check_step1(broken, dr, probes, stats, applicable);
   }

@@ -51,6 +51,18 @@ bool earliest(const T* xs, int n, const T& after, const TimeOf& time_of, T& time
   return found;
 }
 
+// The junction velocities at and above which the halves of the up-first pair are trapezoids:
+// half 1 (up from (v, a) to (vj, 0)) peaks at amax where vj - v = (amax^2 - a^2 / 2) / jmax,
+// half 2 (down from (vj, 0) to (vt, 0)) where vj - vt = amax^2 / jmax (the trees' v_up1, v_up2).
+template <class T>
+struct TrapThresholds {
+  T half1, half2;
+};
+template <class T>
+TrapThresholds<T> trap_thresholds(const Frame<T>& f) {
+  return {T(f.v + (f.amax * f.amax - f.a * f.a / 2) / f.jmax), T(f.vt + f.amax * f.amax / f.jmax)};
+}
+
 // Two halves at a junction velocity, in the frame where the first half goes up.
 template <class T>
 bool solve_junction(const Frame<T>& f, const Shape& sh, const T& after, T& time, const T& snap) {
@@ -60,10 +72,9 @@ bool solve_junction(const Frame<T>& f, const Shape& sh, const T& after, T& time,
   using std::sqrt;
   T lo = max(reach_velocity(f.v, f.a, f.jmax), f.vt);
   T hi = f.vmax;
-  const T v_trap1 = f.v + (f.amax * f.amax - f.a * f.a / 2) / f.jmax;
-  const T v_trap2 = f.vt + f.amax * f.amax / f.jmax;
-  if (sh.trap1) lo = max(lo, v_trap1); else hi = min(hi, v_trap1);
-  if (sh.trap2) lo = max(lo, v_trap2); else hi = min(hi, v_trap2);
+  const TrapThresholds<T> trap = trap_thresholds(f);
+  if (sh.trap1) lo = max(lo, trap.half1); else hi = min(hi, trap.half1);
+  if (sh.trap2) lo = max(lo, trap.half2); else hi = min(hi, trap.half2);
   if (lo > hi) {
     // the ends are velocities reached from v by a|a| / (2 jmax), v maybe the end of a brake from
     // far outside the limits: they round on the scale of the problem's velocities
@@ -153,18 +164,16 @@ bool solve_ramp(const Context<T>& c, const Shape& sh, const T& after, T& time) {
 }
 
 // Zero: cruise at s1 vmax between the two halves. The name fixes the halves' shapes as it does
-// for the junction profiles (the trees decide them, e.g. 1A.030-032): a half 1 that is a
-// trapezoid at vmax where vmax >= v_trap1 (its peak reaches amax), half 2 where
-// vmax - vt >= amax^2 / jmax. Within the velocity precision of a threshold both names are the
-// one profile whose hold is 0.
+// for the junction profiles (the trees decide them, e.g. 1A.030-032): half 1 a trapezoid at vmax
+// where vmax is at or above its trap_thresholds (its peak reaches amax), half 2 likewise. Within
+// the velocity precision of a threshold both names are the one profile whose hold is 0.
 template <class T>
 bool solve_cruise(const Frame<T>& f, const Shape& sh, const T& after, T& time) {
-  const T v_trap1 = f.v + (f.amax * f.amax - f.a * f.a / 2) / f.jmax;
-  const T v_trap2 = f.vt + f.amax * f.amax / f.jmax;
-  auto named = [&f](bool trap, const T& threshold) {
-    return trap ? !(f.vmax < threshold - f.eps_v) : !(f.vmax > threshold + f.eps_v);
+  const TrapThresholds<T> trap = trap_thresholds(f);
+  auto named = [&f](bool is_trap, const T& threshold) {
+    return is_trap ? !(f.vmax < threshold - f.eps_v) : !(f.vmax > threshold + f.eps_v);
   };
-  if (!named(sh.trap1, v_trap1) || !named(sh.trap2, v_trap2)) return false;
+  if (!named(sh.trap1, trap.half1) || !named(sh.trap2, trap.half2)) return false;
   const Half<T> h1 = half(f.v, f.a, f.vmax, f.amax, f.jmax, f.vtol);
   const Half<T> h2 = half_after(f.v, f.a, f.vmax, f.vt, f.amax, f.jmax, f.vtol);
   T tc = (f.d - h1.dist - h2.dist) / f.vmax;
