@@ -377,11 +377,14 @@ int run_verify(std::span<const std::string_view> args, Streams io) {
              << c.at("oracle").at("nearby_targets") << " with nearby targets, " << c.at("oracle").at("even_readings")
              << " by an even boundary list, " << c.at("oracle").at("inconclusive") << " inconclusive (discarded)\n";
     if (o.family != "type2" && c.contains("decisions_differ")) {  // (type2: in the document only, as before)
+      // differences relative to their own tolerance 1e-9 (1 + t) (the times span 1e-9 .. 1e37 s)
       io.err << "  decisions differ in " << c.at("decisions_differ") << " cases; largest time difference with the same "
-             << "decisions " << c.at("max_time_difference").get<double>() << " s";
+             << "decisions " << c.value("max_time_difference_over_tolerance", 0.0) << " of its tolerance ("
+             << c.at("max_time_difference").get<double>() << " s at most)";
       if (c.contains("sensitive"))
-        io.err << " (" << c.at("sensitive") << " more cases differ beyond the tolerance but are backward stable, by up to "
-               << c.at("max_sensitive_difference").get<double>() << " s)";
+        io.err << "; " << c.at("sensitive") << " more cases differ beyond the tolerance but are backward stable, by up to "
+               << c.value("max_sensitive_difference_over_tolerance", 0.0) << " times it ("
+               << c.at("max_sensitive_difference").get<double>() << " s at most)";
       io.err << "\n";
     }
   }

@@ -74,7 +74,12 @@ bool write_report(const nlohmann::json& merged, const std::filesystem::path& sou
           << num(c.at("decisions_differ")) << " of " << num(c.at("cases"))
           << " cases (double roundings on a decision boundary); with the same decisions the "
              "largest time difference was "
-          << c.at("max_time_difference").get<double>() << " s.</p>\n";
+          << c.at("max_time_difference").get<double>() << " s"
+          << (c.contains("max_time_difference_over_tolerance")
+                  ? " (at most " + std::to_string(c.at("max_time_difference_over_tolerance").get<double>()) +
+                        " of its tolerance 1e-9 (1 + t))"
+                  : std::string())
+          << ".</p>\n";
 
     for (const auto& c : merged.at("checks")) {
       if (c.contains("failed_by_kind")) {

@@ -37,9 +37,9 @@ void merge_check_extras(nlohmann::json& m, const nlohmann::json& c) {
   for (const auto& x : c.value("oracle_disagree_examples", nlohmann::json::array()))
     if (m["oracle_disagree_examples"].size() < 20) m["oracle_disagree_examples"].push_back(x);
   if (c.contains("sensitive")) m["sensitive"] = u64(m, "sensitive") + u64(c, "sensitive");
-  if (c.contains("max_sensitive_difference"))
-    m["max_sensitive_difference"] = std::max(m.value("max_sensitive_difference", 0.0),
-                                             c.at("max_sensitive_difference").get<double>());
+  for (const char* k : {"max_sensitive_difference", "max_time_difference_over_tolerance",
+                        "max_sensitive_difference_over_tolerance"})
+    if (c.contains(k)) m[k] = std::max(m.value(k, 0.0), c.at(k).get<double>());
 }
 
 // The tree-quality figures (type4): counts and times are added, the means recomputed.

@@ -256,7 +256,8 @@ TEST(CliVerifyType4, ShortRunPassesAndHitsEveryEdge) {
 // status: so few cases leave edges unhit).
 TEST(CliVerifyType4, ShortRunDocument) {
   const std::string out = temp_path("verify-type4-short.json");
-  run_otg({"verify", "--family", "type4", "--samples", "300", "--seed", "3", "--quiet", "--output", out});
+  const auto r = run_otg({"verify", "--family", "type4", "--samples", "300", "--seed", "3", "--output", out});
+  EXPECT_NE(r.err.find(" of its tolerance ("), std::string::npos) << r.err;
   const auto doc = read_json(out);
   ASSERT_EQ(doc.at("checks").size(), 6u);
   for (const char* k : {"profiles", "no_profile", "no_profile_at_a_boundary", "no_profile_within_motion_tolerance",
@@ -265,6 +266,14 @@ TEST(CliVerifyType4, ShortRunDocument) {
   EXPECT_GT(doc.at("step2").at("profiles").get<int>(), 0);
   EXPECT_EQ(doc.at("trees").size(), 4u);
   EXPECT_TRUE(doc["checks"][5].contains("t_sync_after_interval"));
+  // the precision figures relative to their tolerance: the same decisions agree within it
+  const auto& precision = doc["checks"][1];
+  EXPECT_LE(precision.at("max_time_difference_over_tolerance").get<double>(), 1.0);
+  EXPECT_TRUE(precision.contains("max_sensitive_difference_over_tolerance"));
+  for (const auto& t : doc.at("trees"))
+    if (t.at("tree") != "2") {
+      EXPECT_EQ(t.at("not_evaluated"), 0) << t.at("tree");
+    }
 }
 
 // Failures of the whole-domain Type IV run at seed 6 (2026-12-24) that pass since Step 2 holds its

@@ -121,6 +121,8 @@ nlohmann::json run(const RunOptions& o) {
   j2["max_time_difference"] = pstats.max_time_difference;
   j2["sensitive"] = pstats.sensitive;
   j2["max_sensitive_difference"] = pstats.max_sensitive_difference;
+  j2["max_time_difference_over_tolerance"] = pstats.max_time_ratio;
+  j2["max_sensitive_difference_over_tolerance"] = pstats.max_sensitive_ratio;
   checks.push_back(j2);
 
   // Step 2 (type4_step2_checks.hpp)

@@ -46,6 +46,10 @@ struct PrecisionStats {
   std::uint64_t sensitive = 0;         // same decisions, difference above time_tol, but backward
                                        // stable (within the Big results at pt -+ s)
   double max_sensitive_difference = 0; // the largest difference of those
+  // the same two, each difference divided by its own tolerance time_tol(t) (1e-9 (1 + t)): an
+  // absolute difference says little where t ranges over 1e-9 .. 1e37 s in the whole domain
+  double max_time_ratio = 0;            // <= 1
+  double max_sensitive_ratio = 0;       // > 1
 };
 
 // Where the two paths' times differ beyond the nearby problems' range, the double path's claims
@@ -99,6 +103,7 @@ inline Failure check_precision(const Draw& d, PrecisionStats& stats) {
     const double tol = time_tol(td[k]), diff = std::fabs(td[k] - tb[k]);
     if (diff <= tol) {
       stats.max_time_difference = std::fmax(stats.max_time_difference, diff);
+      stats.max_time_ratio = std::fmax(stats.max_time_ratio, diff / tol);
       continue;
     }
     const double s = position_slack(d, td[k]);
@@ -119,6 +124,7 @@ inline Failure check_precision(const Draw& d, PrecisionStats& stats) {
     }
     sensitive = true;
     stats.max_sensitive_difference = std::fmax(stats.max_sensitive_difference, diff);
+    stats.max_sensitive_ratio = std::fmax(stats.max_sensitive_ratio, diff / tol);
   }
   stats.sensitive += sensitive;
   return {};
