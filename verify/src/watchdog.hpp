@@ -21,7 +21,8 @@ namespace otg::verify {
 class Watchdog {
  public:
   // Describes the case in flight (its replay command); called from the watchdog's thread while
-  // the case still runs, so what `context` points to is alive.
+  // the case still runs, so what `context` points to is alive (a case that ends within the few
+  // microseconds of the description after running longer than the timeout is not reported).
   using Describe = std::string (*)(const void* context);
   using Report = std::function<void(const std::string& message)>;
 
@@ -74,6 +75,9 @@ class Watchdog {
                             std::to_string(index_.load(std::memory_order_relaxed)) + " did not finish within " +
                             std::to_string(timeout_) + " s";
       if (describe) message += "; replay: " + describe(context_.load(std::memory_order_relaxed));
+      // a case that ended while it was described (its timeout passed just as it finished) is no
+      // hang, and its description may mix in the next case's: watch on
+      if (seq_.load(std::memory_order_acquire) != s) continue;
       if (report_) report_(message);
       else std::fprintf(stderr, "otg verify: %s\n", message.c_str());
       std::fflush(nullptr);
