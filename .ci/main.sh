@@ -51,7 +51,7 @@ grep -E "^tree|UNEXPLAINED" "$out/mutants-type2.log"
 # Type IV: recorded and summarized; its unexplained survivors (verify/MUTANTS_TYPE4.md, "Current
 # result") do not fail the job until the trees' remaining issues (one profile per leaf, the shared
 # brake prelude) are done. A failing baseline (the unmutated trees fail a check) does.
-build/cli/otg verify --mutants --family type4 --seed 1 --output "$out/mutants-type4.json" \
+build/cli/otg verify --mutants --family type4 --samples "$samples" --seed 1 --output "$out/mutants-type4.json" \
   2>"$out/mutants-type4.log" || true
 grep -E "^tree|^baseline" "$out/mutants-type4.log"
 python3 -c 'import json, sys
