@@ -337,20 +337,8 @@ struct Type4Checks {
     std::uniform_real_distribution<double> u01(0, 1);
     c.constructed = n / 10;
     for (std::uint64_t i = 0; i < c.constructed; ++i) {
-      const int kind = static_cast<int>(i % 7);
-      const double sgn = u01(rng) < 0.5 ? 1.0 : -1.0;
-      t4::Draw d;
-      if (kind < 3) {
-        const double u[5] = {u01(rng), u01(rng), u01(rng), u01(rng), u01(rng)};
-        d = t4::step1_threshold_problem(u, kind, sgn);
-      } else if (kind < 6) {
-        const double u[7] = {u01(rng), u01(rng), u01(rng), u01(rng), u01(rng), u01(rng), u01(rng)};
-        d = t4::step1_ramp_problem(u, kind - 3, sgn);
-      } else {
-        const double u[5] = {u01(rng), u01(rng), u01(rng), u01(rng), u01(rng)};
-        d = t4::threshold_problem(u, sgn);
-      }
-      const int which = static_cast<int>(i / 7 % kStep2Times);
+      const t4::Draw d = t4::constructed_problem(static_cast<int>(i % t4::kConstructedKinds), [&] { return u01(rng); });
+      const int which = static_cast<int>(i / t4::kConstructedKinds % kStep2Times);
       const double u = u01(rng);
       c.step1.push_back(d);
       c.outside.emplace_back(d, which, u);

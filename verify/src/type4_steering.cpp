@@ -73,15 +73,8 @@ void steer_tree(Probe& counted, std::uint64_t seed, std::uint64_t budget, Check&
   std::uint64_t constructed = 0;
   std::vector<bool> by_construction(unhit.size(), false);
   for (std::size_t left = unhit.size(); left > 0 && constructed < budget / 10; ++constructed) {
-    const int kind = static_cast<int>(constructed % 6);
-    t4::Draw d;
-    if (kind < 3) {
-      const double u[5] = {u01(trng), u01(trng), u01(trng), u01(trng), u01(trng)};
-      d = t4::step1_threshold_problem(u, kind, u01(trng) < 0.5 ? 1.0 : -1.0);
-    } else {
-      const double u[7] = {u01(trng), u01(trng), u01(trng), u01(trng), u01(trng), u01(trng), u01(trng)};
-      d = t4::step1_ramp_problem(u, kind - 3, u01(trng) < 0.5 ? 1.0 : -1.0);
-    }
+    const t4::Draw d = t4::constructed_problem(static_cast<int>(constructed % t4::kStep1ConstructedKinds),
+                                               [&] { return u01(trng); });
     const Trace tr = trace<Tree>(d);
     for (std::size_t i = 0; i < unhit.size(); ++i) {
       if (done[i] || !tr.edges.test(static_cast<std::size_t>(unhit[i]))) continue;

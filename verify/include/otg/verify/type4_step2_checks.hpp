@@ -404,6 +404,21 @@ inline Draw step1_ramp_problem(const double (&u)[7], int kind, double s) {
   return d;
 }
 
+// The constructed problems in one numbering, each from fresh unit draws of `u01` (the draws, then
+// the mirror sign): kinds 0-2 step1_threshold_problem, 3-5 step1_ramp_problem (its kinds 0-2),
+// 6 threshold_problem (tree 2). Steering takes the Step 1 kinds, the mutation test all of them.
+inline constexpr int kStep1ConstructedKinds = 6, kConstructedKinds = 7;
+template <class U01>
+Draw constructed_problem(int kind, U01&& u01) {
+  if (kind < 3 || kind == 6) {
+    const double u[5] = {u01(), u01(), u01(), u01(), u01()};
+    const double s = u01() < 0.5 ? 1.0 : -1.0;
+    return kind == 6 ? threshold_problem(u, s) : step1_threshold_problem(u, kind, s);
+  }
+  const double u[7] = {u01(), u01(), u01(), u01(), u01(), u01(), u01()};
+  return step1_ramp_problem(u, kind - 3, u01() < 0.5 ? 1.0 : -1.0);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Boundary agreement (eq. 31).
 
