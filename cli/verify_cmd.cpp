@@ -172,7 +172,9 @@ int run_mutants(verify::mutants::Options m, const std::string& output, bool quie
   for (const auto& t : r.at("trees")) {
     char rate[32];
     std::snprintf(rate, sizeof rate, "%.1f%%", 100 * t.at("kill_rate").get<double>());
-    io.err << "tree " << t.at("tree").get<std::string>() << ": " << t.at("total") << " mutants, "
+    const std::string name = t.at("tree").get<std::string>();  // "prelude": the family's, in every tree
+    io.err << (name == "prelude" ? "prelude of " + t.at("source").get<std::string>() : "tree " + name) << ": "
+           << t.at("total") << " mutants, "
            << t.at("killed") << " killed, " << t.at("survived") << " survived (" << t.at("equivalent")
            << " equivalent, " << t.at("unexplained") << " unexplained), " << t.at("invalid") << " invalid; kill rate "
            << rate << "\n";

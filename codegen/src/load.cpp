@@ -1,7 +1,10 @@
 // Structural loading of family.json and tree files (JSON shape only; see validate.cpp).
+#include <algorithm>
 #include <initializer_list>
+#include <set>
 
 #include "otg/codegen/model.hpp"
+#include "otg/codegen/suggest.hpp"
 #include "otg/codegen/validate.hpp"
 #include "read_json.hpp"
 
@@ -178,7 +181,7 @@ Node load_node(Reader& r, const Json& j, std::size_t index) {
   return n;
 }
 
-void load_derived(Reader& r, const Json& list, Tree& tree) {
+void load_derived(Reader& r, const Json& list, std::vector<Derived>& out) {
   if (!list.is_array()) {
     r.error("field derived", std::string("must be an array, not ") + json_type(list));
     return;
@@ -191,8 +194,91 @@ void load_derived(Reader& r, const Json& list, Tree& tree) {
     if (r.string(d, "name", subject, true, q.name)) subject = "field derived." + q.name;
     bool ok = !q.name.empty() && r.string(d, "expr", subject, true, q.expr_text);
     r.string(d, "doc", subject, true, q.doc, false);
-    if (ok) tree.derived.push_back(std::move(q));
+    if (ok) out.push_back(std::move(q));
   }
+}
+
+bool is_prelude_id(const std::string& id) {
+  return id.size() == 3 && std::all_of(id.begin(), id.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+// family.json "prelude": {"doc", "root", "nodes"}: decision nodes only, ids of three digits, edges
+// to prelude nodes or to "$root" (checked here, before the expansion into every tree, so that a
+// problem is reported once, with family.json and the prelude's own ids).
+void load_prelude(Reader& r, const Json& j, Prelude& prelude) {
+  const std::string subject = r.top("prelude");
+  if (!r.check_object(j, subject, "the prelude", {"doc", "root", "nodes"})) return;
+  prelude.present = true;
+  r.string(j, "doc", subject, true, prelude.doc);
+  r.string(j, "root", subject, true, prelude.root);
+  auto nodes = j.find("nodes");
+  if (nodes == j.end() || !nodes->is_array() || nodes->empty()) {
+    r.error(subject, "field 'nodes' must be a non-empty array of decision nodes");
+    return;
+  }
+  std::set<std::string> ids;
+  for (std::size_t i = 0; i < nodes->size(); ++i) {
+    Node n = load_node(r, (*nodes)[i], i);
+    n.subject = "prelude " + n.subject;
+    if (!is_prelude_id(n.id)) r.error(n.subject, "a prelude node's id has three digits (\"003\"), got '" + n.id + "'");
+    else if (!ids.insert(n.id).second) r.error(n.subject, "duplicate id");
+    if (n.has_leaf || !n.has_if) r.error(n.subject, "a prelude node is a decision (if, then, else); the trees' own nodes end it");
+    n.origin = n.id;
+    prelude.nodes.push_back(std::move(n));
+  }
+  std::vector<std::string> known(ids.begin(), ids.end());
+  known.push_back(kPreludeExit);
+  for (const Node& n : prelude.nodes)
+    for (const EdgeSpec* e : {&n.then_edge, &n.else_edge})
+      if (e->present && !e->to.empty() && e->to != kPreludeExit && !ids.count(e->to))
+        r.error(n.subject, "edge goes to '" + e->to + "', which is neither a prelude node nor '" + kPreludeExit +
+                               "' (the tree's root)" + did_you_mean_text(e->to, known));
+  if (!prelude.root.empty() && !ids.count(prelude.root))
+    r.error(subject, "field 'root': '" + prelude.root + "' is not a prelude node" + did_you_mean_text(prelude.root, known));
+}
+
+// The family's quantities and prelude in front of the tree's own (model.hpp, Prelude): derived
+// quantities as copies marked from_family, prelude nodes as "<tree>.<id>", their "$root" edges
+// to the file's root, and the tree's root the prelude's.
+void expand_family_parts(const Family& family, Reader& r, Tree& tree) {
+  std::vector<Derived> derived;
+  for (const Derived& d : family.derived) {
+    Derived q = d;
+    q.from_family = true;
+    derived.push_back(std::move(q));
+  }
+  for (Derived& d : tree.derived) {
+    for (const Derived& f : family.derived)
+      if (f.name == d.name)
+        r.error("field derived." + d.name, "'" + d.name + "' is a derived quantity of the family (" + family.file +
+                                              ", \"derived\"): a tree uses it without declaring it again");
+    derived.push_back(std::move(d));
+  }
+  tree.derived = std::move(derived);
+  tree.body_root = tree.root;
+  if (!family.prelude.present || tree.name.empty()) return;
+  const std::string prefix = tree.name + ".";
+  auto target = [&](const std::string& to) { return to == kPreludeExit ? tree.body_root : prefix + to; };
+  std::vector<Node> nodes;
+  for (const Node& p : family.prelude.nodes) {
+    Node n = p;
+    n.id = prefix + p.id;
+    n.subject = "node " + n.id + " (prelude node " + p.id + " of " + family.file + ")";
+    n.then_edge.to = target(p.then_edge.to);
+    n.else_edge.to = target(p.else_edge.to);
+    nodes.push_back(std::move(n));
+  }
+  for (Node& n : tree.nodes) {
+    if (n.id.size() > prefix.size() && n.id.compare(0, prefix.size(), prefix) == 0) {
+      const std::string rest = n.id.substr(prefix.size());
+      for (const Node& p : family.prelude.nodes)
+        if (p.id == rest) r.error(n.subject, "id " + n.id + " is the prelude's node " + p.id + " in this tree (" +
+                                                 family.file + ", \"prelude\"); the tree's own nodes take other numbers");
+    }
+    nodes.push_back(std::move(n));
+  }
+  tree.nodes = std::move(nodes);
+  tree.root = prefix + family.prelude.root;
 }
 
 // "functions": { NAME: { "args": [...], "doc": "..." }, ... }; names are checked by validate.
@@ -290,13 +376,14 @@ void load_tree(const fs::path& path, const fs::path& source_root, Family& family
       r.error(r.top("computes"), "unknown value '" + tree.computes_text + "' (expected t_min, t_begin, t_end or profile)");
   }
   r.string(j, "doc", r.top("doc"), false, tree.doc);
-  if (auto d = j.find("derived"); d != j.end()) load_derived(r, *d, tree);
+  if (auto d = j.find("derived"); d != j.end()) load_derived(r, *d, tree.derived);
   r.string(j, "root", r.top("root"), false, tree.root);
   auto nodes = j.find("nodes");
   if (nodes == j.end()) r.error(r.top("nodes"), "missing");
   else if (!nodes->is_array() || nodes->empty()) r.error(r.top("nodes"), "must be a non-empty array of nodes");
   else
     for (std::size_t i = 0; i < nodes->size(); ++i) tree.nodes.push_back(load_node(r, (*nodes)[i], i));
+  expand_family_parts(family, r, tree);
   family.trees.push_back(std::move(tree));
 }
 
@@ -312,7 +399,7 @@ Family load_family(const fs::path& dir, const fs::path& source_root, Diagnostics
   Reader r(family.file, diags);
   if (!r.check_object(j, "", "a family file",
                       {"format", "family", "doc", "control", "variables", "step2_variables", "profiles", "functions",
-                       "trees"}))
+                       "derived", "prelude", "trees"}))
     return family;
   family.loaded = true;
   r.string(j, "format", r.top("format"), false, family.format);
@@ -324,6 +411,8 @@ Family load_family(const fs::path& dir, const fs::path& source_root, Diagnostics
     r.string_list(*s, r.top("step2_variables"), "the list", family.step2_variables);
   load_profiles(r, j, family);
   if (auto fn = j.find("functions"); fn != j.end()) load_functions(r, *fn, family);
+  if (auto d = j.find("derived"); d != j.end()) load_derived(r, *d, family.derived);
+  if (auto p = j.find("prelude"); p != j.end()) load_prelude(r, *p, family.prelude);
   auto trees = j.find("trees");
   if (trees == j.end()) r.error(r.top("trees"), "missing");
   else if (r.string_list(*trees, r.top("trees"), "the list", family.tree_files) && family.tree_files.empty())

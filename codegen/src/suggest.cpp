@@ -38,4 +38,11 @@ std::string_view closest_name(std::string_view name, const std::vector<std::stri
   return best;
 }
 
+std::string did_you_mean_text(const std::string& name, const std::vector<std::string>& known) {
+  if (name.size() < 3) return "";
+  const std::vector<std::string_view> views(known.begin(), known.end());
+  const std::string_view best = closest_name(name, views, std::max<std::size_t>(1, name.size() / 3) + 1, true);
+  return best.empty() ? "" : "; did you mean '" + std::string(best) + "'?";
+}
+
 }  // namespace otg::codegen

@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "otg/codegen/functions.hpp"
@@ -20,14 +21,8 @@ bool is_tree_name(const std::string& s) {
 
 std::string in_quotes(const std::string& s) { return "'" + s + "'"; }
 
-// "; did you mean 'X'?" for the closest known name within a third of the name's length (at least
-// one edit), "" when none is that close: a typo, not a different name (a name of one or two
-// letters is never taken for a typo).
 std::string did_you_mean(const std::string& name, const std::vector<std::string>& known) {
-  if (name.size() < 3) return "";
-  const std::vector<std::string_view> views(known.begin(), known.end());
-  const std::string_view best = closest_name(name, views, std::max<std::size_t>(1, name.size() / 3) + 1, true);
-  return best.empty() ? "" : "; did you mean " + in_quotes(std::string(best)) + "?";
+  return did_you_mean_text(name, known);
 }
 
 void check_family_header(const Family& f, Diagnostics& diags) {
@@ -81,7 +76,11 @@ class TreeChecker {
   }
 
  private:
-  void error(const std::string& subject, const std::string& problem) { diags_.push_back({tree_.file, subject, problem}); }
+  // Problems of the family's derived quantities name family.json (each is checked in every tree,
+  // and validate_family reports a problem once).
+  void error(const std::string& subject, const std::string& problem) {
+    diags_.push_back({in_family_ ? family_.file : tree_.file, subject, problem});
+  }
 
   void check_header() {
     if (tree_.format != "otg-tree/1") error("field format", "expected 'otg-tree/1', got " + in_quotes(tree_.format));
@@ -166,11 +165,13 @@ class TreeChecker {
     for (std::size_t i = 0; i < tree_.derived.size(); ++i) {
       Derived& d = tree_.derived[i];
       std::string subject = "field derived." + d.name;
+      in_family_ = d.from_family;
       if (!is_identifier(d.name)) error(subject, "the name is not an identifier");
       else if (family_.has_variable(d.name)) error(subject, "the name clashes with a variable of the family");
       else if (is_function(family_, d.name)) error(subject, "the name clashes with a function");
       if (!seen.insert(d.name).second) error(subject, "defined twice");
       parse_expr(d.expr_text, subject, "expr", d.expr, static_cast<int>(i));
+      in_family_ = false;
     }
   }
 
@@ -307,6 +308,9 @@ class TreeChecker {
 
   void check_graph() {
     if (tree_.root.empty()) return;  // reported by the loader
+    if (!tree_.body_root.empty() && tree_.body_root != tree_.root && tree_.find_node(tree_.body_root) < 0)
+      error("field root", "unknown node " + in_quotes(tree_.body_root) + did_you_mean(tree_.body_root, node_ids()) +
+                              " (the family's prelude goes on to it)");
     tree_.root_index = tree_.find_node(tree_.root);
     if (tree_.root_index < 0) {
       error("field root", "unknown node " + in_quotes(tree_.root) + did_you_mean(tree_.root, node_ids()));
@@ -321,6 +325,7 @@ class TreeChecker {
   const Family& family_;
   Tree& tree_;
   Diagnostics& diags_;
+  bool in_family_ = false;
 };
 
 }  // namespace
@@ -343,6 +348,7 @@ void validate_family(Family& family, Diagnostics& diags) {
   check_family_header(family, diags);
   check_family_functions(family, diags);
   std::map<std::string, std::string> names;
+  const std::size_t first = diags.size();
   for (Tree& tree : family.trees) {
     TreeChecker(family, tree, diags).run();
     // Header names are lower-case (tree_1a.hpp), so names must differ in more than case.
@@ -351,6 +357,10 @@ void validate_family(Family& family, Diagnostics& diags) {
     if (!tree.name.empty() && !names.emplace(key, tree.file).second)
       diags.push_back({tree.file, "field tree", "tree " + in_quotes(tree.name) + " clashes with the tree of " + names[key]});
   }
+  // a problem of a family part (its derived quantities) is found in every tree: reported once
+  std::set<std::tuple<std::string, std::string, std::string>> seen;
+  auto repeated = [&](const Diagnostic& d) { return !seen.emplace(d.file, d.subject, d.problem).second; };
+  diags.erase(std::remove_if(diags.begin() + static_cast<std::ptrdiff_t>(first), diags.end(), repeated), diags.end());
 }
 
 }  // namespace otg::codegen

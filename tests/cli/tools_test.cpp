@@ -432,10 +432,10 @@ TEST(CliVerifyType4, Mutants) {
   EXPECT_EQ(doc.at("domain"), "hard");
   EXPECT_EQ(doc.at("unexplained"), 0);
   EXPECT_GT(doc.at("trees").at(0).at("killed").get<int>(), 0);
-  const auto equivalent = run_otg({"verify", "--family", "type4", "--mutants", "--mutant-filter", "1A.002:swap",
+  const auto equivalent = run_otg({"verify", "--family", "type4", "--mutants", "--mutant-filter", "prelude.002:swap",
                                    "--samples", "300", "--quiet", "--output", out.string()});
   EXPECT_EQ(equivalent.status, 0) << equivalent.err;
-  EXPECT_NE(equivalent.err.find("equivalent: both edges of 1A.002"), std::string::npos) << equivalent.err;
+  EXPECT_NE(equivalent.err.find("equivalent: both edges of the prelude's node 002"), std::string::npos) << equivalent.err;
   // the drawn cases of the whole documented domain
   const auto whole = run_otg({"verify", "--family", "type4", "--mutants", "--domain", "whole", "--mutant-filter",
                               "1A.033", "--samples", "300", "--quiet", "--output", out.string()});
@@ -443,7 +443,7 @@ TEST(CliVerifyType4, Mutants) {
   std::ifstream in_whole(out);
   EXPECT_EQ(nlohmann::json::parse(in_whole).at("domain"), "whole");
   // a shift of the brake's threshold by 1e-3 relative: no case of 300 lies in the band it moves
-  const auto survivor = run_otg({"verify", "--family", "type4", "--mutants", "--mutant-filter", "1A.005:shift+",
+  const auto survivor = run_otg({"verify", "--family", "type4", "--mutants", "--mutant-filter", "prelude.005:shift+",
                                  "--samples", "300", "--quiet", "--output", out.string()});
   EXPECT_EQ(survivor.status, 1) << survivor.err;
   EXPECT_NE(survivor.err.find("UNEXPLAINED"), std::string::npos) << survivor.err;

@@ -16,6 +16,7 @@ add_executable(otg_codegen_tests
   test_validate.cpp
   test_functions.cpp
   test_family.cpp
+  test_family_parts.cpp
   test_cli.cpp)
 target_link_libraries(otg_codegen_tests PRIVATE otg_codegen_lib nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_options(otg_codegen_tests PRIVATE ${_otg_warnings})

@@ -3,6 +3,7 @@
 // only the cases that reach a mutant's node gives the verdicts of running every case; the case
 // lists hold the constructed problems; and the mutants of the cruise leaves (a leaf's profile
 // names the halves' shapes, which the cruise solver once ignored) are killed.
+#include <algorithm>
 #include <map>
 #include <set>
 #include <string>
@@ -36,7 +37,7 @@ TEST(Type4Mutants, DefaultsAreTheFamilysFiles) {
 
 TEST(Type4Mutants, EquivalentsAreSwapsOfEdgesWithOneTarget) {
   const auto table = m::read_equivalents(m::default_options("type4").equivalents);
-  EXPECT_GE(table.size(), 16u);
+  EXPECT_GE(table.size(), 7u);
   std::map<std::string, const m::Mutant*> by_id;
   const auto all = m::enumerate(family());
   for (const auto& mu : all) by_id[mu.id] = &mu;
@@ -47,6 +48,30 @@ TEST(Type4Mutants, EquivalentsAreSwapsOfEdgesWithOneTarget) {
     const auto& n = family().trees[static_cast<std::size_t>(mu.tree_index)].nodes[static_cast<std::size_t>(mu.node_index)];
     EXPECT_EQ(n.then_edge.to, n.else_edge.to) << id;
     EXPECT_FALSE(reason.empty()) << id;
+  }
+}
+
+// The brake prelude is declared once (family.json "prelude"): each of its mutants changes the
+// node in all four trees, and no tree's copy is mutated on its own.
+TEST(Type4Mutants, APreludeMutantChangesEveryTreesCopy) {
+  const auto all = m::enumerate(family());
+  std::size_t prelude = 0;
+  for (const auto& mu : all) {
+    const auto& n = family().trees[static_cast<std::size_t>(mu.tree_index)].nodes[static_cast<std::size_t>(mu.node_index)];
+    EXPECT_EQ(n.origin.empty(), mu.tree != m::kPreludeTree) << mu.id << ": a tree's copy of the prelude mutated alone";
+    prelude += mu.tree == m::kPreludeTree;
+  }
+  EXPECT_GT(prelude, 10u);
+  const auto it = std::find_if(all.begin(), all.end(), [](const m::Mutant& mu) { return mu.id == "prelude.003:flip"; });
+  ASSERT_NE(it, all.end());
+  otg::codegen::Diagnostics d;
+  const auto f = m::apply(family(), *it, d);
+  ASSERT_TRUE(d.empty());
+  for (std::size_t t = 0; t < f.trees.size(); ++t) {
+    const auto& n = f.trees[t].nodes[2];
+    EXPECT_EQ(n.id, f.trees[t].name + ".003");
+    EXPECT_EQ(n.if_text, "o > -vmax") << f.trees[t].name;
+    EXPECT_EQ(family().trees[t].nodes[2].if_text, "o < -vmax");
   }
 }
 
@@ -77,14 +102,14 @@ TEST(Type4Mutants, RunningOnlyTheCasesThatReachTheNodeGivesTheSameVerdicts) {
 }
 
 TEST(Type4Mutants, CaseListsHoldConstructedProblems) {
-  const auto r = m::run(options("1A.001:flip", 500));
+  const auto r = m::run(options("prelude.001:flip", 500));
   EXPECT_EQ(r.at("family"), "type4");
   EXPECT_TRUE(r.at("baseline").at("passed").get<bool>()) << r.at("baseline").dump();
   const auto& c = r.at("cases");
   EXPECT_EQ(c.at("drawn_cases_per_check"), 500);
   EXPECT_EQ(c.at("constructed_cases_per_check"), 50);
   EXPECT_TRUE(c.at("steering").get<bool>());
-  EXPECT_EQ(r.at("mutants").size(), 1u);
+  ASSERT_EQ(r.at("mutants").size(), 1u);
   EXPECT_EQ(r.at("mutants")[0].at("status"), "killed");
 }
 

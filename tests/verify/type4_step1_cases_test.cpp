@@ -153,11 +153,11 @@ const std::vector<Case> kCases = {
   // The measure-zero edges of the Step 1 trees that no random draw hits (trees/type4/README.md,
   // "Known limits"; steering builds such problems: step1_threshold_problem), each checked to take
   // its edge below (MeasureZeroEdges).
-  {"1A.052 -> 1A.062: v_trap1 <= v_trap2 <= vlo holds only with a = amax (v_trap1 <= o is "
-   "amax^2 - a^2/2 <= a|a|/2) and then o = v_trap1 = v_trap2 = vt + amax^2/jmax; here o = 1 = "
+  {"1A.052 -> 1A.062: v_up1 <= v_up2 <= vj_up holds only with a = amax (v_up1 <= o is "
+   "amax^2 - a^2/2 <= a|a|/2) and then o = v_up1 = v_up2 = vt + amax^2/jmax; here o = 1 = "
    "0 + 1, the target between the direct change (1.83) and the profile touching vmax (5.83)",
    {0, 0.5, 1, 3.5, 0, 2, 1, 1}},
-  {"1B.042 -> 1B.052, the mirror image: a = -amax and o = v_trap1 = v_trap2 = vt - amax^2/jmax "
+  {"1B.042 -> 1B.052, the mirror image: a = -amax and o = v_dn1 = v_dn2 = vt - amax^2/jmax "
    "(o = 1.5 = 2.5 - 1); o > amax^2/(2 jmax), so a down-first profile passes beyond the direct "
    "change (5.67; the farthest 6.67 at the junction 0.5), the target between them",
    {0, 2, -1, 6.2, 2.5, 3, 1, 1}},

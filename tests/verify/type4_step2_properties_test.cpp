@@ -69,7 +69,7 @@ TEST(Type4Step2, SynchronizedDofsReachTheirTargets) {
   }));
 }
 
-// The measure-zero edge 2.103 -> 2.112 (o = v_trap1 = v_trap2, a state on the acceleration limit):
+// The measure-zero edge 2.103 -> 2.112 (o = v_up1 = v_up2, a state on the acceleration limit):
 // problems constructed on it (type4_step2_checks.hpp, threshold_problem) take it, and Step 2 is
 // right there at every duration kind.
 TEST(Type4Step2, ThresholdProblemsTakeTheMeasureZeroEdge) {

@@ -8,6 +8,7 @@
 #include <mutex>
 #include <optional>
 #include <random>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -97,17 +98,20 @@ const char* kind_name(Kind k) noexcept {
 
 std::vector<Mutant> enumerate(const Family& family) {
   std::vector<Mutant> out;
+  std::set<std::string> prelude_done;  // a prelude node is one declaration: mutated once, in every tree
   for (std::size_t ti = 0; ti < family.trees.size(); ++ti) {
     const Tree& tree = family.trees[ti];
     for (std::size_t ni = 0; ni < tree.nodes.size(); ++ni) {
       const Node& n = tree.nodes[ni];
+      if (!n.origin.empty() && !prelude_done.insert(n.origin).second) continue;
       Mutant base;
-      base.tree = tree.name;
-      base.node = n.id;
+      base.tree = n.origin.empty() ? tree.name : std::string(kPreludeTree);
+      base.node = n.origin.empty() ? n.id : std::string(kPreludeTree) + "." + n.origin;
+      base.origin = n.origin;
       base.tree_index = static_cast<int>(ti);
       base.node_index = static_cast<int>(ni);
       auto add = [&](Mutant m, const std::string& suffix) {
-        m.id = n.id + ":" + suffix;
+        m.id = m.node + ":" + suffix;
         out.push_back(std::move(m));
       };
       if (n.is_leaf()) {
@@ -141,7 +145,12 @@ std::vector<Mutant> enumerate(const Family& family) {
       {
         Mutant m = base;
         m.kind = Kind::swap;
-        m.description = "then goes to " + n.else_edge.to + ", else to " + n.then_edge.to +
+        const auto local = [&](const std::string& to) {  // a prelude edge in the prelude's own terms
+          if (n.origin.empty()) return to;
+          if (to == tree.body_root) return std::string(codegen::kPreludeExit);
+          return to.substr(to.find('.') + 1);
+        };
+        m.description = "then goes to " + local(n.else_edge.to) + ", else to " + local(n.then_edge.to) +
                         " (the actions stay on their edges)";
         add(m, "swap");
       }
@@ -164,20 +173,30 @@ std::vector<Mutant> enumerate(const Family& family) {
   return out;
 }
 
+bool mutates(const Mutant& m, const Tree& tree, int tree_index, int node_index) {
+  if (m.origin.empty()) return tree_index == m.tree_index && node_index == m.node_index;
+  return tree.nodes.at(static_cast<std::size_t>(node_index)).origin == m.origin;
+}
+
 Family apply(const Family& family, const Mutant& m, codegen::Diagnostics& diags) {
   Family f = family;
-  Tree& t = f.trees.at(static_cast<std::size_t>(m.tree_index));
-  Node& n = t.nodes.at(static_cast<std::size_t>(m.node_index));
-  switch (m.kind) {
-    case Kind::flip:
-    case Kind::shift_up:
-    case Kind::shift_down: n.if_text = m.new_if; break;
-    case Kind::swap: std::swap(n.then_edge.to, n.else_edge.to); break;
-    case Kind::profile: n.leaf.at(static_cast<std::size_t>(m.leaf_position)) = m.new_profile; break;
-    case Kind::drop: {
-      auto& actions = (m.then_branch ? n.then_edge : n.else_edge).actions;
-      actions.erase(actions.begin() + m.action_index);
-      break;
+  for (std::size_t ti = 0; ti < f.trees.size(); ++ti) {
+    Tree& t = f.trees[ti];
+    for (std::size_t ni = 0; ni < t.nodes.size(); ++ni) {
+      if (!mutates(m, t, static_cast<int>(ti), static_cast<int>(ni))) continue;
+      Node& n = t.nodes[ni];
+      switch (m.kind) {
+        case Kind::flip:
+        case Kind::shift_up:
+        case Kind::shift_down: n.if_text = m.new_if; break;
+        case Kind::swap: std::swap(n.then_edge.to, n.else_edge.to); break;
+        case Kind::profile: n.leaf.at(static_cast<std::size_t>(m.leaf_position)) = m.new_profile; break;
+        case Kind::drop: {
+          auto& actions = (m.then_branch ? n.then_edge : n.else_edge).actions;
+          actions.erase(actions.begin() + m.action_index);
+          break;
+        }
+      }
     }
   }
   codegen::validate_family(f, diags);
@@ -458,10 +477,12 @@ struct Visits {
 // (applicable false) fails nothing.
 // skip_step1: the step1_oracle check is not run (it does not evaluate tree 2).
 // The baseline run records the nodes reached per case in `visits` (its trees' visit pointers are
-// set here); a mutant run of node bit `node_bit` (Visits) runs only the cases that reach it.
+// set here); a mutant run of node bits `node_bits` (Visits: its node, in every tree that holds it)
+// runs only the cases that reach one of them (all cases when empty).
 template <class C>
 Outcome run_checks(const typename C::Trees& trees_in, const typename C::Cases& cases, bool skip_step1,
-                   Excluded& excluded, std::vector<Outcome>* all, Visits& visits, int node_bit = -1) {
+                   Excluded& excluded, std::vector<Outcome>* all, Visits& visits,
+                   const std::vector<int>& node_bits = {}) {
   Outcome o;
   typename C::Trees trees = trees_in;  // (shares the interpreted storage; owns the visit pointers)
   typename C::Probes pr(trees);
@@ -471,7 +492,9 @@ Outcome run_checks(const typename C::Trees& trees_in, const typename C::Cases& c
     const std::uint64_t n = cases.size(check);
     for (std::uint64_t i = 0; i < n; ++i) {
       if (!all && excluded[static_cast<std::size_t>(check)][i]) continue;
-      if (!all && node_bit >= 0 && !visits.reached(check, i, node_bit)) continue;
+      if (!all && !node_bits.empty() &&
+          std::none_of(node_bits.begin(), node_bits.end(), [&](int b) { return visits.reached(check, i, b); }))
+        continue;
       if (all) {
         std::uint64_t* v = visits.at(check, i);
         int k = 0;
@@ -556,12 +579,21 @@ nlohmann::json run_family(const Options& o, const Family& family) {
   auto worker = [&]() {
     for (std::size_t k; (k = next++) < selected.size();) {
       if (mutated[k]) {
-        const bool tree2 = mutated[k]->t2.name == selected[k].tree;
         const Trees& t = *mutated[k];
-        const int which = t.t1a.name == selected[k].tree ? 0 : t.t1b.name == selected[k].tree ? 1
-                        : t.t1c.name == selected[k].tree ? 2 : 3;
-        results[k].outcome = run_checks<C>(t, cases, tree2, excluded, nullptr, visits,
-                                           o.skip_unreached ? visits.base[which] + selected[k].node_index : -1);
+        // the mutated node in every tree that holds it (a prelude node: in all of them), as bits
+        std::vector<int> bits;
+        bool step1 = false;
+        for (std::size_t ti = 0; ti < family.trees.size(); ++ti) {
+          const std::string& name = family.trees[ti].name;
+          const int which = t.t1a.name == name ? 0 : t.t1b.name == name ? 1 : t.t1c.name == name ? 2 : 3;
+          for (std::size_t ni = 0; ni < family.trees[ti].nodes.size(); ++ni)
+            if (mutates(selected[k], family.trees[ti], static_cast<int>(ti), static_cast<int>(ni))) {
+              bits.push_back(visits.base[which] + static_cast<int>(ni));
+              step1 = step1 || family.trees[ti].computes != otg::TreeKind::profile;
+            }
+        }
+        results[k].outcome = run_checks<C>(t, cases, !step1, excluded, nullptr, visits,
+                                           o.skip_unreached ? bits : std::vector<int>{});
         results[k].status = results[k].outcome.killed ? "killed" : "survived";
       }
       const std::size_t d = ++done;
@@ -622,14 +654,18 @@ nlohmann::json run_family(const Options& o, const Family& family) {
   }
   nlohmann::json trees = nlohmann::json::array();
   std::uint64_t unexplained = 0;
-  for (const Tree& t : family.trees) {
-    const auto it = per_tree.find(t.name);
+  // the trees in family order, then the family's prelude (family.json), when mutants of it ran
+  std::vector<std::tuple<std::string, std::string, std::string>> parts;
+  for (const Tree& t : family.trees) parts.emplace_back(t.name, t.file, t.sha256);
+  if (family.prelude.present) parts.emplace_back(kPreludeTree, family.file, family.sha256);
+  for (const auto& [name, file, sha] : parts) {
+    const auto it = per_tree.find(name);
     if (it == per_tree.end()) continue;
     const Counts& c = it->second;
     unexplained += c.unexplained;
     const std::uint64_t valid = c.total - c.invalid;
     const std::uint64_t killable = valid - c.equivalent;
-    trees.push_back({{"tree", t.name}, {"source", t.file}, {"sha256", t.sha256}, {"total", c.total},
+    trees.push_back({{"tree", name}, {"source", file}, {"sha256", sha}, {"total", c.total},
                      {"killed", c.killed}, {"survived", c.survived}, {"invalid", c.invalid},
                      {"equivalent", c.equivalent}, {"unexplained", c.unexplained},
                      {"kill_rate", valid ? static_cast<double>(c.killed) / static_cast<double>(valid) : 1.0},

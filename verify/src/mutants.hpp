@@ -24,14 +24,19 @@ namespace otg::verify::mutants {
 enum class Kind { flip, shift_up, shift_down, swap, profile, drop };
 const char* kind_name(Kind k) noexcept;  // "flip", "shift+", "shift-", "swap", "profile", "drop"
 
+// The tree name of a mutant of the family's prelude (family.json "prelude"): one declaration,
+// changed in every tree at once ("prelude.003:flip").
+inline constexpr const char* kPreludeTree = "prelude";
+
 struct Mutant {
   std::string id;           // stable, e.g. "1A.004:flip", "1A.005:profile=NegPos", "1A.001:drop-then-1"
-  std::string tree;         // tree name, "1A"
-  std::string node;         // node id, "1A.004"
+  std::string tree;         // tree name, "1A" ("prelude" for a prelude node)
+  std::string node;         // node id, "1A.004" ("prelude.003")
+  std::string origin;       // the prelude node's own id ("003"), "" for a tree's own node
   Kind kind = Kind::flip;
   std::string description;  // what changes, in the tree's own terms
   // where and what
-  int tree_index = -1;      // into Family::trees
+  int tree_index = -1;      // into Family::trees (a prelude node: the first tree holding it)
   int node_index = -1;      // into Tree::nodes
   std::string new_if;       // flip, shift: the new predicate text
   int leaf_position = 0;    // profile: index into Node::leaf
@@ -44,6 +49,10 @@ struct Mutant {
 // order, operators in the order of Kind, profiles in family order). Deterministic: no operator
 // makes a random choice.
 std::vector<Mutant> enumerate(const codegen::Family& family);
+
+// Whether m changes node node_index of tree tree_index (of Family::trees): its own node, or every
+// copy of its prelude node.
+bool mutates(const Mutant& m, const codegen::Tree& tree, int tree_index, int node_index);
 
 // A copy of the family with the mutant applied, validated again (diags empty: a valid mutant).
 codegen::Family apply(const codegen::Family& family, const Mutant& m, codegen::Diagnostics& diags);

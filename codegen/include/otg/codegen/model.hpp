@@ -59,6 +59,11 @@ struct Node {
   EdgeSpec then_edge;
   EdgeSpec else_edge;
 
+  // "" for the tree's own nodes; for a node of the family's prelude (family.json "prelude"),
+  // expanded into every tree by the loader, the prelude's own id ("003"): one declaration, so the
+  // mutation test changes every copy at once
+  std::string origin;
+
   bool has_leaf = false;
   std::vector<std::string> leaf;  // profile names, in order
   bool has_domain = false;
@@ -73,7 +78,20 @@ struct Derived {
   std::string expr_text;
   std::string doc;
   Expr expr;                  // parsed by validate_family
+  bool from_family = false;   // declared in family.json "derived", copied into every tree
 };
+
+// The family's prelude (family.json "prelude"): decision nodes every tree of the family begins
+// with. Ids are three digits ("001"); an edge goes to a prelude node or to "$root", the tree's
+// own root. The loader expands it into every tree as nodes "<tree>.<id>" in front of the tree's
+// nodes; the tree's root becomes the prelude's root.
+struct Prelude {
+  bool present = false;
+  std::string doc;
+  std::string root;
+  std::vector<Node> nodes;
+};
+inline constexpr const char* kPreludeExit = "$root";
 
 struct Tree {
   std::filesystem::path path;  // as opened
@@ -87,7 +105,8 @@ struct Tree {
   bool computes_valid = false;
   std::string doc;
   std::vector<Derived> derived;
-  std::string root;
+  std::string root;            // the entry node: the prelude's root when the family has one
+  std::string body_root;       // the file's "root" (the node the prelude goes on to)
   int root_index = -1;         // resolved by validate_family
   std::vector<Node> nodes;     // file order
 
@@ -112,6 +131,8 @@ struct Family {
   // (kind_bit); every kind unless family.json restricts it ("computes")
   std::vector<unsigned> profile_kinds;
   std::vector<FamilyFunction> functions;  // file order; optional in family.json
+  std::vector<Derived> derived;      // family.json "derived": quantities every tree may use
+  Prelude prelude;
   std::vector<std::string> tree_files;
   std::vector<Tree> trees;           // in tree_files order (files that could be read)
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -16,5 +17,10 @@ std::size_t edit_distance(std::string_view a, std::string_view b, bool ignore_ca
 // ones), or empty when none is that close.
 std::string_view closest_name(std::string_view name, const std::vector<std::string_view>& known, std::size_t below,
                               bool ignore_case = false);
+
+// "; did you mean 'X'?" for the closest known name within a third of the name's length (at least
+// one edit), "" when none is that close: a typo, not a different name (a name of one or two
+// letters is never taken for a typo).
+std::string did_you_mean_text(const std::string& name, const std::vector<std::string>& known);
 
 }  // namespace otg::codegen

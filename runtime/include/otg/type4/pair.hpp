@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 
+#include <otg/generated/type4/profiles.hpp>
 #include <otg/type4/dual.hpp>
 #include <otg/type4/half.hpp>
 #include <otg/type4/crossings.hpp>
@@ -22,6 +23,7 @@ namespace otg::type4 {
 // vtol: the velocity precision of the halves (half_velocity_tol).
 template <class T>
 struct Frame {
+  using Scalar = T;  // a frame evaluates the family's derived quantities (FamilyDerived)
   T v, a, vt, d, vmax, amax, jmax, eps_p, eps_v, vtol;
   static Frame make(int s, const T& v, const T& a, const T& vt, const T& d, const T& vmax,
                     const T& amax, const T& jmax, const T& eps_p, const T& eps_v) {
@@ -30,6 +32,20 @@ struct Frame {
             eps_p, eps_v, half_velocity_tol(vmax, amax, jmax, eps_v)};
   }
 };
+
+// The junction velocities at which the halves of a pair whose first half goes up become
+// trapezoids, the family's v_up1 (half 1 from (v, a) up to (vj, 0) peaks at amax at and above it),
+// and v_up2 where half 2 goes down to vt (a trapezoid at and above it) or v_dn2 where it goes up
+// (a trapezoid at and below it): trees/type4/family.json, the quantities the trees decide with.
+template <class T>
+struct TrapThresholds {
+  T half1, half2;
+};
+template <class T>
+TrapThresholds<T> trap_thresholds(const Frame<T>& f, bool second_down = true) {
+  using D = gen::type4::FamilyDerived;
+  return {D::derived_v_up1(f), second_down ? D::derived_v_up2(f) : D::derived_v_dn2(f)};
+}
 
 // Position change of the two halves meeting at vj.
 template <class T>

@@ -51,18 +51,6 @@ bool earliest(const T* xs, int n, const T& after, const TimeOf& time_of, T& time
   return found;
 }
 
-// The junction velocities at and above which the halves of the up-first pair are trapezoids:
-// half 1 (up from (v, a) to (vj, 0)) peaks at amax where vj - v = (amax^2 - a^2 / 2) / jmax,
-// half 2 (down from (vj, 0) to (vt, 0)) where vj - vt = amax^2 / jmax (the trees' v_up1, v_up2).
-template <class T>
-struct TrapThresholds {
-  T half1, half2;
-};
-template <class T>
-TrapThresholds<T> trap_thresholds(const Frame<T>& f) {
-  return {T(f.v + (f.amax * f.amax - f.a * f.a / 2) / f.jmax), T(f.vt + f.amax * f.amax / f.jmax)};
-}
-
 // Two halves at a junction velocity, in the frame where the first half goes up.
 template <class T>
 bool solve_junction(const Frame<T>& f, const Shape& sh, const T& after, T& time, const T& snap) {

@@ -164,10 +164,9 @@ bool solve_cruise_family(Context<T>& c, const Shape& sh) {
   const T o = reach_velocity(f.v, f.a, f.jmax);
   T lo = o, hi = f.vmax;
   if (s2f < 0) lo = max(lo, f.vt); else hi = min(hi, f.vt);
-  const T v_trap1 = f.v + (f.amax * f.amax - f.a * f.a / 2) / f.jmax;
-  if (sh.trap1) lo = max(lo, v_trap1); else hi = min(hi, v_trap1);
-  const T v_trap2 = s2f < 0 ? T(f.vt + f.amax * f.amax / f.jmax) : T(f.vt - f.amax * f.amax / f.jmax);
-  if ((s2f < 0) == sh.trap2) lo = max(lo, v_trap2); else hi = min(hi, v_trap2);
+  const TrapThresholds<T> trap = trap_thresholds(f, s2f < 0);
+  if (sh.trap1) lo = max(lo, trap.half1); else hi = min(hi, trap.half1);
+  if ((s2f < 0) == sh.trap2) lo = max(lo, trap.half2); else hi = min(hi, trap.half2);
   if (lo > hi) {
     // the ends are velocities reached from v by a|a| / (2 jmax), v maybe the end of a brake from
     // far outside the limits: they round on the scale of the problem's velocities

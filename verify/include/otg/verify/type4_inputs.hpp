@@ -30,8 +30,8 @@
 //             state itself when inside), with the distance scale S = vmax (vmax/amax + amax/jmax)
 //             and the thresholds d_direct (time-optimal change to (vt, 0)), d_stop (to rest, then
 //             to vt), p_up / p_down (the up-then-down / down-then-up profile touching +-vmax) and
-//             the junction distances where a half becomes a trapezoid (v_trap1, v_trap2 of
-//             trees/type4/1A.json, both directions):
+//             the junction distances where a half becomes a trapezoid (v_up1, v_up2, v_dn1,
+//             v_dn2 of trees/type4/family.json):
 //             25% interval band: pb + d_direct + u (d_stop - d_direct);
 //             15% tiny: pt - p = +-S 10^U(-9, -3) or exactly 0 (half), or
 //                 pt - pb - d_direct = the same (half);
