@@ -28,9 +28,10 @@ const char* function_name(const std::string& name, int exponent) {
 
 // A family function is a const member function of the context, taking `const T&` arguments: each
 // argument is converted to T (so that expression templates of the scalar type are evaluated).
-std::string family_function_call(const Expr& e, const Tree& tree) {
+std::string family_function_call(const Expr& e, const Tree& tree, const std::string& derived_args) {
   std::string s = "c." + e.name + "(";
-  for (std::size_t i = 0; i < e.args.size(); ++i) s += (i ? ", " : "") + as_scalar(cpp_expression(e.args[i], tree));
+  for (std::size_t i = 0; i < e.args.size(); ++i)
+    s += (i ? ", " : "") + as_scalar(cpp_expression(e.args[i], tree, derived_args));
   return s + ")";
 }
 
@@ -52,24 +53,25 @@ std::string as_scalar(const std::string& s) {
   return "T(" + s + ")";
 }
 
-std::string cpp_expression(const Expr& e, const Tree& tree) {
+std::string cpp_expression(const Expr& e, const Tree& tree, const std::string& derived_args) {
   switch (e.kind) {
     case ExprKind::number:
       if (e.value.den == 1) return "T(" + integer_literal(e.value.num) + ")";
       return "(T(" + integer_literal(e.value.num) + ") / T(" + integer_literal(e.value.den) + "))";
     case ExprKind::name:
-      if (tree.find_derived(e.name) >= 0) return "derived_" + e.name + "(c)";
+      if (tree.find_derived(e.name) >= 0) return "derived_" + e.name + "(" + derived_args + ")";
       return "c." + e.name;
     case ExprKind::negate:
-      return "T(-" + cpp_expression(e.args[0], tree) + ")";  // operand is a T or a rational literal
+      return "T(-" + cpp_expression(e.args[0], tree, derived_args) + ")";  // operand is a T or a rational literal
     case ExprKind::binary:
-      return "T(" + cpp_expression(e.args[0], tree) + " " + e.op + " " + cpp_expression(e.args[1], tree) + ")";
+      return "T(" + cpp_expression(e.args[0], tree, derived_args) + " " + e.op + " " +
+             cpp_expression(e.args[1], tree, derived_args) + ")";
     case ExprKind::power:
     case ExprKind::call: {
       const char* f = function_name(e.name, e.kind == ExprKind::power ? e.exponent : 0);
-      if (!f) return family_function_call(e, tree);
+      if (!f) return family_function_call(e, tree, derived_args);
       std::string s = std::string(f) + "(";
-      for (std::size_t i = 0; i < e.args.size(); ++i) s += (i ? ", " : "") + cpp_expression(e.args[i], tree);
+      for (std::size_t i = 0; i < e.args.size(); ++i) s += (i ? ", " : "") + cpp_expression(e.args[i], tree, derived_args);
       return s + ")";
     }
   }

@@ -59,8 +59,9 @@ const char* kind_enumerator(otg::TreeKind k) {
   return "?";
 }
 
-std::string comparison(const Predicate& p, const Tree& t) {
-  return as_scalar(cpp_expression(p.lhs, t)) + " " + compare_op_text(p.op) + " " + as_scalar(cpp_expression(p.rhs, t));
+std::string comparison(const Predicate& p, const Tree& t, const std::string& derived_args) {
+  return as_scalar(cpp_expression(p.lhs, t, derived_args)) + " " + compare_op_text(p.op) + " " +
+         as_scalar(cpp_expression(p.rhs, t, derived_args));
 }
 
 std::string margin(const Predicate& p, const Tree& t) {
@@ -116,23 +117,65 @@ std::string family_functions_concept(const Family& f) {
 // The derived quantities of family.json "derived", the base of every tree struct, and what the
 // runtime's solvers use for the same thresholds: Ctx is any type with the variables a quantity
 // uses as members and a Scalar type (a tree context, a solver's frame).
+// A derived quantity twice: evaluated (`derived_x(c)`: decision margins, domains, the solvers)
+// and memoized in `slot` of the memo `memo` (`derived_x(c, m)`: evaluate(), once per state).
+std::string derived_pair(const Derived& d, const Tree& t, const std::string& memo, int slot) {
+  std::ostringstream out;
+  out << comment(d.name + " = " + d.expr_text + (d.doc.empty() ? "" : ": " + d.doc), "  ")
+      << "  template <class Ctx>\n"
+      << "  static typename Ctx::Scalar derived_" << d.name << "(const Ctx& c) {\n"
+      << "    using T = typename Ctx::Scalar;\n"
+      << "    return " << as_scalar(cpp_expression(d.expr, t)) << ";\n"
+      << "  }\n"
+      << "  template <class Ctx, class M>\n"
+      << "  static typename Ctx::Scalar derived_" << d.name << "(const Ctx& c, M& m) {\n"
+      << "    using T = typename Ctx::Scalar;\n"
+      << "    if (" << memo << "has(" << slot << ")) return " << memo << "value[" << slot << "];\n"
+      << "    return " << memo << "set(" << slot << ", " << as_scalar(cpp_expression(d.expr, t, "c, m")) << ");\n"
+      << "  }\n";
+  return out.str();
+}
+
+int family_derived_count(const Family& f) { return static_cast<int>(f.derived.size()); }
+
+// The derived quantities of family.json "derived", the base of every tree struct, and what the
+// runtime's solvers use for the same thresholds: Ctx is any type with the variables a quantity
+// uses as members and a Scalar type (a tree context, a solver's frame). Memoized, they live in
+// a Memo of the state, or in the context's SharedDerived (member `shared_derived`, where it has
+// one and it is set): the slot of the state, keyed by all the family's variables.
 std::string family_derived_struct(const Family& f) {
   if (f.derived.empty() || f.trees.empty()) return "";
   std::ostringstream out;
+  const int n = family_derived_count(f);
+  const std::size_t k = f.variables.size();
   out << "// The derived quantities of " << f.file << ", declared once for every tree of the family.\n"
-      << "struct FamilyDerived {\n";
+      << "struct FamilyDerived {\n"
+      << "  static constexpr int derived_count = " << n << ", variable_count = " << k << ";\n"
+      << "  template <class T>\n  using Memo = otg::DerivedMemo<T, " << n << ">;\n"
+      << "  template <class T>\n  using Shared = otg::SharedDerived<T, " << n << ", " << k << ">;\n\n"
+      << "  // The state's key: the family's variables.\n"
+      << "  template <class Ctx>\n"
+      << "  static void state_key(const Ctx& c, typename Ctx::Scalar (&key)[" << k << "]) {\n";
+  for (std::size_t i = 0; i < k; ++i) out << "    key[" << i << "] = c." << f.variables[i].name << ";\n";
+  out << "  }\n\n"
+      << "  // The memo of the current state: the context's shared one where it has one, else `local`,\n"
+      << "  // cleared (called on entry and after every action).\n"
+      << "  template <class Ctx>\n"
+      << "  static Memo<typename Ctx::Scalar>* memo_for(const Ctx& c, Memo<typename Ctx::Scalar>& local) {\n"
+      << "    if constexpr (requires { c.shared_derived; }) {\n"
+      << "      if (c.shared_derived != nullptr) {\n"
+      << "        typename Ctx::Scalar key[" << k << "];\n"
+      << "        state_key(c, key);\n"
+      << "        return &c.shared_derived->at(key);\n"
+      << "      }\n"
+      << "    }\n"
+      << "    local.clear();\n"
+      << "    return &local;\n"
+      << "  }\n";
   const Tree& t = f.trees.front();  // every tree holds the family's quantities first, parsed
-  bool first = true;
-  for (const Derived& d : t.derived) {
-    if (!d.from_family) continue;
-    out << (first ? "" : "\n") << comment(d.name + " = " + d.expr_text + (d.doc.empty() ? "" : ": " + d.doc), "  ")
-        << "  template <class Ctx>\n"
-        << "  static typename Ctx::Scalar derived_" << d.name << "(const Ctx& c) {\n"
-        << "    using T = typename Ctx::Scalar;\n"
-        << "    return " << as_scalar(cpp_expression(d.expr, t)) << ";\n"
-        << "  }\n";
-    first = false;
-  }
+  int slot = 0;
+  for (const Derived& d : t.derived)
+    if (d.from_family) out << "\n" << derived_pair(d, t, "m.family->", slot++);
   out << "};\n\n";
   return out.str();
 }
@@ -231,24 +274,35 @@ class TreeEmitter {
          << "  }\n\n";
   }
 
+  int own_derived_count() const {
+    int n = 0;
+    for (const Derived& d : tree_.derived) n += !d.from_family;
+    return n;
+  }
+
   void derived_functions() {
+    out_ << "  // The tree's own derived quantities of a state, memoized in evaluate().\n"
+         << "  template <class T>\n  using OwnMemo = otg::DerivedMemo<T, " << own_derived_count() << ">;\n\n";
+    int slot = 0;
     for (const Derived& d : tree_.derived) {
       if (d.from_family) continue;  // FamilyDerived (profiles.hpp), the base of every tree
-      out_ << comment(d.name + " = " + d.expr_text + (d.doc.empty() ? "" : ": " + d.doc), "  ")
-           << "  template <class Ctx>\n"
-           << "  static typename Ctx::Scalar derived_" << d.name << "(const Ctx& c) {\n"
-           << "    using T = typename Ctx::Scalar;\n"
-           << "    return " << as_scalar(cpp_expression(d.expr, tree_)) << ";\n"
-           << "  }\n\n";
+      out_ << derived_pair(d, tree_, "m.own.", slot++) << "\n";
     }
+  }
+
+  // The memo after an action: the new state's.
+  void renew_memo(const std::string& indent) {
+    if (!family_.derived.empty()) out_ << indent << "m.family = FamilyDerived::memo_for(c, family_local);\n";
+    out_ << indent << "m.own.clear();\n";
   }
 
   void actions(const EdgeSpec& e, const std::string& indent) {
     for (const Action& a : e.actions) {
       if (a.kind == Action::Kind::negate) out_ << indent << "c.negate();\n";
       else
-        out_ << indent << "if (!c.phase(" << as_scalar(cpp_expression(a.u, tree_)) << ", "
-             << as_scalar(cpp_expression(a.duration, tree_)) << ")) return {};\n";
+        out_ << indent << "if (!c.phase(" << as_scalar(cpp_expression(a.u, tree_, "c, m")) << ", "
+             << as_scalar(cpp_expression(a.duration, tree_, "c, m")) << ")) return {};\n";
+      renew_memo(indent);
     }
   }
 
@@ -267,7 +321,16 @@ class TreeEmitter {
       out_ << "    static_assert(FamilyFunctions<std::remove_cv_t<Ctx>>,\n"
            << "                  \"the context must implement every family function of " << family_.file << ": "
            << function_signatures(family_) << "\");\n";
-    if (has_decision(tree_)) out_ << "    using T = typename Ctx::Scalar;\n";
+    if (has_decision(tree_)) {
+      // the derived quantities of the current state, each evaluated at its first use
+      out_ << "    using T = typename Ctx::Scalar;\n";
+      if (family_.derived.empty())
+        out_ << "    otg::TreeMemo<otg::DerivedMemo<T, 0>, OwnMemo<T>> m{nullptr, {}};\n";
+      else
+        out_ << "    typename FamilyDerived::template Memo<T> family_local;\n"
+             << "    otg::TreeMemo<typename FamilyDerived::template Memo<T>, OwnMemo<T>> m{FamilyDerived::memo_for(c, family_local), {}};\n";
+      out_ << "    (void)m;\n";
+    }
     if (tree_.root_index != 0) out_ << "    goto " << label(tree_.nodes[static_cast<std::size_t>(tree_.root_index)]) << ";\n";
     int edge = 0;
     for (std::size_t i = 0; i < tree_.nodes.size(); ++i) {
@@ -279,7 +342,7 @@ class TreeEmitter {
              << "    return {" << i << ", &leaf_profiles_storage[" << leaf_offset_[i] << "], " << n.leaf.size() << "};\n";
         continue;
       }
-      out_ << "    if (" << comparison(n.predicate, tree_) << ") {\n";
+      out_ << "    if (" << comparison(n.predicate, tree_, "c, m") << ") {\n";
       branch(n.then_edge, edge);
       out_ << "    } else {\n";
       branch(n.else_edge, edge + 1);

@@ -68,7 +68,12 @@ TEST_F(FamilyParts, TheQuantitiesAreEmittedOnceAsTheTreesBase) {
   EXPECT_NE(profiles.find("derived_dist(const Ctx& c)"), std::string::npos);
   EXPECT_NE(tree.find("struct TreeX : FamilyDerived {"), std::string::npos);
   EXPECT_EQ(tree.find("derived_dist(const Ctx& c)"), std::string::npos) << "emitted again in the tree";
-  EXPECT_NE(tree.find("derived_dist(c)"), std::string::npos);
+  EXPECT_NE(tree.find("derived_dist(c)"), std::string::npos);  // a domain: the value
+  // evaluate(): memoized per state, the memo renewed after every action (a new state)
+  EXPECT_NE(tree.find("m{FamilyDerived::memo_for(c, family_local), {}};"), std::string::npos);
+  EXPECT_NE(profiles.find("derived_dist(const Ctx& c, M& m)"), std::string::npos);
+  EXPECT_NE(tree.find("      c.negate();\n      m.family = FamilyDerived::memo_for(c, family_local);\n      m.own.clear();\n"),
+            std::string::npos);
   EXPECT_NE(tree.find(" with the prelude and derived quantities of family.json (sha256 " + f.sha256 + ")"),
             std::string::npos)
       << tree.substr(0, 300);

@@ -1,6 +1,6 @@
 foreach(name type2_paper_test type2_online_test type2_api_test no_allocation_test generator_test
              type2_online_property_test type4_context_test type4_slopes_test sync_test end_check_test
-             type4_step2_motion_test type4_step1_solvers_test)
+             type4_step2_motion_test type4_step1_solvers_test derived_memo_test)
   add_executable(otg_${name} ${name}.cpp)
   target_link_libraries(otg_${name} PRIVATE otg::runtime Boost::headers GTest::gtest_main)
   target_compile_options(otg_${name} PRIVATE -Wall -Wextra)

@@ -63,6 +63,65 @@ template <class T> inline T pow3(const T& x) { return x * x * x; }
 template <class T> inline T pow4(const T& x) { T y = x * x; return y * y; }
 }  // namespace fn
 
+// The derived quantities of one state, each evaluated at its first use (trees/FORMAT.md,
+// "Generated code"): a value and a known bit per quantity. A generated evaluate() holds one for
+// the tree's own quantities and clears it after every edge action (a new state).
+template <class T, int N>
+struct DerivedMemo {
+  static constexpr int kWords = N > 0 ? (N + 63) / 64 : 1;
+  T value[N > 0 ? N : 1];
+  std::uint64_t known[kWords] = {};
+
+  bool has(int k) const noexcept { return (known[k >> 6] >> (k & 63)) & 1u; }
+  const T& set(int k, const T& x) {
+    value[k] = x;
+    known[k >> 6] |= std::uint64_t(1) << (k & 63);
+    return value[k];
+  }
+  void clear() noexcept {
+    for (std::uint64_t& w : known) w = 0;
+  }
+};
+
+// The family's derived quantities (family.json "derived") for the last S states, keyed by the
+// values of all K variables of the family: the trees that evaluate the same states (Type IV's
+// Step 1 trees after the same prelude, one DOF) evaluate each quantity once. A hit is exact: the
+// quantities are functions of the variables alone. The owner (one Step 1 call) keeps the limits
+// and precisions of the states fixed; the key holds them all the same.
+template <class T, int N, int K, int S = 8>
+struct SharedDerived {
+  struct Slot {
+    bool used = false;
+    T key[K];
+    DerivedMemo<T, N> memo;
+  };
+  Slot slots[S];
+  int next = 0;
+
+  DerivedMemo<T, N>& at(const T (&key)[K]) {
+    for (Slot& s : slots) {
+      if (!s.used) break;  // slots fill in order
+      bool same = true;
+      for (int i = 0; i < K && same; ++i) same = s.key[i] == key[i];
+      if (same) return s.memo;
+    }
+    Slot& s = slots[next];
+    next = (next + 1) % S;
+    s.used = true;
+    for (int i = 0; i < K; ++i) s.key[i] = key[i];
+    s.memo.clear();
+    return s.memo;
+  }
+};
+
+// What a generated evaluate() passes to the memoized derived quantities: the family's (shared,
+// or its own) and the tree's own.
+template <class FamilyMemo, class OwnMemo>
+struct TreeMemo {
+  FamilyMemo* family;
+  OwnMemo own;
+};
+
 // Tolerance test for a domain predicate "l OP r" (OP in <, <=, >, >=), used by the verifier:
 // true when the predicate holds up to tol relative to max(1, |l|, |r|).
 template <class T>

@@ -19,62 +19,6 @@
 
 namespace otg::type4 {
 
-// The result of the family functions that search (ramp_peak, ramp_first_peak: a grid and a root
-// search for the ramp's farthest reach, resp. its first local maximum) for the last state and
-// argument each was called with. The trees of one
-// Step 1 call evaluate it on the same state several times: a derived quantity is evaluated at
-// every use (r_max and 1A.043 both use u_pk; r_top and r_low both use u_p1), and trees 1A, 1B and 1C reach the same state by the
-// same edge actions. The key is the whole state, so a hit returns exactly what the call would
-// return. (dip_junction and turn_junction are closed forms now: remembering them gained nothing.)
-template <class T>
-struct FamilyMemo {
-  struct Entry {
-    bool valid = false;
-    T key[10];
-    T value;
-    template <class Ctx>
-    bool find(const Ctx& c, const T& arg, T& out) const {
-      if (!valid || !(key[0] == c.p && key[1] == c.v && key[2] == c.a && key[3] == c.pt &&
-                      key[4] == c.vt && key[5] == c.vmax && key[6] == c.amax && key[7] == c.jmax &&
-                      key[8] == c.eps_p && key[9] == arg))
-        return false;
-      out = value;
-      return true;
-    }
-    template <class Ctx>
-    const T& store(const Ctx& c, const T& arg, const T& result) {
-      key[0] = c.p; key[1] = c.v; key[2] = c.a; key[3] = c.pt; key[4] = c.vt;
-      key[5] = c.vmax; key[6] = c.amax; key[7] = c.jmax; key[8] = c.eps_p; key[9] = arg;
-      value = result;
-      valid = true;
-      return value;
-    }
-  };
-  Entry ramp_peak, ramp_first_peak;
-
-  // The family functions in closed form (reach_dist, change_dist, ramp_dist), for the last
-  // kDists arguments: the three trees of a DOF evaluate the same derived quantities at the same
-  // states (p_d, p_o, the trapezoid thresholds at the root of each tree). Keyed by the function,
-  // the state's (v, a) and the arguments (ramp_dist: vt and u); the limits and the halves'
-  // velocity precision are the DOF's own for the whole of step1, which owns the memo.
-  static constexpr int kDists = 8;
-  struct Dist {
-    int fn = -1;
-    T v, a, x1, x2, value;
-  };
-  Dist dists[kDists];
-  int next_dist = 0;
-  template <class Make>
-  T dist(int fn, const T& v, const T& a, const T& x1, const T& x2, const Make& make) {
-    for (const Dist& e : dists)
-      if (e.fn == fn && e.x1 == x1 && e.v == v && e.a == a && e.x2 == x2) return e.value;
-    Dist& e = dists[next_dist];
-    next_dist = (next_dist + 1) % kDists;
-    e = Dist{fn, v, a, x1, x2, make()};
-    return e.value;
-  }
-};
-
 template <class T>
 struct Context : PhaseLog<T> {
   using Scalar = T;
@@ -86,7 +30,9 @@ struct Context : PhaseLog<T> {
   T eps_v{};  // velocity precision
   T vtol{};   // velocity precision of the halves (half_velocity_tol)
   T eps_d{};  // Step 2's decisions between a triangle and a trapezoid (trees/type4/family.json)
-  FamilyMemo<T>* memo{};  // Step 1: shared by the three trees of one DOF (nullptr: no memo)
+  // Step 1: the family's derived quantities of the states the three trees of one DOF evaluate
+  // (trees/FORMAT.md, "Generated code"; nullptr: each evaluation keeps its own)
+  gen::type4::FamilyDerived::Shared<T>* shared_derived{};
 
   static Context from(const DofProblem<T>& q, const T& t_left = T(0)) {
     Context c;
@@ -147,18 +93,9 @@ struct Context : PhaseLog<T> {
   }
 
   // Family functions (trees/type4/family.json), on the current state.
-  T reach_dist(const T& vc) const {
-    auto make = [&] { return half(v, a, vc, amax, jmax, vtol).dist; };
-    return memo != nullptr ? memo->dist(0, v, a, vc, T(0), make) : make();
-  }
-  T change_dist(const T& v1, const T& v2) const {
-    auto make = [&] { return half_after(v, a, v1, v2, amax, jmax, vtol).dist; };
-    return memo != nullptr ? memo->dist(1, v, a, v1, v2, make) : make();
-  }
-  T ramp_dist(const T& u) const {
-    auto make = [&] { return ramp(v, a, u, vt, amax, jmax).dist; };
-    return memo != nullptr ? memo->dist(2, v, a, vt, u, make) : make();
-  }
+  T reach_dist(const T& vc) const { return half(v, a, vc, amax, jmax, vtol).dist; }
+  T change_dist(const T& v1, const T& v2) const { return half_after(v, a, v1, v2, amax, jmax, vtol).dist; }
+  T ramp_dist(const T& u) const { return ramp(v, a, u, vt, amax, jmax).dist; }
   // Step 2: duration of the two halves meeting at vj, and the position change of the cruise
   // family (step2_solvers.hpp): the halves with a cruise at vj for the rest of the time t.
   T pair_time(const T& vj) const {
@@ -173,14 +110,11 @@ struct Context : PhaseLog<T> {
   // The first-arc end acceleration between u0 and 0 where the ramp profile reaches farthest (its
   // position may have two interior extrema, in closed form: ramp_cuts).
   T ramp_peak(const T& u0) const {
-    T r;
-    if (memo != nullptr && memo->ramp_peak.find(*this, u0, r)) return r;
     auto x = [this](const Dual<T>& u) { return ramp_dist_slope(v, a, u.x, vt, amax, jmax, u.d); };
     const T lo = u0 < T(0) ? u0 : T(0), hi = u0 < T(0) ? T(0) : u0;
     T cuts[kRampCuts];
     const int nc = ramp_cuts_here(cuts);
-    r = argmax_pieces<kRampCuts>(x, lo, hi, cuts, nc);
-    return memo != nullptr ? memo->ramp_peak.store(*this, u0, r) : r;
+    return argmax_pieces<kRampCuts>(x, lo, hi, cuts, nc);
   }
   // The first-arc end acceleration between u0 and 0 where the ramp profile falls shortest, and
   // the first one, walking from u0 towards 0, where it has a local maximum: the ramp's position
@@ -193,13 +127,10 @@ struct Context : PhaseLog<T> {
     return argmax_pieces<kRampCuts>(x, lo, hi, cuts, nc);
   }
   T ramp_first_peak(const T& u0) const {
-    T r;
-    if (memo != nullptr && memo->ramp_first_peak.find(*this, u0, r)) return r;
     auto x = [this](const Dual<T>& u) { return ramp_dist_slope(v, a, u.x, vt, amax, jmax, u.d); };
     T cuts[kRampCuts];
     const int nc = ramp_cuts_here(cuts);
-    r = first_max_pieces<kRampCuts>(x, u0, T(0), cuts, nc);
-    return memo != nullptr ? memo->ramp_first_peak.store(*this, u0, r) : r;
+    return first_max_pieces<kRampCuts>(x, u0, T(0), cuts, nc);
   }
   // ramp_cuts in this frame (u = s u', s = -sign(a) as in ramp())
   int ramp_cuts_here(T out[kRampCuts]) const {

@@ -52,11 +52,12 @@ enum class Stage { t_min, t_begin, t_end };
 template <class TreeT, class T, class Probe>
 TreeTime<T> run_time_tree(const TreeT& tree, const DofProblem<T>& q, Probe& probe,
                           const T& after = -std::numeric_limits<T>::infinity(),
-                          Profile previous = Profile::None, FamilyMemo<T>* memo = nullptr,
+                          Profile previous = Profile::None,
+                          gen::type4::FamilyDerived::Shared<T>* shared = nullptr,
                           Stage stage = Stage::t_min, bool lone_ramp = true) {
   TreeTime<T> r;
   Context<T> c = Context<T>::from(q);
-  c.memo = memo;
+  c.shared_derived = shared;
   const auto leaf = tree.evaluate(c, probe);
   if (!leaf.ok()) { r.status = Status::action_failed; return r; }
   r.leaf = leaf.node;
@@ -162,8 +163,9 @@ struct DofStep1 {
 template <class Trees, class T, class P1A, class P1B, class P1C>
 DofStep1<T> step1_normalized(const Trees& trees, const DofProblem<T>& q, P1A& pa, P1B& pb, P1C& pc) {
   DofStep1<T> r;
-  FamilyMemo<T> memo;
-  const auto a = run_time_tree(trees.t1a, q, pa, -std::numeric_limits<T>::infinity(), Profile::None, &memo);
+  // the family's derived quantities of the states the trees share (the prelude's, the frame's)
+  gen::type4::FamilyDerived::Shared<T> shared;
+  const auto a = run_time_tree(trees.t1a, q, pa, -std::numeric_limits<T>::infinity(), Profile::None, &shared);
   r.solves += a.solves;
   r.leaf_min = a.leaf;
   if (a.status != Status::ok || a.profile == Profile::None) {
@@ -175,7 +177,7 @@ DofStep1<T> step1_normalized(const Trees& trees, const DofProblem<T>& q, P1A& pa
   r.profile_min = a.profile;
   TreeTime<T> b, c;
   auto run_bc = [&](bool lone_ramp) {
-    b = run_time_tree(trees.t1b, q, pb, r.t_min, r.profile_min, &memo, Stage::t_begin, lone_ramp);
+    b = run_time_tree(trees.t1b, q, pb, r.t_min, r.profile_min, &shared, Stage::t_begin, lone_ramp);
     r.solves += b.solves;
     // A leaf of 1B whose family has no solution after t_min: the window of durations after
     // t_min that reach the target closes within the solvers' precision of t_min (e.g. a target a
@@ -185,8 +187,8 @@ DofStep1<T> step1_normalized(const Trees& trees, const DofProblem<T>& q, P1A& pa
     // within the time precision that is where it opens.
     if (b.status == Status::no_solution) b = TreeTime<T>{Status::ok, r.profile_min, r.t_min};
     if (b.status != Status::ok) return;
-    c = b.profile == Profile::None ? run_time_tree(trees.t1c, q, pc, r.t_min, r.profile_min, &memo, Stage::t_end)
-                                   : run_time_tree(trees.t1c, q, pc, b.time, b.profile, &memo, Stage::t_end);
+    c = b.profile == Profile::None ? run_time_tree(trees.t1c, q, pc, r.t_min, r.profile_min, &shared, Stage::t_end)
+                                   : run_time_tree(trees.t1c, q, pc, b.time, b.profile, &shared, Stage::t_end);
     r.solves += c.solves;
   };
   run_bc(true);
@@ -267,11 +269,11 @@ DofStep1<T> step1_normalized(const Trees& trees, const DofProblem<T>& q, P1A& pa
       const bool no_hole = k == 0 && !reopened && r.t_end - r.t_begin <= T(1e-3) * r.t_end &&
                            reached_midway(r.t_begin, r.t_end);
       const NoProbe quiet;
-      const auto e = run_time_tree(trees.t1c, q, quiet, r.t_end, end_profile, &memo, Stage::t_end);
+      const auto e = run_time_tree(trees.t1c, q, quiet, r.t_end, end_profile, &shared, Stage::t_end);
       r.solves += e.solves;
       if (!(e.status == Status::ok && e.profile != Profile::None && e.time > r.t_end)) break;
       if (!no_hole && reached_midway(r.t_end, e.time, false)) break;
-      (void)run_time_tree(trees.t1c, q, pc, r.t_end, end_profile, &memo, Stage::t_end);
+      (void)run_time_tree(trees.t1c, q, pc, r.t_end, end_profile, &shared, Stage::t_end);
       r.t_end = e.time;
       end_profile = e.profile;
       end_leaf = e.leaf;

@@ -79,12 +79,22 @@ struct Tree1A {
     return k < 0 || k >= domain_size(node) ? nullptr : domain_texts_storage[domain_offsets_storage[node] + k];
   }
 
+  // The tree's own derived quantities of a state, memoized in evaluate().
+  template <class T>
+  using OwnMemo = otg::DerivedMemo<T, 2>;
+
   // d_direct = abs(vt - v) * (vt + v) / (2 * amax): distance covered while the velocity goes
   // straight from v to vt with |a| = amax
   template <class Ctx>
   static typename Ctx::Scalar derived_d_direct(const Ctx& c) {
     using T = typename Ctx::Scalar;
     return T(T(otg::fn::abs<T>(T(c.vt - c.v)) * T(c.vt + c.v)) / T(T(2) * c.amax));
+  }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_d_direct(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.own.has(0)) return m.own.value[0];
+    return m.own.set(0, T(T(otg::fn::abs<T>(T(c.vt - c.v)) * T(c.vt + c.v)) / T(T(2) * c.amax)));
   }
 
   // vpeak2 = amax * (pt - p) + (v^2 + vt^2) / 2: square of the peak velocity of the PosNeg profile
@@ -94,16 +104,25 @@ struct Tree1A {
     using T = typename Ctx::Scalar;
     return T(T(c.amax * T(c.pt - c.p)) + T(T(otg::fn::pow2<T>(c.v) + otg::fn::pow2<T>(c.vt)) / T(2)));
   }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_vpeak2(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.own.has(1)) return m.own.value[1];
+    return m.own.set(1, T(T(c.amax * T(c.pt - c.p)) + T(T(otg::fn::pow2<T>(c.v) + otg::fn::pow2<T>(c.vt)) / T(2))));
+  }
 
   // Walks the tree from the root; the probe sees every node, edge and the leaf reached.
   // Returns the leaf's candidates, or an error (node -1) when a phase action fails.
   template <class Ctx, class Probe>
   static otg::LeafRef<Profile> evaluate(Ctx& c, Probe& probe) {
     using T = typename Ctx::Scalar;
+    otg::TreeMemo<otg::DerivedMemo<T, 0>, OwnMemo<T>> m{nullptr, {}};
+    (void)m;
     probe.node(0, c);
     if (T(c.v) > T(c.vmax)) {
       probe.edge(0);
       if (!c.phase(T(-c.amax), T(T(c.v - c.vmax) / c.amax))) return {};
+      m.own.clear();
       goto n_1A_007;
     } else {
       probe.edge(1);
@@ -114,6 +133,7 @@ struct Tree1A {
     if (T(c.v) < T(-c.vmax)) {
       probe.edge(2);
       if (!c.phase(T(c.amax), T(T(T(-c.vmax) - c.v) / c.amax))) return {};
+      m.own.clear();
       goto n_1A_007;
     } else {
       probe.edge(3);
@@ -121,17 +141,18 @@ struct Tree1A {
     }
   n_1A_003:
     probe.node(2, c);
-    if (T(c.pt - c.p) >= T(derived_d_direct(c))) {
+    if (T(c.pt - c.p) >= T(derived_d_direct(c, m))) {
       probe.edge(4);
       goto n_1A_004;
     } else {
       probe.edge(5);
       c.negate();
+      m.own.clear();
       goto n_1A_004;
     }
   n_1A_004:
     probe.node(3, c);
-    if (T(derived_vpeak2(c)) <= T(otg::fn::pow2<T>(c.vmax))) {
+    if (T(derived_vpeak2(c, m)) <= T(otg::fn::pow2<T>(c.vmax))) {
       probe.edge(6);
       goto n_1A_005;
     } else {
@@ -148,7 +169,7 @@ struct Tree1A {
     return {5, &leaf_profiles_storage[1], 1};
   n_1A_007:
     probe.node(6, c);
-    if (T(otg::fn::abs<T>(T(T(c.pt - c.p) - derived_d_direct(c)))) <= T(c.eps_p)) {
+    if (T(otg::fn::abs<T>(T(T(c.pt - c.p) - derived_d_direct(c, m)))) <= T(c.eps_p)) {
       probe.edge(8);
       goto n_1A_008;
     } else {

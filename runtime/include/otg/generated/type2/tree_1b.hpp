@@ -86,12 +86,22 @@ struct Tree1B {
     return k < 0 || k >= domain_size(node) ? nullptr : domain_texts_storage[domain_offsets_storage[node] + k];
   }
 
+  // The tree's own derived quantities of a state, memoized in evaluate().
+  template <class T>
+  using OwnMemo = otg::DerivedMemo<T, 2>;
+
   // d_direct = abs(vt - v) * (vt + v) / (2 * amax): distance covered while the velocity goes
   // straight from v to vt with |a| = amax
   template <class Ctx>
   static typename Ctx::Scalar derived_d_direct(const Ctx& c) {
     using T = typename Ctx::Scalar;
     return T(T(otg::fn::abs<T>(T(c.vt - c.v)) * T(c.vt + c.v)) / T(T(2) * c.amax));
+  }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_d_direct(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.own.has(0)) return m.own.value[0];
+    return m.own.set(0, T(T(otg::fn::abs<T>(T(c.vt - c.v)) * T(c.vt + c.v)) / T(T(2) * c.amax)));
   }
 
   // d_stop = (v^2 + vt^2) / (2 * amax): distance needed to come to rest and then reach vt, both
@@ -101,16 +111,25 @@ struct Tree1B {
     using T = typename Ctx::Scalar;
     return T(T(otg::fn::pow2<T>(c.v) + otg::fn::pow2<T>(c.vt)) / T(T(2) * c.amax));
   }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_d_stop(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.own.has(1)) return m.own.value[1];
+    return m.own.set(1, T(T(otg::fn::pow2<T>(c.v) + otg::fn::pow2<T>(c.vt)) / T(T(2) * c.amax)));
+  }
 
   // Walks the tree from the root; the probe sees every node, edge and the leaf reached.
   // Returns the leaf's candidates, or an error (node -1) when a phase action fails.
   template <class Ctx, class Probe>
   static otg::LeafRef<Profile> evaluate(Ctx& c, Probe& probe) {
     using T = typename Ctx::Scalar;
+    otg::TreeMemo<otg::DerivedMemo<T, 0>, OwnMemo<T>> m{nullptr, {}};
+    (void)m;
     probe.node(0, c);
     if (T(c.v) > T(c.vmax)) {
       probe.edge(0);
       if (!c.phase(T(-c.amax), T(T(c.v - c.vmax) / c.amax))) return {};
+      m.own.clear();
       goto n_1B_003;
     } else {
       probe.edge(1);
@@ -121,6 +140,7 @@ struct Tree1B {
     if (T(c.v) < T(-c.vmax)) {
       probe.edge(2);
       if (!c.phase(T(c.amax), T(T(T(-c.vmax) - c.v) / c.amax))) return {};
+      m.own.clear();
       goto n_1B_003;
     } else {
       probe.edge(3);
@@ -140,6 +160,7 @@ struct Tree1B {
     if (T(c.v) < T(0)) {
       probe.edge(6);
       c.negate();
+      m.own.clear();
       goto n_1B_005;
     } else {
       probe.edge(7);
@@ -147,7 +168,7 @@ struct Tree1B {
     }
   n_1B_005:
     probe.node(4, c);
-    if (T(c.pt - c.p) >= T(derived_d_stop(c) - c.eps_p)) {
+    if (T(c.pt - c.p) >= T(derived_d_stop(c, m) - c.eps_p)) {
       probe.edge(8);
       goto n_1B_007;
     } else {
@@ -156,7 +177,7 @@ struct Tree1B {
     }
   n_1B_006:
     probe.node(5, c);
-    if (T(c.pt - c.p) < T(derived_d_direct(c))) {
+    if (T(c.pt - c.p) < T(derived_d_direct(c, m))) {
       probe.edge(10);
       goto n_1B_007;
     } else {
@@ -173,7 +194,7 @@ struct Tree1B {
     return {7, &leaf_profiles_storage[1], 1};
   n_1B_009:
     probe.node(8, c);
-    if (T(otg::fn::abs<T>(T(T(c.pt - c.p) - derived_d_direct(c)))) <= T(c.eps_p)) {
+    if (T(otg::fn::abs<T>(T(T(c.pt - c.p) - derived_d_direct(c, m)))) <= T(c.eps_p)) {
       probe.edge(12);
       goto n_1B_010;
     } else {

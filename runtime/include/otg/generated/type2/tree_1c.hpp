@@ -91,12 +91,22 @@ struct Tree1C {
     return k < 0 || k >= domain_size(node) ? nullptr : domain_texts_storage[domain_offsets_storage[node] + k];
   }
 
+  // The tree's own derived quantities of a state, memoized in evaluate().
+  template <class T>
+  using OwnMemo = otg::DerivedMemo<T, 3>;
+
   // d_direct = abs(vt - v) * (vt + v) / (2 * amax): distance covered while the velocity goes
   // straight from v to vt with |a| = amax
   template <class Ctx>
   static typename Ctx::Scalar derived_d_direct(const Ctx& c) {
     using T = typename Ctx::Scalar;
     return T(T(otg::fn::abs<T>(T(c.vt - c.v)) * T(c.vt + c.v)) / T(T(2) * c.amax));
+  }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_d_direct(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.own.has(0)) return m.own.value[0];
+    return m.own.set(0, T(T(otg::fn::abs<T>(T(c.vt - c.v)) * T(c.vt + c.v)) / T(T(2) * c.amax)));
   }
 
   // d_stop = (v^2 + vt^2) / (2 * amax): distance needed to come to rest and then reach vt, both
@@ -106,6 +116,12 @@ struct Tree1C {
     using T = typename Ctx::Scalar;
     return T(T(otg::fn::pow2<T>(c.v) + otg::fn::pow2<T>(c.vt)) / T(T(2) * c.amax));
   }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_d_stop(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.own.has(1)) return m.own.value[1];
+    return m.own.set(1, T(T(otg::fn::pow2<T>(c.v) + otg::fn::pow2<T>(c.vt)) / T(T(2) * c.amax)));
+  }
 
   // vlow2 = (v^2 + vt^2) / 2 - amax * (pt - p): square of the lowest velocity of the NegPos profile
   // that ends exactly at pt
@@ -114,16 +130,25 @@ struct Tree1C {
     using T = typename Ctx::Scalar;
     return T(T(T(otg::fn::pow2<T>(c.v) + otg::fn::pow2<T>(c.vt)) / T(2)) - T(c.amax * T(c.pt - c.p)));
   }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_vlow2(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.own.has(2)) return m.own.value[2];
+    return m.own.set(2, T(T(T(otg::fn::pow2<T>(c.v) + otg::fn::pow2<T>(c.vt)) / T(2)) - T(c.amax * T(c.pt - c.p))));
+  }
 
   // Walks the tree from the root; the probe sees every node, edge and the leaf reached.
   // Returns the leaf's candidates, or an error (node -1) when a phase action fails.
   template <class Ctx, class Probe>
   static otg::LeafRef<Profile> evaluate(Ctx& c, Probe& probe) {
     using T = typename Ctx::Scalar;
+    otg::TreeMemo<otg::DerivedMemo<T, 0>, OwnMemo<T>> m{nullptr, {}};
+    (void)m;
     probe.node(0, c);
     if (T(c.v) > T(c.vmax)) {
       probe.edge(0);
       if (!c.phase(T(-c.amax), T(T(c.v - c.vmax) / c.amax))) return {};
+      m.own.clear();
       goto n_1C_003;
     } else {
       probe.edge(1);
@@ -134,6 +159,7 @@ struct Tree1C {
     if (T(c.v) < T(-c.vmax)) {
       probe.edge(2);
       if (!c.phase(T(c.amax), T(T(T(-c.vmax) - c.v) / c.amax))) return {};
+      m.own.clear();
       goto n_1C_003;
     } else {
       probe.edge(3);
@@ -153,6 +179,7 @@ struct Tree1C {
     if (T(c.v) < T(0)) {
       probe.edge(6);
       c.negate();
+      m.own.clear();
       goto n_1C_005;
     } else {
       probe.edge(7);
@@ -160,7 +187,7 @@ struct Tree1C {
     }
   n_1C_005:
     probe.node(4, c);
-    if (T(c.pt - c.p) >= T(derived_d_stop(c) - c.eps_p)) {
+    if (T(c.pt - c.p) >= T(derived_d_stop(c, m) - c.eps_p)) {
       probe.edge(8);
       goto n_1C_007;
     } else {
@@ -169,7 +196,7 @@ struct Tree1C {
     }
   n_1C_006:
     probe.node(5, c);
-    if (T(c.pt - c.p) < T(derived_d_direct(c) - c.eps_p)) {
+    if (T(c.pt - c.p) < T(derived_d_direct(c, m) - c.eps_p)) {
       probe.edge(10);
       goto n_1C_007;
     } else {
@@ -182,7 +209,7 @@ struct Tree1C {
     return {6, &leaf_profiles_storage[0], 1};
   n_1C_008:
     probe.node(7, c);
-    if (T(derived_vlow2(c)) <= T(otg::fn::pow2<T>(c.vmax))) {
+    if (T(derived_vlow2(c, m)) <= T(otg::fn::pow2<T>(c.vmax))) {
       probe.edge(12);
       goto n_1C_009;
     } else {

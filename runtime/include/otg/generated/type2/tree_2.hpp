@@ -81,11 +81,21 @@ struct Tree2 {
     return k < 0 || k >= domain_size(node) ? nullptr : domain_texts_storage[domain_offsets_storage[node] + k];
   }
 
+  // The tree's own derived quantities of a state, memoized in evaluate().
+  template <class T>
+  using OwnMemo = otg::DerivedMemo<T, 3>;
+
   // tau = t - (vt - v) / amax: time left for cruising when the velocity goes straight from v to vt
   template <class Ctx>
   static typename Ctx::Scalar derived_tau(const Ctx& c) {
     using T = typename Ctx::Scalar;
     return T(c.t - T(T(c.vt - c.v) / c.amax));
+  }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_tau(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.own.has(0)) return m.own.value[0];
+    return m.own.set(0, T(c.t - T(T(c.vt - c.v) / c.amax)));
   }
 
   // d_lo = (vt - v) * (vt + v) / (2 * amax) + v * tau: distance with the cruise at vc = v
@@ -95,6 +105,12 @@ struct Tree2 {
     using T = typename Ctx::Scalar;
     return T(T(T(T(c.vt - c.v) * T(c.vt + c.v)) / T(T(2) * c.amax)) + T(c.v * derived_tau(c)));
   }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_d_lo(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.own.has(1)) return m.own.value[1];
+    return m.own.set(1, T(T(T(T(c.vt - c.v) * T(c.vt + c.v)) / T(T(2) * c.amax)) + T(c.v * derived_tau(c, m))));
+  }
 
   // d_hi = (vt - v) * (vt + v) / (2 * amax) + vt * tau: distance with the cruise at vc = vt
   // (accelerate at the start)
@@ -103,16 +119,25 @@ struct Tree2 {
     using T = typename Ctx::Scalar;
     return T(T(T(T(c.vt - c.v) * T(c.vt + c.v)) / T(T(2) * c.amax)) + T(c.vt * derived_tau(c)));
   }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_d_hi(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.own.has(2)) return m.own.value[2];
+    return m.own.set(2, T(T(T(T(c.vt - c.v) * T(c.vt + c.v)) / T(T(2) * c.amax)) + T(c.vt * derived_tau(c, m))));
+  }
 
   // Walks the tree from the root; the probe sees every node, edge and the leaf reached.
   // Returns the leaf's candidates, or an error (node -1) when a phase action fails.
   template <class Ctx, class Probe>
   static otg::LeafRef<Profile> evaluate(Ctx& c, Probe& probe) {
     using T = typename Ctx::Scalar;
+    otg::TreeMemo<otg::DerivedMemo<T, 0>, OwnMemo<T>> m{nullptr, {}};
+    (void)m;
     probe.node(0, c);
     if (T(c.v) > T(c.vmax)) {
       probe.edge(0);
       if (!c.phase(T(-c.amax), T(T(c.v - c.vmax) / c.amax))) return {};
+      m.own.clear();
       goto n_2_003;
     } else {
       probe.edge(1);
@@ -123,6 +148,7 @@ struct Tree2 {
     if (T(c.v) < T(-c.vmax)) {
       probe.edge(2);
       if (!c.phase(T(c.amax), T(T(T(-c.vmax) - c.v) / c.amax))) return {};
+      m.own.clear();
       goto n_2_003;
     } else {
       probe.edge(3);
@@ -133,6 +159,7 @@ struct Tree2 {
     if (T(c.v) > T(c.vt)) {
       probe.edge(4);
       c.negate();
+      m.own.clear();
       goto n_2_004;
     } else {
       probe.edge(5);
@@ -140,7 +167,7 @@ struct Tree2 {
     }
   n_2_004:
     probe.node(3, c);
-    if (T(c.pt - c.p) > T(derived_d_hi(c))) {
+    if (T(c.pt - c.p) > T(derived_d_hi(c, m))) {
       probe.edge(6);
       goto n_2_007;
     } else {
@@ -149,7 +176,7 @@ struct Tree2 {
     }
   n_2_005:
     probe.node(4, c);
-    if (T(c.pt - c.p) < T(derived_d_lo(c))) {
+    if (T(c.pt - c.p) < T(derived_d_lo(c, m))) {
       probe.edge(8);
       goto n_2_008;
     } else {

@@ -257,11 +257,55 @@ concept FamilyFunctions = requires(const Ctx& c, const typename Ctx::Scalar& x) 
 
 // The derived quantities of trees/type4/family.json, declared once for every tree of the family.
 struct FamilyDerived {
+  static constexpr int derived_count = 27, variable_count = 12;
+  template <class T>
+  using Memo = otg::DerivedMemo<T, 27>;
+  template <class T>
+  using Shared = otg::SharedDerived<T, 27, 12>;
+
+  // The state's key: the family's variables.
+  template <class Ctx>
+  static void state_key(const Ctx& c, typename Ctx::Scalar (&key)[12]) {
+    key[0] = c.p;
+    key[1] = c.v;
+    key[2] = c.a;
+    key[3] = c.pt;
+    key[4] = c.vt;
+    key[5] = c.vmax;
+    key[6] = c.amax;
+    key[7] = c.jmax;
+    key[8] = c.eps_p;
+    key[9] = c.eps_v;
+    key[10] = c.t;
+    key[11] = c.eps_d;
+  }
+
+  // The memo of the current state: the context's shared one where it has one, else `local`,
+  // cleared (called on entry and after every action).
+  template <class Ctx>
+  static Memo<typename Ctx::Scalar>* memo_for(const Ctx& c, Memo<typename Ctx::Scalar>& local) {
+    if constexpr (requires { c.shared_derived; }) {
+      if (c.shared_derived != nullptr) {
+        typename Ctx::Scalar key[12];
+        state_key(c, key);
+        return &c.shared_derived->at(key);
+      }
+    }
+    local.clear();
+    return &local;
+  }
+
   // d = pt - p: distance to the target
   template <class Ctx>
   static typename Ctx::Scalar derived_d(const Ctx& c) {
     using T = typename Ctx::Scalar;
     return T(c.pt - c.p);
+  }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_d(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.family->has(0)) return m.family->value[0];
+    return m.family->set(0, T(c.pt - c.p));
   }
 
   // o = v + a * abs(a) / (2 * jmax): velocity where the acceleration reaches 0 under full jerk
@@ -270,12 +314,24 @@ struct FamilyDerived {
     using T = typename Ctx::Scalar;
     return T(c.v + T(T(c.a * otg::fn::abs<T>(c.a)) / T(T(2) * c.jmax)));
   }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_o(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.family->has(1)) return m.family->value[1];
+    return m.family->set(1, T(c.v + T(T(c.a * otg::fn::abs<T>(c.a)) / T(T(2) * c.jmax))));
+  }
 
   // t_amin = (a + amax) / jmax: brake: -jmax until a = -amax
   template <class Ctx>
   static typename Ctx::Scalar derived_t_amin(const Ctx& c) {
     using T = typename Ctx::Scalar;
     return T(T(c.a + c.amax) / c.jmax);
+  }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_t_amin(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.family->has(2)) return m.family->value[2];
+    return m.family->set(2, T(T(c.a + c.amax) / c.jmax));
   }
 
   // t_vel = (a + sqrt(max(0, a^2 + 2 * jmax * (v - vmax)))) / jmax: brake: -jmax until the velocity
@@ -285,6 +341,12 @@ struct FamilyDerived {
     using T = typename Ctx::Scalar;
     return T(T(c.a + otg::fn::sqrt<T>(otg::fn::max<T>(T(0), T(otg::fn::pow2<T>(c.a) + T(T(T(2) * c.jmax) * T(c.v - c.vmax)))))) / c.jmax);
   }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_t_vel(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.family->has(3)) return m.family->value[3];
+    return m.family->set(3, T(T(c.a + otg::fn::sqrt<T>(otg::fn::max<T>(T(0), T(otg::fn::pow2<T>(c.a) + T(T(T(2) * c.jmax) * T(c.v - c.vmax)))))) / c.jmax));
+  }
 
   // t_over = (a + sqrt(max(0, a^2 / 2 + jmax * (v + vmax)))) / jmax: brake: -jmax until v - a^2/(2
   // jmax) = -vmax (braking longer would overshoot -vmax)
@@ -292,6 +354,12 @@ struct FamilyDerived {
   static typename Ctx::Scalar derived_t_over(const Ctx& c) {
     using T = typename Ctx::Scalar;
     return T(T(c.a + otg::fn::sqrt<T>(otg::fn::max<T>(T(0), T(T(otg::fn::pow2<T>(c.a) / T(2)) + T(c.jmax * T(c.v + c.vmax)))))) / c.jmax);
+  }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_t_over(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.family->has(4)) return m.family->value[4];
+    return m.family->set(4, T(T(c.a + otg::fn::sqrt<T>(otg::fn::max<T>(T(0), T(T(otg::fn::pow2<T>(c.a) / T(2)) + T(c.jmax * T(c.v + c.vmax)))))) / c.jmax));
   }
 
   // hold = max(0, min((v - vmax) / amax, (v - amax^2 / (2 * jmax) + vmax) / amax)): brake: hold a =
@@ -301,12 +369,24 @@ struct FamilyDerived {
     using T = typename Ctx::Scalar;
     return T(otg::fn::max<T>(T(0), otg::fn::min<T>(T(T(c.v - c.vmax) / c.amax), T(T(T(c.v - T(otg::fn::pow2<T>(c.amax) / T(T(2) * c.jmax))) + c.vmax) / c.amax))));
   }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_hold(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.family->has(5)) return m.family->value[5];
+    return m.family->set(5, T(otg::fn::max<T>(T(0), otg::fn::min<T>(T(T(c.v - c.vmax) / c.amax), T(T(T(c.v - T(otg::fn::pow2<T>(c.amax) / T(T(2) * c.jmax))) + c.vmax) / c.amax)))));
+  }
 
   // p_d = reach_dist(vt): distance of the direct velocity change to (vt, 0)
   template <class Ctx>
   static typename Ctx::Scalar derived_p_d(const Ctx& c) {
     using T = typename Ctx::Scalar;
     return T(c.reach_dist(T(c.vt)));
+  }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_p_d(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.family->has(6)) return m.family->value[6];
+    return m.family->set(6, T(c.reach_dist(T(c.vt))));
   }
 
   // u_pk = ramp_peak(a): ramp: first-arc end acceleration of the farthest ramp
@@ -315,6 +395,12 @@ struct FamilyDerived {
     using T = typename Ctx::Scalar;
     return T(c.ramp_peak(T(c.a)));
   }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_u_pk(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.family->has(7)) return m.family->value[7];
+    return m.family->set(7, T(c.ramp_peak(T(c.a))));
+  }
 
   // r_max = ramp_dist(u_pk): farthest distance of a ramp profile (ramps exist when a and vt - o
   // have opposite signs)
@@ -322,6 +408,12 @@ struct FamilyDerived {
   static typename Ctx::Scalar derived_r_max(const Ctx& c) {
     using T = typename Ctx::Scalar;
     return T(c.ramp_dist(T(derived_u_pk(c))));
+  }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_r_max(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.family->has(8)) return m.family->value[8];
+    return m.family->set(8, T(c.ramp_dist(T(derived_u_pk(c, m)))));
   }
 
   // u_p1 = ramp_first_peak(a): ramp: first-arc end acceleration of the first ramp whose position
@@ -332,12 +424,24 @@ struct FamilyDerived {
     using T = typename Ctx::Scalar;
     return T(c.ramp_first_peak(T(c.a)));
   }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_u_p1(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.family->has(9)) return m.family->value[9];
+    return m.family->set(9, T(c.ramp_first_peak(T(c.a))));
+  }
 
   // r_top = ramp_dist(u_p1): distance of that ramp
   template <class Ctx>
   static typename Ctx::Scalar derived_r_top(const Ctx& c) {
     using T = typename Ctx::Scalar;
     return T(c.ramp_dist(T(derived_u_p1(c))));
+  }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_r_top(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.family->has(10)) return m.family->value[10];
+    return m.family->set(10, T(c.ramp_dist(T(derived_u_p1(c, m)))));
   }
 
   // r_low = ramp_dist(ramp_low(u_p1)): shortest distance of a ramp past the first local maximum:
@@ -348,6 +452,12 @@ struct FamilyDerived {
     using T = typename Ctx::Scalar;
     return T(c.ramp_dist(T(c.ramp_low(T(derived_u_p1(c))))));
   }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_r_low(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.family->has(11)) return m.family->value[11];
+    return m.family->set(11, T(c.ramp_dist(T(c.ramp_low(T(derived_u_p1(c, m)))))));
+  }
 
   // p_o = reach_dist(o) + change_dist(o, vt): distance of the two-half profile whose first half
   // only brings a to 0 (where the ramps end)
@@ -355,6 +465,12 @@ struct FamilyDerived {
   static typename Ctx::Scalar derived_p_o(const Ctx& c) {
     using T = typename Ctx::Scalar;
     return T(c.reach_dist(T(derived_o(c))) + c.change_dist(T(derived_o(c)), T(c.vt)));
+  }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_p_o(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.family->has(12)) return m.family->value[12];
+    return m.family->set(12, T(c.reach_dist(T(derived_o(c, m))) + c.change_dist(T(derived_o(c, m)), T(c.vt))));
   }
 
   // vj_up = max(o, vt): lowest junction velocity of an up-then-down profile (where the up half only
@@ -364,12 +480,24 @@ struct FamilyDerived {
     using T = typename Ctx::Scalar;
     return T(otg::fn::max<T>(derived_o(c), c.vt));
   }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_vj_up(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.family->has(13)) return m.family->value[13];
+    return m.family->set(13, T(otg::fn::max<T>(derived_o(c, m), c.vt)));
+  }
 
   // vj_dn = min(o, vt): highest junction velocity of a down-then-up profile
   template <class Ctx>
   static typename Ctx::Scalar derived_vj_dn(const Ctx& c) {
     using T = typename Ctx::Scalar;
     return T(otg::fn::min<T>(derived_o(c), c.vt));
+  }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_vj_dn(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.family->has(14)) return m.family->value[14];
+    return m.family->set(14, T(otg::fn::min<T>(derived_o(c, m), c.vt)));
   }
 
   // vdip = dip_junction(vj_up): junction velocity of the up-then-down profile that falls shortest
@@ -378,12 +506,24 @@ struct FamilyDerived {
     using T = typename Ctx::Scalar;
     return T(c.dip_junction(T(derived_vj_up(c))));
   }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_vdip(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.family->has(15)) return m.family->value[15];
+    return m.family->set(15, T(c.dip_junction(T(derived_vj_up(c, m)))));
+  }
 
   // p_dip = reach_dist(vdip) + change_dist(vdip, vt): shortest distance of an up-then-down profile
   template <class Ctx>
   static typename Ctx::Scalar derived_p_dip(const Ctx& c) {
     using T = typename Ctx::Scalar;
     return T(c.reach_dist(T(derived_vdip(c))) + c.change_dist(T(derived_vdip(c)), T(c.vt)));
+  }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_p_dip(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.family->has(16)) return m.family->value[16];
+    return m.family->set(16, T(c.reach_dist(T(derived_vdip(c, m))) + c.change_dist(T(derived_vdip(c, m)), T(c.vt))));
   }
 
   // vstar = turn_junction(vj_dn): junction velocity of the down-then-up profile that reaches
@@ -393,12 +533,24 @@ struct FamilyDerived {
     using T = typename Ctx::Scalar;
     return T(c.turn_junction(T(derived_vj_dn(c))));
   }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_vstar(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.family->has(17)) return m.family->value[17];
+    return m.family->set(17, T(c.turn_junction(T(derived_vj_dn(c, m)))));
+  }
 
   // p_max = reach_dist(vstar) + change_dist(vstar, vt): farthest distance of a down-then-up profile
   template <class Ctx>
   static typename Ctx::Scalar derived_p_max(const Ctx& c) {
     using T = typename Ctx::Scalar;
     return T(c.reach_dist(T(derived_vstar(c))) + c.change_dist(T(derived_vstar(c)), T(c.vt)));
+  }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_p_max(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.family->has(18)) return m.family->value[18];
+    return m.family->set(18, T(c.reach_dist(T(derived_vstar(c, m))) + c.change_dist(T(derived_vstar(c, m)), T(c.vt))));
   }
 
   // v_up1 = v + (amax^2 - a^2 / 2) / jmax: junction velocity at and above which the first (up) half
@@ -408,6 +560,12 @@ struct FamilyDerived {
     using T = typename Ctx::Scalar;
     return T(c.v + T(T(otg::fn::pow2<T>(c.amax) - T(otg::fn::pow2<T>(c.a) / T(2))) / c.jmax));
   }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_v_up1(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.family->has(19)) return m.family->value[19];
+    return m.family->set(19, T(c.v + T(T(otg::fn::pow2<T>(c.amax) - T(otg::fn::pow2<T>(c.a) / T(2))) / c.jmax)));
+  }
 
   // v_up2 = vt + amax^2 / jmax: junction velocity at and above which the second (down) half of an
   // up-then-down pair is a trapezoid
@@ -415,6 +573,12 @@ struct FamilyDerived {
   static typename Ctx::Scalar derived_v_up2(const Ctx& c) {
     using T = typename Ctx::Scalar;
     return T(c.vt + T(otg::fn::pow2<T>(c.amax) / c.jmax));
+  }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_v_up2(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.family->has(20)) return m.family->value[20];
+    return m.family->set(20, T(c.vt + T(otg::fn::pow2<T>(c.amax) / c.jmax)));
   }
 
   // v_dn1 = v - (amax^2 - a^2 / 2) / jmax: junction velocity at and below which the first (down)
@@ -424,6 +588,12 @@ struct FamilyDerived {
     using T = typename Ctx::Scalar;
     return T(c.v - T(T(otg::fn::pow2<T>(c.amax) - T(otg::fn::pow2<T>(c.a) / T(2))) / c.jmax));
   }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_v_dn1(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.family->has(21)) return m.family->value[21];
+    return m.family->set(21, T(c.v - T(T(otg::fn::pow2<T>(c.amax) - T(otg::fn::pow2<T>(c.a) / T(2))) / c.jmax)));
+  }
 
   // v_dn2 = vt - amax^2 / jmax: junction velocity at and below which the second (up) half of a
   // down-then-up pair is a trapezoid
@@ -432,12 +602,24 @@ struct FamilyDerived {
     using T = typename Ctx::Scalar;
     return T(c.vt - T(otg::fn::pow2<T>(c.amax) / c.jmax));
   }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_v_dn2(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.family->has(22)) return m.family->value[22];
+    return m.family->set(22, T(c.vt - T(otg::fn::pow2<T>(c.amax) / c.jmax)));
+  }
 
   // cw_up = jmax * (v - vt) - a^2 / 2: ramp: w^2 = u^2 + cw_up
   template <class Ctx>
   static typename Ctx::Scalar derived_cw_up(const Ctx& c) {
     using T = typename Ctx::Scalar;
     return T(T(c.jmax * T(c.v - c.vt)) - T(otg::fn::pow2<T>(c.a) / T(2)));
+  }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_cw_up(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.family->has(23)) return m.family->value[23];
+    return m.family->set(23, T(T(c.jmax * T(c.v - c.vt)) - T(otg::fn::pow2<T>(c.a) / T(2))));
   }
 
   // u_star_up = -sqrt(max(0, amax^2 - cw_up)): ramp: first-arc end acceleration where the second
@@ -447,12 +629,24 @@ struct FamilyDerived {
     using T = typename Ctx::Scalar;
     return T(-otg::fn::sqrt<T>(otg::fn::max<T>(T(0), T(otg::fn::pow2<T>(c.amax) - derived_cw_up(c)))));
   }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_u_star_up(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.family->has(24)) return m.family->value[24];
+    return m.family->set(24, T(-otg::fn::sqrt<T>(otg::fn::max<T>(T(0), T(otg::fn::pow2<T>(c.amax) - derived_cw_up(c, m))))));
+  }
 
   // cw_dn = jmax * (vt - v) - a^2 / 2: down-first ramp: w^2 = u^2 + cw_dn
   template <class Ctx>
   static typename Ctx::Scalar derived_cw_dn(const Ctx& c) {
     using T = typename Ctx::Scalar;
     return T(T(c.jmax * T(c.vt - c.v)) - T(otg::fn::pow2<T>(c.a) / T(2)));
+  }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_cw_dn(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.family->has(25)) return m.family->value[25];
+    return m.family->set(25, T(T(c.jmax * T(c.vt - c.v)) - T(otg::fn::pow2<T>(c.a) / T(2))));
   }
 
   // u_star_dn = sqrt(max(0, amax^2 - cw_dn)): down-first ramp: first-arc end acceleration where the
@@ -461,6 +655,12 @@ struct FamilyDerived {
   static typename Ctx::Scalar derived_u_star_dn(const Ctx& c) {
     using T = typename Ctx::Scalar;
     return T(otg::fn::sqrt<T>(otg::fn::max<T>(T(0), T(otg::fn::pow2<T>(c.amax) - derived_cw_dn(c)))));
+  }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_u_star_dn(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.family->has(26)) return m.family->value[26];
+    return m.family->set(26, T(otg::fn::sqrt<T>(otg::fn::max<T>(T(0), T(otg::fn::pow2<T>(c.amax) - derived_cw_dn(c, m))))));
   }
 };
 

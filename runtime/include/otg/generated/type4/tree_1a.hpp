@@ -188,12 +188,22 @@ struct Tree1A : FamilyDerived {
     return k < 0 || k >= domain_size(node) ? nullptr : domain_texts_storage[domain_offsets_storage[node] + k];
   }
 
+  // The tree's own derived quantities of a state, memoized in evaluate().
+  template <class T>
+  using OwnMemo = otg::DerivedMemo<T, 6>;
+
   // p_lo = reach_dist(vj_up) + change_dist(vj_up, vt): distance of the up-then-down profile with
   // the lowest junction velocity (= p_d unless a < 0 and vt < o)
   template <class Ctx>
   static typename Ctx::Scalar derived_p_lo(const Ctx& c) {
     using T = typename Ctx::Scalar;
     return T(c.reach_dist(T(derived_vj_up(c))) + c.change_dist(T(derived_vj_up(c)), T(c.vt)));
+  }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_p_lo(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.own.has(0)) return m.own.value[0];
+    return m.own.set(0, T(c.reach_dist(T(derived_vj_up(c, m))) + c.change_dist(T(derived_vj_up(c, m)), T(c.vt))));
   }
 
   // p_V = reach_dist(vmax) + change_dist(vmax, vt): distance of the up-then-down profile that just
@@ -203,6 +213,12 @@ struct Tree1A : FamilyDerived {
     using T = typename Ctx::Scalar;
     return T(c.reach_dist(T(c.vmax)) + c.change_dist(T(c.vmax), T(c.vt)));
   }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_p_V(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.own.has(1)) return m.own.value[1];
+    return m.own.set(1, T(c.reach_dist(T(c.vmax)) + c.change_dist(T(c.vmax), T(c.vt))));
+  }
 
   // w1 = min(max(v_up1, vj_up), vmax): v_up1 within the junction range
   template <class Ctx>
@@ -210,12 +226,24 @@ struct Tree1A : FamilyDerived {
     using T = typename Ctx::Scalar;
     return T(otg::fn::min<T>(otg::fn::max<T>(derived_v_up1(c), derived_vj_up(c)), c.vmax));
   }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_w1(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.own.has(2)) return m.own.value[2];
+    return m.own.set(2, T(otg::fn::min<T>(otg::fn::max<T>(derived_v_up1(c, m), derived_vj_up(c, m)), c.vmax)));
+  }
 
   // w2 = min(max(v_up2, vj_up), vmax): v_up2 within the junction range
   template <class Ctx>
   static typename Ctx::Scalar derived_w2(const Ctx& c) {
     using T = typename Ctx::Scalar;
     return T(otg::fn::min<T>(otg::fn::max<T>(derived_v_up2(c), derived_vj_up(c)), c.vmax));
+  }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_w2(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.own.has(3)) return m.own.value[3];
+    return m.own.set(3, T(otg::fn::min<T>(otg::fn::max<T>(derived_v_up2(c, m), derived_vj_up(c, m)), c.vmax)));
   }
 
   // p_trap1 = reach_dist(w1) + change_dist(w1, vt): distance where the first half becomes a
@@ -225,6 +253,12 @@ struct Tree1A : FamilyDerived {
     using T = typename Ctx::Scalar;
     return T(c.reach_dist(T(derived_w1(c))) + c.change_dist(T(derived_w1(c)), T(c.vt)));
   }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_p_trap1(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.own.has(4)) return m.own.value[4];
+    return m.own.set(4, T(c.reach_dist(T(derived_w1(c, m))) + c.change_dist(T(derived_w1(c, m)), T(c.vt))));
+  }
 
   // p_trap2 = reach_dist(w2) + change_dist(w2, vt): distance where the second half becomes a
   // trapezoid
@@ -232,6 +266,12 @@ struct Tree1A : FamilyDerived {
   static typename Ctx::Scalar derived_p_trap2(const Ctx& c) {
     using T = typename Ctx::Scalar;
     return T(c.reach_dist(T(derived_w2(c))) + c.change_dist(T(derived_w2(c)), T(c.vt)));
+  }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_p_trap2(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.own.has(5)) return m.own.value[5];
+    return m.own.set(5, T(c.reach_dist(T(derived_w2(c, m))) + c.change_dist(T(derived_w2(c, m)), T(c.vt))));
   }
 
   // Walks the tree from the root; the probe sees every node, edge and the leaf reached.
@@ -241,10 +281,15 @@ struct Tree1A : FamilyDerived {
     static_assert(FamilyFunctions<std::remove_cv_t<Ctx>>,
                   "the context must implement every family function of trees/type4/family.json: reach_dist(vc), change_dist(v1, v2), ramp_dist(u), turn_junction(vtop), ramp_peak(u0), ramp_first_peak(u0), ramp_low(u0), dip_junction(vlo), pair_time(vj), cruise_dist(vj)");
     using T = typename Ctx::Scalar;
+    typename FamilyDerived::template Memo<T> family_local;
+    otg::TreeMemo<typename FamilyDerived::template Memo<T>, OwnMemo<T>> m{FamilyDerived::memo_for(c, family_local), {}};
+    (void)m;
     probe.node(0, c);
     if (T(c.a) > T(c.amax)) {
       probe.edge(0);
       if (!c.phase(T(-c.jmax), T(T(c.a - c.amax) / c.jmax))) return {};
+      m.family = FamilyDerived::memo_for(c, family_local);
+      m.own.clear();
       goto n_1A_003;
     } else {
       probe.edge(1);
@@ -255,6 +300,8 @@ struct Tree1A : FamilyDerived {
     if (T(c.a) < T(-c.amax)) {
       probe.edge(2);
       if (!c.phase(T(c.jmax), T(T(T(-c.amax) - c.a) / c.jmax))) return {};
+      m.family = FamilyDerived::memo_for(c, family_local);
+      m.own.clear();
       goto n_1A_003;
     } else {
       probe.edge(3);
@@ -262,9 +309,11 @@ struct Tree1A : FamilyDerived {
     }
   n_1A_003:
     probe.node(2, c);
-    if (T(derived_o(c)) < T(-c.vmax)) {
+    if (T(derived_o(c, m)) < T(-c.vmax)) {
       probe.edge(4);
       c.negate();
+      m.family = FamilyDerived::memo_for(c, family_local);
+      m.own.clear();
       goto n_1A_006;
     } else {
       probe.edge(5);
@@ -272,7 +321,7 @@ struct Tree1A : FamilyDerived {
     }
   n_1A_004:
     probe.node(3, c);
-    if (T(derived_o(c)) > T(c.vmax)) {
+    if (T(derived_o(c, m)) > T(c.vmax)) {
       probe.edge(6);
       goto n_1A_006;
     } else {
@@ -284,6 +333,8 @@ struct Tree1A : FamilyDerived {
     if (T(c.v) < T(-c.vmax)) {
       probe.edge(8);
       c.negate();
+      m.family = FamilyDerived::memo_for(c, family_local);
+      m.own.clear();
       goto n_1A_006;
     } else {
       probe.edge(9);
@@ -291,10 +342,14 @@ struct Tree1A : FamilyDerived {
     }
   n_1A_006:
     probe.node(5, c);
-    if (T(otg::fn::max<T>(derived_o(c), c.v)) > T(c.vmax)) {
+    if (T(otg::fn::max<T>(derived_o(c, m), c.v)) > T(c.vmax)) {
       probe.edge(10);
-      if (!c.phase(T(-c.jmax), T(otg::fn::max<T>(T(0), otg::fn::min<T>(derived_t_amin(c), otg::fn::min<T>(derived_t_vel(c), derived_t_over(c))))))) return {};
-      if (!c.phase(T(0), T(derived_hold(c)))) return {};
+      if (!c.phase(T(-c.jmax), T(otg::fn::max<T>(T(0), otg::fn::min<T>(derived_t_amin(c, m), otg::fn::min<T>(derived_t_vel(c, m), derived_t_over(c, m))))))) return {};
+      m.family = FamilyDerived::memo_for(c, family_local);
+      m.own.clear();
+      if (!c.phase(T(0), T(derived_hold(c, m)))) return {};
+      m.family = FamilyDerived::memo_for(c, family_local);
+      m.own.clear();
       goto n_1A_010;
     } else {
       probe.edge(11);
@@ -302,7 +357,7 @@ struct Tree1A : FamilyDerived {
     }
   n_1A_010:
     probe.node(6, c);
-    if (T(derived_d(c)) > T(derived_p_d(c) + c.eps_p)) {
+    if (T(derived_d(c, m)) > T(derived_p_d(c, m) + c.eps_p)) {
       probe.edge(12);
       goto n_1A_020;
     } else {
@@ -311,12 +366,14 @@ struct Tree1A : FamilyDerived {
     }
   n_1A_011:
     probe.node(7, c);
-    if (T(derived_d(c)) >= T(derived_p_d(c) - c.eps_p)) {
+    if (T(derived_d(c, m)) >= T(derived_p_d(c, m) - c.eps_p)) {
       probe.edge(14);
       goto n_1A_012;
     } else {
       probe.edge(15);
       c.negate();
+      m.family = FamilyDerived::memo_for(c, family_local);
+      m.own.clear();
       goto n_1A_020;
     }
   n_1A_012:
@@ -327,11 +384,13 @@ struct Tree1A : FamilyDerived {
     } else {
       probe.edge(17);
       c.negate();
+      m.family = FamilyDerived::memo_for(c, family_local);
+      m.own.clear();
       goto n_1A_020;
     }
   n_1A_020:
     probe.node(9, c);
-    if (T(derived_d(c)) >= T(derived_p_V(c))) {
+    if (T(derived_d(c, m)) >= T(derived_p_V(c, m))) {
       probe.edge(18);
       goto n_1A_030;
     } else {
@@ -392,7 +451,7 @@ struct Tree1A : FamilyDerived {
     }
   n_1A_041:
     probe.node(18, c);
-    if (T(c.vt) < T(derived_o(c) - c.eps_v)) {
+    if (T(c.vt) < T(derived_o(c, m) - c.eps_v)) {
       probe.edge(28);
       goto n_1A_046;
     } else {
@@ -401,7 +460,7 @@ struct Tree1A : FamilyDerived {
     }
   n_1A_046:
     probe.node(19, c);
-    if (T(derived_d(c)) <= T(derived_r_max(c) + c.eps_p)) {
+    if (T(derived_d(c, m)) <= T(derived_r_max(c, m) + c.eps_p)) {
       probe.edge(30);
       goto n_1A_042;
     } else {
@@ -410,7 +469,7 @@ struct Tree1A : FamilyDerived {
     }
   n_1A_042:
     probe.node(20, c);
-    if (T(otg::fn::pow2<T>(c.a) + derived_cw_up(c)) > T(otg::fn::pow2<T>(c.amax))) {
+    if (T(otg::fn::pow2<T>(c.a) + derived_cw_up(c, m)) > T(otg::fn::pow2<T>(c.amax))) {
       probe.edge(32);
       goto n_1A_043;
     } else {
@@ -419,7 +478,7 @@ struct Tree1A : FamilyDerived {
     }
   n_1A_043:
     probe.node(21, c);
-    if (T(derived_d(c)) < T(otg::fn::max<T>(c.ramp_dist(T(otg::fn::min<T>(derived_u_star_up(c), derived_u_p1(c)))), c.ramp_dist(T(derived_u_star_up(c)))) + c.eps_p)) {
+    if (T(derived_d(c, m)) < T(otg::fn::max<T>(c.ramp_dist(T(otg::fn::min<T>(derived_u_star_up(c, m), derived_u_p1(c, m)))), c.ramp_dist(T(derived_u_star_up(c, m)))) + c.eps_p)) {
       probe.edge(34);
       goto n_1A_044;
     } else {
@@ -436,7 +495,7 @@ struct Tree1A : FamilyDerived {
     return {23, &leaf_profiles_storage[5], 1};
   n_1A_050:
     probe.node(24, c);
-    if (T(derived_v_up1(c)) <= T(derived_v_up2(c))) {
+    if (T(derived_v_up1(c, m)) <= T(derived_v_up2(c, m))) {
       probe.edge(36);
       goto n_1A_051;
     } else {
@@ -445,7 +504,7 @@ struct Tree1A : FamilyDerived {
     }
   n_1A_051:
     probe.node(25, c);
-    if (T(derived_v_up1(c)) <= T(derived_vj_up(c))) {
+    if (T(derived_v_up1(c, m)) <= T(derived_vj_up(c, m))) {
       probe.edge(38);
       goto n_1A_052;
     } else {
@@ -454,7 +513,7 @@ struct Tree1A : FamilyDerived {
     }
   n_1A_053:
     probe.node(26, c);
-    if (T(derived_d(c)) < T(derived_p_trap1(c))) {
+    if (T(derived_d(c, m)) < T(derived_p_trap1(c, m))) {
       probe.edge(40);
       goto n_1A_060;
     } else {
@@ -463,7 +522,7 @@ struct Tree1A : FamilyDerived {
     }
   n_1A_052:
     probe.node(27, c);
-    if (T(derived_v_up2(c)) <= T(derived_vj_up(c))) {
+    if (T(derived_v_up2(c, m)) <= T(derived_vj_up(c, m))) {
       probe.edge(42);
       goto n_1A_062;
     } else {
@@ -472,7 +531,7 @@ struct Tree1A : FamilyDerived {
     }
   n_1A_054:
     probe.node(28, c);
-    if (T(derived_d(c)) < T(derived_p_trap2(c))) {
+    if (T(derived_d(c, m)) < T(derived_p_trap2(c, m))) {
       probe.edge(44);
       goto n_1A_061;
     } else {
@@ -481,7 +540,7 @@ struct Tree1A : FamilyDerived {
     }
   n_1A_055:
     probe.node(29, c);
-    if (T(derived_v_up2(c)) <= T(derived_vj_up(c))) {
+    if (T(derived_v_up2(c, m)) <= T(derived_vj_up(c, m))) {
       probe.edge(46);
       goto n_1A_056;
     } else {
@@ -490,7 +549,7 @@ struct Tree1A : FamilyDerived {
     }
   n_1A_057:
     probe.node(30, c);
-    if (T(derived_d(c)) < T(derived_p_trap2(c))) {
+    if (T(derived_d(c, m)) < T(derived_p_trap2(c, m))) {
       probe.edge(48);
       goto n_1A_060;
     } else {
@@ -499,7 +558,7 @@ struct Tree1A : FamilyDerived {
     }
   n_1A_056:
     probe.node(31, c);
-    if (T(derived_v_up1(c)) <= T(derived_vj_up(c))) {
+    if (T(derived_v_up1(c, m)) <= T(derived_vj_up(c, m))) {
       probe.edge(50);
       goto n_1A_062;
     } else {
@@ -508,7 +567,7 @@ struct Tree1A : FamilyDerived {
     }
   n_1A_058:
     probe.node(32, c);
-    if (T(derived_d(c)) < T(derived_p_trap1(c))) {
+    if (T(derived_d(c, m)) < T(derived_p_trap1(c, m))) {
       probe.edge(52);
       goto n_1A_063;
     } else {

@@ -202,11 +202,21 @@ struct Tree1B : FamilyDerived {
     return k < 0 || k >= domain_size(node) ? nullptr : domain_texts_storage[domain_offsets_storage[node] + k];
   }
 
+  // The tree's own derived quantities of a state, memoized in evaluate().
+  template <class T>
+  using OwnMemo = otg::DerivedMemo<T, 8>;
+
   // w1 = min(max(v_dn1, vstar), vj_dn): v_dn1 within [vstar, vj_dn]
   template <class Ctx>
   static typename Ctx::Scalar derived_w1(const Ctx& c) {
     using T = typename Ctx::Scalar;
     return T(otg::fn::min<T>(otg::fn::max<T>(derived_v_dn1(c), derived_vstar(c)), derived_vj_dn(c)));
+  }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_w1(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.own.has(0)) return m.own.value[0];
+    return m.own.set(0, T(otg::fn::min<T>(otg::fn::max<T>(derived_v_dn1(c, m), derived_vstar(c, m)), derived_vj_dn(c, m))));
   }
 
   // w2 = min(max(v_dn2, vstar), vj_dn): v_dn2 within [vstar, vj_dn]
@@ -214,6 +224,12 @@ struct Tree1B : FamilyDerived {
   static typename Ctx::Scalar derived_w2(const Ctx& c) {
     using T = typename Ctx::Scalar;
     return T(otg::fn::min<T>(otg::fn::max<T>(derived_v_dn2(c), derived_vstar(c)), derived_vj_dn(c)));
+  }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_w2(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.own.has(1)) return m.own.value[1];
+    return m.own.set(1, T(otg::fn::min<T>(otg::fn::max<T>(derived_v_dn2(c, m), derived_vstar(c, m)), derived_vj_dn(c, m))));
   }
 
   // p_trap1 = reach_dist(w1) + change_dist(w1, vt): distance where the first half becomes a
@@ -223,6 +239,12 @@ struct Tree1B : FamilyDerived {
     using T = typename Ctx::Scalar;
     return T(c.reach_dist(T(derived_w1(c))) + c.change_dist(T(derived_w1(c)), T(c.vt)));
   }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_p_trap1(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.own.has(2)) return m.own.value[2];
+    return m.own.set(2, T(c.reach_dist(T(derived_w1(c, m))) + c.change_dist(T(derived_w1(c, m)), T(c.vt))));
+  }
 
   // p_trap2 = reach_dist(w2) + change_dist(w2, vt): distance where the second half becomes a
   // trapezoid
@@ -230,6 +252,12 @@ struct Tree1B : FamilyDerived {
   static typename Ctx::Scalar derived_p_trap2(const Ctx& c) {
     using T = typename Ctx::Scalar;
     return T(c.reach_dist(T(derived_w2(c))) + c.change_dist(T(derived_w2(c)), T(c.vt)));
+  }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_p_trap2(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.own.has(3)) return m.own.value[3];
+    return m.own.set(3, T(c.reach_dist(T(derived_w2(c, m))) + c.change_dist(T(derived_w2(c, m)), T(c.vt))));
   }
 
   // j_up1 = min(max(v_up1, max(o, vt)), vdip): v_up1 within the falling branch [max(o, vt), vdip]
@@ -239,12 +267,24 @@ struct Tree1B : FamilyDerived {
     using T = typename Ctx::Scalar;
     return T(otg::fn::min<T>(otg::fn::max<T>(derived_v_up1(c), otg::fn::max<T>(derived_o(c), c.vt)), derived_vdip(c)));
   }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_j_up1(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.own.has(4)) return m.own.value[4];
+    return m.own.set(4, T(otg::fn::min<T>(otg::fn::max<T>(derived_v_up1(c, m), otg::fn::max<T>(derived_o(c, m), c.vt)), derived_vdip(c, m))));
+  }
 
   // j_up2 = min(max(v_up2, max(o, vt)), vdip): v_up2 within the falling branch [max(o, vt), vdip]
   template <class Ctx>
   static typename Ctx::Scalar derived_j_up2(const Ctx& c) {
     using T = typename Ctx::Scalar;
     return T(otg::fn::min<T>(otg::fn::max<T>(derived_v_up2(c), otg::fn::max<T>(derived_o(c), c.vt)), derived_vdip(c)));
+  }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_j_up2(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.own.has(5)) return m.own.value[5];
+    return m.own.set(5, T(otg::fn::min<T>(otg::fn::max<T>(derived_v_up2(c, m), otg::fn::max<T>(derived_o(c, m), c.vt)), derived_vdip(c, m))));
   }
 
   // p_up1 = reach_dist(j_up1) + change_dist(j_up1, vt): the distance of the up-then-down profile at
@@ -254,6 +294,12 @@ struct Tree1B : FamilyDerived {
     using T = typename Ctx::Scalar;
     return T(c.reach_dist(T(derived_j_up1(c))) + c.change_dist(T(derived_j_up1(c)), T(c.vt)));
   }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_p_up1(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.own.has(6)) return m.own.value[6];
+    return m.own.set(6, T(c.reach_dist(T(derived_j_up1(c, m))) + c.change_dist(T(derived_j_up1(c, m)), T(c.vt))));
+  }
 
   // p_up2 = reach_dist(j_up2) + change_dist(j_up2, vt): the distance of the up-then-down profile at
   // j_up2
@@ -261,6 +307,12 @@ struct Tree1B : FamilyDerived {
   static typename Ctx::Scalar derived_p_up2(const Ctx& c) {
     using T = typename Ctx::Scalar;
     return T(c.reach_dist(T(derived_j_up2(c))) + c.change_dist(T(derived_j_up2(c)), T(c.vt)));
+  }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_p_up2(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.own.has(7)) return m.own.value[7];
+    return m.own.set(7, T(c.reach_dist(T(derived_j_up2(c, m))) + c.change_dist(T(derived_j_up2(c, m)), T(c.vt))));
   }
 
   // Walks the tree from the root; the probe sees every node, edge and the leaf reached.
@@ -270,10 +322,15 @@ struct Tree1B : FamilyDerived {
     static_assert(FamilyFunctions<std::remove_cv_t<Ctx>>,
                   "the context must implement every family function of trees/type4/family.json: reach_dist(vc), change_dist(v1, v2), ramp_dist(u), turn_junction(vtop), ramp_peak(u0), ramp_first_peak(u0), ramp_low(u0), dip_junction(vlo), pair_time(vj), cruise_dist(vj)");
     using T = typename Ctx::Scalar;
+    typename FamilyDerived::template Memo<T> family_local;
+    otg::TreeMemo<typename FamilyDerived::template Memo<T>, OwnMemo<T>> m{FamilyDerived::memo_for(c, family_local), {}};
+    (void)m;
     probe.node(0, c);
     if (T(c.a) > T(c.amax)) {
       probe.edge(0);
       if (!c.phase(T(-c.jmax), T(T(c.a - c.amax) / c.jmax))) return {};
+      m.family = FamilyDerived::memo_for(c, family_local);
+      m.own.clear();
       goto n_1B_003;
     } else {
       probe.edge(1);
@@ -284,6 +341,8 @@ struct Tree1B : FamilyDerived {
     if (T(c.a) < T(-c.amax)) {
       probe.edge(2);
       if (!c.phase(T(c.jmax), T(T(T(-c.amax) - c.a) / c.jmax))) return {};
+      m.family = FamilyDerived::memo_for(c, family_local);
+      m.own.clear();
       goto n_1B_003;
     } else {
       probe.edge(3);
@@ -291,9 +350,11 @@ struct Tree1B : FamilyDerived {
     }
   n_1B_003:
     probe.node(2, c);
-    if (T(derived_o(c)) < T(-c.vmax)) {
+    if (T(derived_o(c, m)) < T(-c.vmax)) {
       probe.edge(4);
       c.negate();
+      m.family = FamilyDerived::memo_for(c, family_local);
+      m.own.clear();
       goto n_1B_006;
     } else {
       probe.edge(5);
@@ -301,7 +362,7 @@ struct Tree1B : FamilyDerived {
     }
   n_1B_004:
     probe.node(3, c);
-    if (T(derived_o(c)) > T(c.vmax)) {
+    if (T(derived_o(c, m)) > T(c.vmax)) {
       probe.edge(6);
       goto n_1B_006;
     } else {
@@ -313,6 +374,8 @@ struct Tree1B : FamilyDerived {
     if (T(c.v) < T(-c.vmax)) {
       probe.edge(8);
       c.negate();
+      m.family = FamilyDerived::memo_for(c, family_local);
+      m.own.clear();
       goto n_1B_006;
     } else {
       probe.edge(9);
@@ -320,10 +383,14 @@ struct Tree1B : FamilyDerived {
     }
   n_1B_006:
     probe.node(5, c);
-    if (T(otg::fn::max<T>(derived_o(c), c.v)) > T(c.vmax)) {
+    if (T(otg::fn::max<T>(derived_o(c, m), c.v)) > T(c.vmax)) {
       probe.edge(10);
-      if (!c.phase(T(-c.jmax), T(otg::fn::max<T>(T(0), otg::fn::min<T>(derived_t_amin(c), otg::fn::min<T>(derived_t_vel(c), derived_t_over(c))))))) return {};
-      if (!c.phase(T(0), T(derived_hold(c)))) return {};
+      if (!c.phase(T(-c.jmax), T(otg::fn::max<T>(T(0), otg::fn::min<T>(derived_t_amin(c, m), otg::fn::min<T>(derived_t_vel(c, m), derived_t_over(c, m))))))) return {};
+      m.family = FamilyDerived::memo_for(c, family_local);
+      m.own.clear();
+      if (!c.phase(T(0), T(derived_hold(c, m)))) return {};
+      m.family = FamilyDerived::memo_for(c, family_local);
+      m.own.clear();
       goto n_1B_010;
     } else {
       probe.edge(11);
@@ -331,7 +398,7 @@ struct Tree1B : FamilyDerived {
     }
   n_1B_010:
     probe.node(6, c);
-    if (T(derived_d(c)) > T(derived_p_d(c) + c.eps_p)) {
+    if (T(derived_d(c, m)) > T(derived_p_d(c, m) + c.eps_p)) {
       probe.edge(12);
       goto n_1B_014;
     } else {
@@ -340,12 +407,14 @@ struct Tree1B : FamilyDerived {
     }
   n_1B_011:
     probe.node(7, c);
-    if (T(derived_d(c)) >= T(derived_p_d(c) - c.eps_p)) {
+    if (T(derived_d(c, m)) >= T(derived_p_d(c, m) - c.eps_p)) {
       probe.edge(14);
       goto n_1B_012;
     } else {
       probe.edge(15);
       c.negate();
+      m.family = FamilyDerived::memo_for(c, family_local);
+      m.own.clear();
       goto n_1B_014;
     }
   n_1B_012:
@@ -356,6 +425,8 @@ struct Tree1B : FamilyDerived {
     } else {
       probe.edge(17);
       c.negate();
+      m.family = FamilyDerived::memo_for(c, family_local);
+      m.own.clear();
       goto n_1B_014;
     }
   n_1B_014:
@@ -369,7 +440,7 @@ struct Tree1B : FamilyDerived {
     }
   n_1B_015:
     probe.node(10, c);
-    if (T(c.vt) < T(derived_o(c) - c.eps_v)) {
+    if (T(c.vt) < T(derived_o(c, m) - c.eps_v)) {
       probe.edge(20);
       goto n_1B_016;
     } else {
@@ -378,7 +449,7 @@ struct Tree1B : FamilyDerived {
     }
   n_1B_016:
     probe.node(11, c);
-    if (T(derived_d(c)) < T(derived_r_max(c) - c.eps_p)) {
+    if (T(derived_d(c, m)) < T(derived_r_max(c, m) - c.eps_p)) {
       probe.edge(22);
       goto n_1B_017;
     } else {
@@ -387,7 +458,7 @@ struct Tree1B : FamilyDerived {
     }
   n_1B_017:
     probe.node(12, c);
-    if (T(derived_d(c)) > T(derived_p_o(c))) {
+    if (T(derived_d(c, m)) > T(derived_p_o(c, m))) {
       probe.edge(24);
       goto n_1B_080;
     } else {
@@ -396,7 +467,7 @@ struct Tree1B : FamilyDerived {
     }
   n_1B_018:
     probe.node(13, c);
-    if (T(derived_d(c)) > T(derived_p_dip(c))) {
+    if (T(derived_d(c, m)) > T(derived_p_dip(c, m))) {
       probe.edge(26);
       goto n_1B_081;
     } else {
@@ -405,7 +476,7 @@ struct Tree1B : FamilyDerived {
     }
   n_1B_019:
     probe.node(14, c);
-    if (T(derived_d(c)) > T(derived_r_low(c))) {
+    if (T(derived_d(c, m)) > T(derived_r_low(c, m))) {
       probe.edge(28);
       goto n_1B_020;
     } else {
@@ -414,7 +485,7 @@ struct Tree1B : FamilyDerived {
     }
   n_1B_020:
     probe.node(15, c);
-    if (T(derived_d(c)) < T(derived_r_top(c))) {
+    if (T(derived_d(c, m)) < T(derived_r_top(c, m))) {
       probe.edge(30);
       goto n_1B_082;
     } else {
@@ -432,7 +503,7 @@ struct Tree1B : FamilyDerived {
     }
   n_1B_032:
     probe.node(17, c);
-    if (T(c.vt) > T(derived_o(c) + c.eps_v)) {
+    if (T(c.vt) > T(derived_o(c, m) + c.eps_v)) {
       probe.edge(34);
       goto n_1B_033;
     } else {
@@ -441,7 +512,7 @@ struct Tree1B : FamilyDerived {
     }
   n_1B_033:
     probe.node(18, c);
-    if (T(derived_d(c)) < T(derived_r_max(c) - c.eps_p)) {
+    if (T(derived_d(c, m)) < T(derived_r_max(c, m) - c.eps_p)) {
       probe.edge(36);
       goto n_1B_034;
     } else {
@@ -450,7 +521,7 @@ struct Tree1B : FamilyDerived {
     }
   n_1B_035:
     probe.node(19, c);
-    if (T(derived_d(c)) >= T(derived_p_max(c) - c.eps_p)) {
+    if (T(derived_d(c, m)) >= T(derived_p_max(c, m) - c.eps_p)) {
       probe.edge(38);
       goto n_1B_090;
     } else {
@@ -475,7 +546,7 @@ struct Tree1B : FamilyDerived {
     return {23, &leaf_profiles_storage[4], 2};
   n_1B_034:
     probe.node(24, c);
-    if (T(otg::fn::pow2<T>(c.a) + derived_cw_dn(c)) > T(otg::fn::pow2<T>(c.amax))) {
+    if (T(otg::fn::pow2<T>(c.a) + derived_cw_dn(c, m)) > T(otg::fn::pow2<T>(c.amax))) {
       probe.edge(40);
       goto n_1B_038;
     } else {
@@ -484,7 +555,7 @@ struct Tree1B : FamilyDerived {
     }
   n_1B_038:
     probe.node(25, c);
-    if (T(derived_d(c)) < T(c.ramp_dist(T(otg::fn::max<T>(derived_u_star_dn(c), derived_u_pk(c)))))) {
+    if (T(derived_d(c, m)) < T(c.ramp_dist(T(otg::fn::max<T>(derived_u_star_dn(c, m), derived_u_pk(c, m)))))) {
       probe.edge(42);
       goto n_1B_036;
     } else {
@@ -501,7 +572,7 @@ struct Tree1B : FamilyDerived {
     return {27, &leaf_profiles_storage[7], 1};
   n_1B_040:
     probe.node(28, c);
-    if (T(derived_v_dn1(c)) >= T(derived_v_dn2(c))) {
+    if (T(derived_v_dn1(c, m)) >= T(derived_v_dn2(c, m))) {
       probe.edge(44);
       goto n_1B_041;
     } else {
@@ -510,7 +581,7 @@ struct Tree1B : FamilyDerived {
     }
   n_1B_041:
     probe.node(29, c);
-    if (T(derived_v_dn1(c)) >= T(derived_vj_dn(c))) {
+    if (T(derived_v_dn1(c, m)) >= T(derived_vj_dn(c, m))) {
       probe.edge(46);
       goto n_1B_042;
     } else {
@@ -519,7 +590,7 @@ struct Tree1B : FamilyDerived {
     }
   n_1B_043:
     probe.node(30, c);
-    if (T(derived_d(c)) <= T(derived_p_trap1(c))) {
+    if (T(derived_d(c, m)) <= T(derived_p_trap1(c, m))) {
       probe.edge(48);
       goto n_1B_050;
     } else {
@@ -528,7 +599,7 @@ struct Tree1B : FamilyDerived {
     }
   n_1B_042:
     probe.node(31, c);
-    if (T(derived_v_dn2(c)) >= T(derived_vj_dn(c))) {
+    if (T(derived_v_dn2(c, m)) >= T(derived_vj_dn(c, m))) {
       probe.edge(50);
       goto n_1B_052;
     } else {
@@ -537,7 +608,7 @@ struct Tree1B : FamilyDerived {
     }
   n_1B_044:
     probe.node(32, c);
-    if (T(derived_d(c)) <= T(derived_p_trap2(c))) {
+    if (T(derived_d(c, m)) <= T(derived_p_trap2(c, m))) {
       probe.edge(52);
       goto n_1B_051;
     } else {
@@ -546,7 +617,7 @@ struct Tree1B : FamilyDerived {
     }
   n_1B_045:
     probe.node(33, c);
-    if (T(derived_v_dn2(c)) >= T(derived_vj_dn(c))) {
+    if (T(derived_v_dn2(c, m)) >= T(derived_vj_dn(c, m))) {
       probe.edge(54);
       goto n_1B_046;
     } else {
@@ -555,7 +626,7 @@ struct Tree1B : FamilyDerived {
     }
   n_1B_047:
     probe.node(34, c);
-    if (T(derived_d(c)) <= T(derived_p_trap2(c))) {
+    if (T(derived_d(c, m)) <= T(derived_p_trap2(c, m))) {
       probe.edge(56);
       goto n_1B_050;
     } else {
@@ -564,7 +635,7 @@ struct Tree1B : FamilyDerived {
     }
   n_1B_046:
     probe.node(35, c);
-    if (T(derived_v_dn1(c)) >= T(derived_vj_dn(c))) {
+    if (T(derived_v_dn1(c, m)) >= T(derived_vj_dn(c, m))) {
       probe.edge(58);
       goto n_1B_052;
     } else {
@@ -573,7 +644,7 @@ struct Tree1B : FamilyDerived {
     }
   n_1B_048:
     probe.node(36, c);
-    if (T(derived_d(c)) <= T(derived_p_trap1(c))) {
+    if (T(derived_d(c, m)) <= T(derived_p_trap1(c, m))) {
       probe.edge(60);
       goto n_1B_053;
     } else {

@@ -227,12 +227,22 @@ struct Tree1C : FamilyDerived {
     return k < 0 || k >= domain_size(node) ? nullptr : domain_texts_storage[domain_offsets_storage[node] + k];
   }
 
+  // The tree's own derived quantities of a state, memoized in evaluate().
+  template <class T>
+  using OwnMemo = otg::DerivedMemo<T, 9>;
+
   // p_mV = reach_dist(-vmax) + change_dist(-vmax, vt): distance of the down-then-up profile that
   // touches -vmax
   template <class Ctx>
   static typename Ctx::Scalar derived_p_mV(const Ctx& c) {
     using T = typename Ctx::Scalar;
     return T(c.reach_dist(T(-c.vmax)) + c.change_dist(T(-c.vmax), T(c.vt)));
+  }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_p_mV(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.own.has(0)) return m.own.value[0];
+    return m.own.set(0, T(c.reach_dist(T(-c.vmax)) + c.change_dist(T(-c.vmax), T(c.vt))));
   }
 
   // w1 = min(max(v_dn1, -vmax), vstar): v_dn1 within [-vmax, vstar]
@@ -241,12 +251,24 @@ struct Tree1C : FamilyDerived {
     using T = typename Ctx::Scalar;
     return T(otg::fn::min<T>(otg::fn::max<T>(derived_v_dn1(c), T(-c.vmax)), derived_vstar(c)));
   }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_w1(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.own.has(1)) return m.own.value[1];
+    return m.own.set(1, T(otg::fn::min<T>(otg::fn::max<T>(derived_v_dn1(c, m), T(-c.vmax)), derived_vstar(c, m))));
+  }
 
   // w2 = min(max(v_dn2, -vmax), vstar): v_dn2 within [-vmax, vstar]
   template <class Ctx>
   static typename Ctx::Scalar derived_w2(const Ctx& c) {
     using T = typename Ctx::Scalar;
     return T(otg::fn::min<T>(otg::fn::max<T>(derived_v_dn2(c), T(-c.vmax)), derived_vstar(c)));
+  }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_w2(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.own.has(2)) return m.own.value[2];
+    return m.own.set(2, T(otg::fn::min<T>(otg::fn::max<T>(derived_v_dn2(c, m), T(-c.vmax)), derived_vstar(c, m))));
   }
 
   // p_trap1 = reach_dist(w1) + change_dist(w1, vt): distance where the first half becomes a
@@ -256,6 +278,12 @@ struct Tree1C : FamilyDerived {
     using T = typename Ctx::Scalar;
     return T(c.reach_dist(T(derived_w1(c))) + c.change_dist(T(derived_w1(c)), T(c.vt)));
   }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_p_trap1(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.own.has(3)) return m.own.value[3];
+    return m.own.set(3, T(c.reach_dist(T(derived_w1(c, m))) + c.change_dist(T(derived_w1(c, m)), T(c.vt))));
+  }
 
   // p_trap2 = reach_dist(w2) + change_dist(w2, vt): distance where the second half becomes a
   // trapezoid
@@ -263,6 +291,12 @@ struct Tree1C : FamilyDerived {
   static typename Ctx::Scalar derived_p_trap2(const Ctx& c) {
     using T = typename Ctx::Scalar;
     return T(c.reach_dist(T(derived_w2(c))) + c.change_dist(T(derived_w2(c)), T(c.vt)));
+  }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_p_trap2(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.own.has(4)) return m.own.value[4];
+    return m.own.set(4, T(c.reach_dist(T(derived_w2(c, m))) + c.change_dist(T(derived_w2(c, m)), T(c.vt))));
   }
 
   // j_up1 = min(max(v_up1, vdip), vmax): v_up1 within the rising branch [vdip, vmax] of P(vj) =
@@ -272,12 +306,24 @@ struct Tree1C : FamilyDerived {
     using T = typename Ctx::Scalar;
     return T(otg::fn::min<T>(otg::fn::max<T>(derived_v_up1(c), derived_vdip(c)), c.vmax));
   }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_j_up1(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.own.has(5)) return m.own.value[5];
+    return m.own.set(5, T(otg::fn::min<T>(otg::fn::max<T>(derived_v_up1(c, m), derived_vdip(c, m)), c.vmax)));
+  }
 
   // j_up2 = min(max(v_up2, vdip), vmax): v_up2 within the rising branch [vdip, vmax]
   template <class Ctx>
   static typename Ctx::Scalar derived_j_up2(const Ctx& c) {
     using T = typename Ctx::Scalar;
     return T(otg::fn::min<T>(otg::fn::max<T>(derived_v_up2(c), derived_vdip(c)), c.vmax));
+  }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_j_up2(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.own.has(6)) return m.own.value[6];
+    return m.own.set(6, T(otg::fn::min<T>(otg::fn::max<T>(derived_v_up2(c, m), derived_vdip(c, m)), c.vmax)));
   }
 
   // p_up1 = reach_dist(j_up1) + change_dist(j_up1, vt): the distance of the up-then-down profile at
@@ -287,6 +333,12 @@ struct Tree1C : FamilyDerived {
     using T = typename Ctx::Scalar;
     return T(c.reach_dist(T(derived_j_up1(c))) + c.change_dist(T(derived_j_up1(c)), T(c.vt)));
   }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_p_up1(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.own.has(7)) return m.own.value[7];
+    return m.own.set(7, T(c.reach_dist(T(derived_j_up1(c, m))) + c.change_dist(T(derived_j_up1(c, m)), T(c.vt))));
+  }
 
   // p_up2 = reach_dist(j_up2) + change_dist(j_up2, vt): the distance of the up-then-down profile at
   // j_up2
@@ -294,6 +346,12 @@ struct Tree1C : FamilyDerived {
   static typename Ctx::Scalar derived_p_up2(const Ctx& c) {
     using T = typename Ctx::Scalar;
     return T(c.reach_dist(T(derived_j_up2(c))) + c.change_dist(T(derived_j_up2(c)), T(c.vt)));
+  }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_p_up2(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.own.has(8)) return m.own.value[8];
+    return m.own.set(8, T(c.reach_dist(T(derived_j_up2(c, m))) + c.change_dist(T(derived_j_up2(c, m)), T(c.vt))));
   }
 
   // Walks the tree from the root; the probe sees every node, edge and the leaf reached.
@@ -303,10 +361,15 @@ struct Tree1C : FamilyDerived {
     static_assert(FamilyFunctions<std::remove_cv_t<Ctx>>,
                   "the context must implement every family function of trees/type4/family.json: reach_dist(vc), change_dist(v1, v2), ramp_dist(u), turn_junction(vtop), ramp_peak(u0), ramp_first_peak(u0), ramp_low(u0), dip_junction(vlo), pair_time(vj), cruise_dist(vj)");
     using T = typename Ctx::Scalar;
+    typename FamilyDerived::template Memo<T> family_local;
+    otg::TreeMemo<typename FamilyDerived::template Memo<T>, OwnMemo<T>> m{FamilyDerived::memo_for(c, family_local), {}};
+    (void)m;
     probe.node(0, c);
     if (T(c.a) > T(c.amax)) {
       probe.edge(0);
       if (!c.phase(T(-c.jmax), T(T(c.a - c.amax) / c.jmax))) return {};
+      m.family = FamilyDerived::memo_for(c, family_local);
+      m.own.clear();
       goto n_1C_003;
     } else {
       probe.edge(1);
@@ -317,6 +380,8 @@ struct Tree1C : FamilyDerived {
     if (T(c.a) < T(-c.amax)) {
       probe.edge(2);
       if (!c.phase(T(c.jmax), T(T(T(-c.amax) - c.a) / c.jmax))) return {};
+      m.family = FamilyDerived::memo_for(c, family_local);
+      m.own.clear();
       goto n_1C_003;
     } else {
       probe.edge(3);
@@ -324,9 +389,11 @@ struct Tree1C : FamilyDerived {
     }
   n_1C_003:
     probe.node(2, c);
-    if (T(derived_o(c)) < T(-c.vmax)) {
+    if (T(derived_o(c, m)) < T(-c.vmax)) {
       probe.edge(4);
       c.negate();
+      m.family = FamilyDerived::memo_for(c, family_local);
+      m.own.clear();
       goto n_1C_006;
     } else {
       probe.edge(5);
@@ -334,7 +401,7 @@ struct Tree1C : FamilyDerived {
     }
   n_1C_004:
     probe.node(3, c);
-    if (T(derived_o(c)) > T(c.vmax)) {
+    if (T(derived_o(c, m)) > T(c.vmax)) {
       probe.edge(6);
       goto n_1C_006;
     } else {
@@ -346,6 +413,8 @@ struct Tree1C : FamilyDerived {
     if (T(c.v) < T(-c.vmax)) {
       probe.edge(8);
       c.negate();
+      m.family = FamilyDerived::memo_for(c, family_local);
+      m.own.clear();
       goto n_1C_006;
     } else {
       probe.edge(9);
@@ -353,10 +422,14 @@ struct Tree1C : FamilyDerived {
     }
   n_1C_006:
     probe.node(5, c);
-    if (T(otg::fn::max<T>(derived_o(c), c.v)) > T(c.vmax)) {
+    if (T(otg::fn::max<T>(derived_o(c, m), c.v)) > T(c.vmax)) {
       probe.edge(10);
-      if (!c.phase(T(-c.jmax), T(otg::fn::max<T>(T(0), otg::fn::min<T>(derived_t_amin(c), otg::fn::min<T>(derived_t_vel(c), derived_t_over(c))))))) return {};
-      if (!c.phase(T(0), T(derived_hold(c)))) return {};
+      if (!c.phase(T(-c.jmax), T(otg::fn::max<T>(T(0), otg::fn::min<T>(derived_t_amin(c, m), otg::fn::min<T>(derived_t_vel(c, m), derived_t_over(c, m))))))) return {};
+      m.family = FamilyDerived::memo_for(c, family_local);
+      m.own.clear();
+      if (!c.phase(T(0), T(derived_hold(c, m)))) return {};
+      m.family = FamilyDerived::memo_for(c, family_local);
+      m.own.clear();
       goto n_1C_010;
     } else {
       probe.edge(11);
@@ -364,7 +437,7 @@ struct Tree1C : FamilyDerived {
     }
   n_1C_010:
     probe.node(6, c);
-    if (T(derived_d(c)) > T(derived_p_d(c) + c.eps_p)) {
+    if (T(derived_d(c, m)) > T(derived_p_d(c, m) + c.eps_p)) {
       probe.edge(12);
       goto n_1C_014;
     } else {
@@ -373,12 +446,14 @@ struct Tree1C : FamilyDerived {
     }
   n_1C_011:
     probe.node(7, c);
-    if (T(derived_d(c)) >= T(derived_p_d(c) - c.eps_p)) {
+    if (T(derived_d(c, m)) >= T(derived_p_d(c, m) - c.eps_p)) {
       probe.edge(14);
       goto n_1C_012;
     } else {
       probe.edge(15);
       c.negate();
+      m.family = FamilyDerived::memo_for(c, family_local);
+      m.own.clear();
       goto n_1C_014;
     }
   n_1C_012:
@@ -389,6 +464,8 @@ struct Tree1C : FamilyDerived {
     } else {
       probe.edge(17);
       c.negate();
+      m.family = FamilyDerived::memo_for(c, family_local);
+      m.own.clear();
       goto n_1C_014;
     }
   n_1C_014:
@@ -402,7 +479,7 @@ struct Tree1C : FamilyDerived {
     }
   n_1C_015:
     probe.node(10, c);
-    if (T(c.vt) < T(derived_o(c) - c.eps_v)) {
+    if (T(c.vt) < T(derived_o(c, m) - c.eps_v)) {
       probe.edge(20);
       goto n_1C_016;
     } else {
@@ -411,7 +488,7 @@ struct Tree1C : FamilyDerived {
     }
   n_1C_016:
     probe.node(11, c);
-    if (T(derived_d(c)) < T(derived_r_max(c) - c.eps_p)) {
+    if (T(derived_d(c, m)) < T(derived_r_max(c, m) - c.eps_p)) {
       probe.edge(22);
       goto n_1C_017;
     } else {
@@ -420,7 +497,7 @@ struct Tree1C : FamilyDerived {
     }
   n_1C_017:
     probe.node(12, c);
-    if (T(derived_d(c)) > T(derived_p_o(c))) {
+    if (T(derived_d(c, m)) > T(derived_p_o(c, m))) {
       probe.edge(24);
       goto n_1C_080;
     } else {
@@ -429,7 +506,7 @@ struct Tree1C : FamilyDerived {
     }
   n_1C_018:
     probe.node(13, c);
-    if (T(derived_d(c)) > T(derived_p_dip(c))) {
+    if (T(derived_d(c, m)) > T(derived_p_dip(c, m))) {
       probe.edge(26);
       goto n_1C_080;
     } else {
@@ -438,7 +515,7 @@ struct Tree1C : FamilyDerived {
     }
   n_1C_019:
     probe.node(14, c);
-    if (T(derived_d(c)) > T(derived_r_low(c))) {
+    if (T(derived_d(c, m)) > T(derived_r_low(c, m))) {
       probe.edge(28);
       goto n_1C_020;
     } else {
@@ -447,7 +524,7 @@ struct Tree1C : FamilyDerived {
     }
   n_1C_020:
     probe.node(15, c);
-    if (T(derived_d(c)) < T(derived_r_top(c))) {
+    if (T(derived_d(c, m)) < T(derived_r_top(c, m))) {
       probe.edge(30);
       goto n_1C_082;
     } else {
@@ -465,7 +542,7 @@ struct Tree1C : FamilyDerived {
     }
   n_1C_032:
     probe.node(17, c);
-    if (T(c.vt) > T(derived_o(c) + c.eps_v)) {
+    if (T(c.vt) > T(derived_o(c, m) + c.eps_v)) {
       probe.edge(34);
       goto n_1C_033;
     } else {
@@ -474,7 +551,7 @@ struct Tree1C : FamilyDerived {
     }
   n_1C_033:
     probe.node(18, c);
-    if (T(derived_d(c)) < T(derived_r_max(c) - c.eps_p)) {
+    if (T(derived_d(c, m)) < T(derived_r_max(c, m) - c.eps_p)) {
       probe.edge(36);
       goto n_1C_034;
     } else {
@@ -483,7 +560,7 @@ struct Tree1C : FamilyDerived {
     }
   n_1C_035:
     probe.node(19, c);
-    if (T(derived_d(c)) >= T(derived_p_max(c) - c.eps_p)) {
+    if (T(derived_d(c, m)) >= T(derived_p_max(c, m) - c.eps_p)) {
       probe.edge(38);
       goto n_1C_090;
     } else {
@@ -496,7 +573,7 @@ struct Tree1C : FamilyDerived {
     return {20, &leaf_profiles_storage[0], 1};
   n_1C_080:
     probe.node(21, c);
-    if (T(derived_d(c)) > T(derived_p_up2(c))) {
+    if (T(derived_d(c, m)) > T(derived_p_up2(c, m))) {
       probe.edge(40);
       goto n_1C_083;
     } else {
@@ -517,7 +594,7 @@ struct Tree1C : FamilyDerived {
     return {24, &leaf_profiles_storage[3], 2};
   n_1C_034:
     probe.node(25, c);
-    if (T(derived_d(c)) > T(derived_p_o(c) - c.eps_p)) {
+    if (T(derived_d(c, m)) > T(derived_p_o(c, m) - c.eps_p)) {
       probe.edge(42);
       goto n_1C_036;
     } else {
@@ -530,7 +607,7 @@ struct Tree1C : FamilyDerived {
     return {26, &leaf_profiles_storage[5], 2};
   n_1C_040:
     probe.node(27, c);
-    if (T(derived_d(c)) < T(derived_p_mV(c))) {
+    if (T(derived_d(c, m)) < T(derived_p_mV(c, m))) {
       probe.edge(44);
       goto n_1C_021;
     } else {
@@ -582,7 +659,7 @@ struct Tree1C : FamilyDerived {
     return {34, &leaf_profiles_storage[10], 1};
   n_1C_060:
     probe.node(35, c);
-    if (T(derived_v_dn1(c)) >= T(derived_v_dn2(c))) {
+    if (T(derived_v_dn1(c, m)) >= T(derived_v_dn2(c, m))) {
       probe.edge(52);
       goto n_1C_061;
     } else {
@@ -591,7 +668,7 @@ struct Tree1C : FamilyDerived {
     }
   n_1C_061:
     probe.node(36, c);
-    if (T(derived_v_dn1(c)) >= T(derived_vstar(c))) {
+    if (T(derived_v_dn1(c, m)) >= T(derived_vstar(c, m))) {
       probe.edge(54);
       goto n_1C_062;
     } else {
@@ -600,7 +677,7 @@ struct Tree1C : FamilyDerived {
     }
   n_1C_063:
     probe.node(37, c);
-    if (T(derived_d(c)) >= T(derived_p_trap1(c))) {
+    if (T(derived_d(c, m)) >= T(derived_p_trap1(c, m))) {
       probe.edge(56);
       goto n_1C_070;
     } else {
@@ -609,7 +686,7 @@ struct Tree1C : FamilyDerived {
     }
   n_1C_062:
     probe.node(38, c);
-    if (T(derived_v_dn2(c)) >= T(derived_vstar(c))) {
+    if (T(derived_v_dn2(c, m)) >= T(derived_vstar(c, m))) {
       probe.edge(58);
       goto n_1C_072;
     } else {
@@ -618,7 +695,7 @@ struct Tree1C : FamilyDerived {
     }
   n_1C_064:
     probe.node(39, c);
-    if (T(derived_d(c)) >= T(derived_p_trap2(c))) {
+    if (T(derived_d(c, m)) >= T(derived_p_trap2(c, m))) {
       probe.edge(60);
       goto n_1C_071;
     } else {
@@ -627,7 +704,7 @@ struct Tree1C : FamilyDerived {
     }
   n_1C_065:
     probe.node(40, c);
-    if (T(derived_v_dn2(c)) >= T(derived_vstar(c))) {
+    if (T(derived_v_dn2(c, m)) >= T(derived_vstar(c, m))) {
       probe.edge(62);
       goto n_1C_066;
     } else {
@@ -636,7 +713,7 @@ struct Tree1C : FamilyDerived {
     }
   n_1C_067:
     probe.node(41, c);
-    if (T(derived_d(c)) >= T(derived_p_trap2(c))) {
+    if (T(derived_d(c, m)) >= T(derived_p_trap2(c, m))) {
       probe.edge(64);
       goto n_1C_070;
     } else {
@@ -645,7 +722,7 @@ struct Tree1C : FamilyDerived {
     }
   n_1C_066:
     probe.node(42, c);
-    if (T(derived_v_dn1(c)) >= T(derived_vstar(c))) {
+    if (T(derived_v_dn1(c, m)) >= T(derived_vstar(c, m))) {
       probe.edge(66);
       goto n_1C_072;
     } else {
@@ -654,7 +731,7 @@ struct Tree1C : FamilyDerived {
     }
   n_1C_068:
     probe.node(43, c);
-    if (T(derived_d(c)) >= T(derived_p_trap1(c))) {
+    if (T(derived_d(c, m)) >= T(derived_p_trap1(c, m))) {
       probe.edge(68);
       goto n_1C_073;
     } else {

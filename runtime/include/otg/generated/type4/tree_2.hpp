@@ -143,11 +143,21 @@ struct Tree2 : FamilyDerived {
     return k < 0 || k >= domain_size(node) ? nullptr : domain_texts_storage[domain_offsets_storage[node] + k];
   }
 
+  // The tree's own derived quantities of a state, memoized in evaluate().
+  template <class T>
+  using OwnMemo = otg::DerivedMemo<T, 2>;
+
   // w1 = min(max(v_up1, vj_up), vmax): v_up1 within the junction range
   template <class Ctx>
   static typename Ctx::Scalar derived_w1(const Ctx& c) {
     using T = typename Ctx::Scalar;
     return T(otg::fn::min<T>(otg::fn::max<T>(derived_v_up1(c), derived_vj_up(c)), c.vmax));
+  }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_w1(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.own.has(0)) return m.own.value[0];
+    return m.own.set(0, T(otg::fn::min<T>(otg::fn::max<T>(derived_v_up1(c, m), derived_vj_up(c, m)), c.vmax)));
   }
 
   // w2 = min(max(v_up2, vj_up), vmax): v_up2 within the junction range
@@ -155,6 +165,12 @@ struct Tree2 : FamilyDerived {
   static typename Ctx::Scalar derived_w2(const Ctx& c) {
     using T = typename Ctx::Scalar;
     return T(otg::fn::min<T>(otg::fn::max<T>(derived_v_up2(c), derived_vj_up(c)), c.vmax));
+  }
+  template <class Ctx, class M>
+  static typename Ctx::Scalar derived_w2(const Ctx& c, M& m) {
+    using T = typename Ctx::Scalar;
+    if (m.own.has(1)) return m.own.value[1];
+    return m.own.set(1, T(otg::fn::min<T>(otg::fn::max<T>(derived_v_up2(c, m), derived_vj_up(c, m)), c.vmax)));
   }
 
   // Walks the tree from the root; the probe sees every node, edge and the leaf reached.
@@ -164,10 +180,15 @@ struct Tree2 : FamilyDerived {
     static_assert(FamilyFunctions<std::remove_cv_t<Ctx>>,
                   "the context must implement every family function of trees/type4/family.json: reach_dist(vc), change_dist(v1, v2), ramp_dist(u), turn_junction(vtop), ramp_peak(u0), ramp_first_peak(u0), ramp_low(u0), dip_junction(vlo), pair_time(vj), cruise_dist(vj)");
     using T = typename Ctx::Scalar;
+    typename FamilyDerived::template Memo<T> family_local;
+    otg::TreeMemo<typename FamilyDerived::template Memo<T>, OwnMemo<T>> m{FamilyDerived::memo_for(c, family_local), {}};
+    (void)m;
     probe.node(0, c);
     if (T(c.a) > T(c.amax)) {
       probe.edge(0);
       if (!c.phase(T(-c.jmax), T(T(c.a - c.amax) / c.jmax))) return {};
+      m.family = FamilyDerived::memo_for(c, family_local);
+      m.own.clear();
       goto n_2_003;
     } else {
       probe.edge(1);
@@ -178,6 +199,8 @@ struct Tree2 : FamilyDerived {
     if (T(c.a) < T(-c.amax)) {
       probe.edge(2);
       if (!c.phase(T(c.jmax), T(T(T(-c.amax) - c.a) / c.jmax))) return {};
+      m.family = FamilyDerived::memo_for(c, family_local);
+      m.own.clear();
       goto n_2_003;
     } else {
       probe.edge(3);
@@ -185,9 +208,11 @@ struct Tree2 : FamilyDerived {
     }
   n_2_003:
     probe.node(2, c);
-    if (T(derived_o(c)) < T(-c.vmax)) {
+    if (T(derived_o(c, m)) < T(-c.vmax)) {
       probe.edge(4);
       c.negate();
+      m.family = FamilyDerived::memo_for(c, family_local);
+      m.own.clear();
       goto n_2_006;
     } else {
       probe.edge(5);
@@ -195,7 +220,7 @@ struct Tree2 : FamilyDerived {
     }
   n_2_004:
     probe.node(3, c);
-    if (T(derived_o(c)) > T(c.vmax)) {
+    if (T(derived_o(c, m)) > T(c.vmax)) {
       probe.edge(6);
       goto n_2_006;
     } else {
@@ -207,6 +232,8 @@ struct Tree2 : FamilyDerived {
     if (T(c.v) < T(-c.vmax)) {
       probe.edge(8);
       c.negate();
+      m.family = FamilyDerived::memo_for(c, family_local);
+      m.own.clear();
       goto n_2_006;
     } else {
       probe.edge(9);
@@ -214,10 +241,14 @@ struct Tree2 : FamilyDerived {
     }
   n_2_006:
     probe.node(5, c);
-    if (T(otg::fn::max<T>(derived_o(c), c.v)) > T(c.vmax)) {
+    if (T(otg::fn::max<T>(derived_o(c, m), c.v)) > T(c.vmax)) {
       probe.edge(10);
-      if (!c.phase(T(-c.jmax), T(otg::fn::max<T>(T(0), otg::fn::min<T>(derived_t_amin(c), otg::fn::min<T>(derived_t_vel(c), derived_t_over(c))))))) return {};
-      if (!c.phase(T(0), T(derived_hold(c)))) return {};
+      if (!c.phase(T(-c.jmax), T(otg::fn::max<T>(T(0), otg::fn::min<T>(derived_t_amin(c, m), otg::fn::min<T>(derived_t_vel(c, m), derived_t_over(c, m))))))) return {};
+      m.family = FamilyDerived::memo_for(c, family_local);
+      m.own.clear();
+      if (!c.phase(T(0), T(derived_hold(c, m)))) return {};
+      m.family = FamilyDerived::memo_for(c, family_local);
+      m.own.clear();
       goto n_2_010;
     } else {
       probe.edge(11);
@@ -225,7 +256,7 @@ struct Tree2 : FamilyDerived {
     }
   n_2_010:
     probe.node(6, c);
-    if (T(c.pair_time(T(derived_vj_up(c)))) <= T(c.t)) {
+    if (T(c.pair_time(T(derived_vj_up(c, m)))) <= T(c.t)) {
       probe.edge(12);
       goto n_2_011;
     } else {
@@ -234,7 +265,7 @@ struct Tree2 : FamilyDerived {
     }
   n_2_011:
     probe.node(7, c);
-    if (T(derived_d(c)) >= T(c.cruise_dist(T(derived_vj_up(c))))) {
+    if (T(derived_d(c, m)) >= T(c.cruise_dist(T(derived_vj_up(c, m))))) {
       probe.edge(14);
       goto n_2_100;
     } else {
@@ -243,7 +274,7 @@ struct Tree2 : FamilyDerived {
     }
   n_2_020:
     probe.node(8, c);
-    if (T(c.pair_time(T(derived_vj_dn(c)))) <= T(c.t)) {
+    if (T(c.pair_time(T(derived_vj_dn(c, m)))) <= T(c.t)) {
       probe.edge(16);
       goto n_2_021;
     } else {
@@ -252,9 +283,11 @@ struct Tree2 : FamilyDerived {
     }
   n_2_021:
     probe.node(9, c);
-    if (T(derived_d(c)) <= T(c.cruise_dist(T(derived_vj_dn(c))))) {
+    if (T(derived_d(c, m)) <= T(c.cruise_dist(T(derived_vj_dn(c, m))))) {
       probe.edge(18);
       c.negate();
+      m.family = FamilyDerived::memo_for(c, family_local);
+      m.own.clear();
       goto n_2_100;
     } else {
       probe.edge(19);
@@ -262,9 +295,11 @@ struct Tree2 : FamilyDerived {
     }
   n_2_030:
     probe.node(10, c);
-    if (T(c.vt) < T(derived_o(c))) {
+    if (T(c.vt) < T(derived_o(c, m))) {
       probe.edge(20);
       c.negate();
+      m.family = FamilyDerived::memo_for(c, family_local);
+      m.own.clear();
       goto n_2_031;
     } else {
       probe.edge(21);
@@ -276,7 +311,7 @@ struct Tree2 : FamilyDerived {
     return {11, &leaf_profiles_storage[0], 10};
   n_2_100:
     probe.node(12, c);
-    if (T(derived_v_up1(c)) <= T(derived_v_up2(c))) {
+    if (T(derived_v_up1(c, m)) <= T(derived_v_up2(c, m))) {
       probe.edge(22);
       goto n_2_101;
     } else {
@@ -285,7 +320,7 @@ struct Tree2 : FamilyDerived {
     }
   n_2_101:
     probe.node(13, c);
-    if (T(derived_v_up1(c)) <= T(derived_vj_up(c))) {
+    if (T(derived_v_up1(c, m)) <= T(derived_vj_up(c, m))) {
       probe.edge(24);
       goto n_2_103;
     } else {
@@ -294,7 +329,7 @@ struct Tree2 : FamilyDerived {
     }
   n_2_121:
     probe.node(14, c);
-    if (T(c.pair_time(T(derived_w1(c)))) > T(c.t)) {
+    if (T(c.pair_time(T(derived_w1(c, m)))) > T(c.t)) {
       probe.edge(26);
       goto n_2_110;
     } else {
@@ -303,7 +338,7 @@ struct Tree2 : FamilyDerived {
     }
   n_2_102:
     probe.node(15, c);
-    if (T(derived_d(c)) <= T(c.cruise_dist(T(derived_w1(c))) + c.eps_d)) {
+    if (T(derived_d(c, m)) <= T(c.cruise_dist(T(derived_w1(c, m))) + c.eps_d)) {
       probe.edge(28);
       goto n_2_110;
     } else {
@@ -312,7 +347,7 @@ struct Tree2 : FamilyDerived {
     }
   n_2_103:
     probe.node(16, c);
-    if (T(derived_v_up2(c)) <= T(derived_vj_up(c))) {
+    if (T(derived_v_up2(c, m)) <= T(derived_vj_up(c, m))) {
       probe.edge(30);
       goto n_2_112;
     } else {
@@ -321,7 +356,7 @@ struct Tree2 : FamilyDerived {
     }
   n_2_123:
     probe.node(17, c);
-    if (T(c.pair_time(T(derived_w2(c)))) > T(c.t)) {
+    if (T(c.pair_time(T(derived_w2(c, m)))) > T(c.t)) {
       probe.edge(32);
       goto n_2_111;
     } else {
@@ -330,7 +365,7 @@ struct Tree2 : FamilyDerived {
     }
   n_2_104:
     probe.node(18, c);
-    if (T(derived_d(c)) <= T(c.cruise_dist(T(derived_w2(c))) + c.eps_d)) {
+    if (T(derived_d(c, m)) <= T(c.cruise_dist(T(derived_w2(c, m))) + c.eps_d)) {
       probe.edge(34);
       goto n_2_111;
     } else {
@@ -339,7 +374,7 @@ struct Tree2 : FamilyDerived {
     }
   n_2_105:
     probe.node(19, c);
-    if (T(derived_v_up2(c)) <= T(derived_vj_up(c))) {
+    if (T(derived_v_up2(c, m)) <= T(derived_vj_up(c, m))) {
       probe.edge(36);
       goto n_2_107;
     } else {
@@ -348,7 +383,7 @@ struct Tree2 : FamilyDerived {
     }
   n_2_125:
     probe.node(20, c);
-    if (T(c.pair_time(T(derived_w2(c)))) > T(c.t)) {
+    if (T(c.pair_time(T(derived_w2(c, m)))) > T(c.t)) {
       probe.edge(38);
       goto n_2_110;
     } else {
@@ -357,7 +392,7 @@ struct Tree2 : FamilyDerived {
     }
   n_2_106:
     probe.node(21, c);
-    if (T(derived_d(c)) <= T(c.cruise_dist(T(derived_w2(c))) + c.eps_d)) {
+    if (T(derived_d(c, m)) <= T(c.cruise_dist(T(derived_w2(c, m))) + c.eps_d)) {
       probe.edge(40);
       goto n_2_110;
     } else {
@@ -366,7 +401,7 @@ struct Tree2 : FamilyDerived {
     }
   n_2_107:
     probe.node(22, c);
-    if (T(derived_v_up1(c)) <= T(derived_vj_up(c))) {
+    if (T(derived_v_up1(c, m)) <= T(derived_vj_up(c, m))) {
       probe.edge(42);
       goto n_2_112;
     } else {
@@ -375,7 +410,7 @@ struct Tree2 : FamilyDerived {
     }
   n_2_127:
     probe.node(23, c);
-    if (T(c.pair_time(T(derived_w1(c)))) > T(c.t)) {
+    if (T(c.pair_time(T(derived_w1(c, m)))) > T(c.t)) {
       probe.edge(44);
       goto n_2_113;
     } else {
@@ -384,7 +419,7 @@ struct Tree2 : FamilyDerived {
     }
   n_2_108:
     probe.node(24, c);
-    if (T(derived_d(c)) <= T(c.cruise_dist(T(derived_w1(c))) + c.eps_d)) {
+    if (T(derived_d(c, m)) <= T(c.cruise_dist(T(derived_w1(c, m))) + c.eps_d)) {
       probe.edge(46);
       goto n_2_113;
     } else {
