@@ -35,7 +35,7 @@ TEST(SharedDerived, AStatesSlotIsFoundByItsKey) {
   EXPECT_FALSE(s.at({1.0, 2.0}).has(0));
 }
 
-// The Type IV trees with the shared cache of one Step 1 call (steps.hpp) and without it, each
+// The Type IV trees with the shared cache of one Step 1 call (step1.hpp) and without it, each
 // evaluation computing its own: the same leaves and the same states at them, bitwise.
 TEST(SharedDerived, TheStepOneTreesDecideTheSameWithAndWithoutIt) {
   using C = otg::type4::Context<double>;

@@ -206,7 +206,7 @@ TEST(PaperFig17, OnlineConstantInputsEveryCycle) { fig17_online(otg::Replanning:
 // gives t_min 1.6411328159510395 s and the interval (1.6487202619015306, 3.4023474395297922) s
 // (t_begin family PosTriNegTrap); tolerance 1e-6 s + 1e-6 t as for the reference files. Step 2
 // confirms the window: it finds a profile at 1.645 s and none at 1.65 s. (Tree 1B once took the
-// ramp's end u = a, the direct change itself, for t_begin: steps.hpp, run_time_tree.)
+// ramp's end u = a, the direct change itself, for t_begin: step1.hpp, run_time_tree.)
 TEST(PaperFig17, FedBackStateOfCycle3697) {
   const otg::DofProblem<double> q{-36.959450361963917, 17.33984478531141, -300, -400, -400, 600, 300, 600};
   const auto s1 = otg::type4::step1(q);

@@ -439,10 +439,17 @@ TEST(Type4Step1Cases, RampBandEdges) {
       {0, true, edge_index<gen::Tree1C>("1C.019", "1C.020"), "1C.019 -> 1C.020"},
       {0, true, edge_index<gen::Tree1C>("1C.020", "1C.082"), "1C.020 -> 1C.082"},
       {1, true, edge_index<gen::Tree1C>("1C.020", "1C.031"), "1C.020 -> 1C.031"},
-      {2, true, edge_index<gen::Tree1C>("1C.034", "1C.036"), "1C.034 -> 1C.036"}};
+      {2, true, edge_index<gen::Tree1C>("1C.034", "1C.036"), "1C.034 -> 1C.036"},
+      // the shape of the second half of those ramps (trees/type4/README.md, "Known limits")
+      {0, false, edge_index<gen::Tree1B>("1B.082", "1B.085"), "1B.082 -> 1B.085"},
+      {0, false, edge_index<gen::Tree1B>("1B.082", "1B.086"), "1B.082 -> 1B.086"},
+      {0, true, edge_index<gen::Tree1C>("1C.082", "1C.085"), "1C.082 -> 1C.085"},
+      {0, true, edge_index<gen::Tree1C>("1C.082", "1C.086"), "1C.082 -> 1C.086"},
+      {2, true, edge_index<gen::Tree1C>("1C.036", "1C.037"), "1C.036 -> 1C.037"},
+      {2, true, edge_index<gen::Tree1C>("1C.036", "1C.038"), "1C.036 -> 1C.038"}};
   // the share of its kind's problems that take the edge, at least (measured: 26%, 26%, 4%, 26%,
-  // 26%, 4%, 9%)
-  const double share[] = {0.1, 0.1, 0.01, 0.1, 0.1, 0.01, 0.03};
+  // 26%, 4%, 9%; the shapes 1.25%, 36%, 1.25%, 36%, 3.5%, 5%)
+  const double share[] = {0.1, 0.1, 0.01, 0.1, 0.1, 0.01, 0.03, 0.005, 0.1, 0.005, 0.1, 0.01, 0.02};
   constexpr int n = 400;
   SplitMix rng{0x9e3779b97f4a7c15u};
   auto unit = [&rng] { return rng.unit(); };

@@ -1,6 +1,6 @@
 // The tree-quality figures of a Type IV run (verify/RESULT_FORMAT.md, "quality"): per tree its
 // size, the leaves that list more than one candidate profile (all of them are solved on every
-// visit, otg/type4/steps.hpp) and the profile solves they cost; per Step 1 call the solves of the
+// visit, otg/type4/step1.hpp) and the profile solves they cost; per Step 1 call the solves of the
 // trees against the 40 families the enumerating oracle solves.
 #pragma once
 

@@ -245,7 +245,7 @@ nlohmann::json run(const RunOptions& o) {
            {{{"check", "step1_profile"},
              {"reason", "the chosen t_min profile reaching the target within the limits: Step 1 of the "
                         "runtime returns the profile family and its time, not its phases "
-                        "(otg/type4/steps.hpp, DofStep1)"}}}}};
+                        "(otg/type4/step1.hpp, DofStep1)"}}}}};
 }
 
 nlohmann::json replay(const std::string& check, const nlohmann::json& c) {

@@ -164,7 +164,7 @@ Result calculate_in(const Input<N, T>& in, Trajectory<N, T>& out, Diagnostic& di
       Status s;
       if (jerk_limited) {
         gen::type4::Profile prof{};
-        // with the retry at t_min or t_begin when t_sync lies a few ulps past one (steps.hpp);
+        // with the retry at t_min or t_begin when t_sync lies a few ulps past one (type4/step2_synced.hpp);
         // Step 2 takes only profiles within the motion's tolerance (`imprecise` when every one
         // that solves misses it)
         const DofTiming<T>& tk = out.timing[k];

@@ -289,7 +289,7 @@ extern template class BasicTreeInterpreter<Type2Family>;
 extern template class BasicTreeInterpreter<Type4Family>;
 
 // The four trees of a validated family as a tree set (runtime/include/otg/type2/steps.hpp,
-// type4/steps.hpp): t1a computes t_min, t1b t_begin, t1c t_end, t2 the profile. Throws
+// type4/tree_set.hpp): t1a computes t_min, t1b t_begin, t1c t_end, t2 the profile. Throws
 // std::invalid_argument when the family does not have exactly one tree of each kind.
 template <class F>
 struct BasicInterpretedTrees {

@@ -198,7 +198,7 @@ std::string claims_within_slack(const Draw& d, const R& r, const Ref& x) {
   return "";
 }
 
-// (a)-(d) on one problem, with the trees of `trees` (members t1a, t1b, t1c; steps.hpp) and the
+// (a)-(d) on one problem, with the trees of `trees` (members t1a, t1b, t1c; tree_set.hpp) and the
 // probes `pr` (members of the same names). The oracle runs in long double; when the trees'
 // result differs or the oracle is not conclusive (no profile, an even boundary count), the
 // oracle is run in cpp_bin_float_50 as well, and then at the nearby targets. Each scalar's
