@@ -81,8 +81,9 @@ Options:
                    with 'otg report merge' or pass them all to 'otg report html'.
   --case-timeout SECONDS
                    a case of a check that runs longer than this is a hang: it is reported
-                   on standard error with the check, the case index and its replay command,
-                   and otg verify exits with status 1 at once (default 60; 0: no watchdog)
+                   on standard error with the check, the case index and its replay command
+                   (with --mutants: the mutant and the command that runs it alone), and
+                   otg verify exits with status 1 at once (default 60; 0: no watchdog)
   --output FILE    write the result to FILE (default: standard output)
   --quiet          no progress line on standard error
   -h, --help       print this help
@@ -296,8 +297,8 @@ int run_verify(std::span<const std::string_view> args, Streams io) {
     p.fail("unknown family '" + o.family + "' (known: type2, type4)");
     return kExitUsage;
   }
-  if (case_timeout_given && (mutants || !replay.empty() || !replay_case.empty())) {
-    p.fail("--case-timeout applies to the checks' runs, not to --mutants or --replay");
+  if (case_timeout_given && (!replay.empty() || !replay_case.empty())) {
+    p.fail("--case-timeout applies to the checks' runs and to --mutants, not to --replay");
     return kExitUsage;
   }
   if (!replay.empty() || !replay_case.empty()) {
@@ -338,6 +339,7 @@ int run_verify(std::span<const std::string_view> args, Streams io) {
     m.samples = samples_given ? o.samples : (o.family == "type4" ? 2000 : 20000);
     m.domain = o.domain;
     m.seed = o.seed;
+    m.case_timeout = case_timeout;
     return run_mutants(m, output, quiet, io, p);
   }
   if (mutant_only) {

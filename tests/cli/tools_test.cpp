@@ -415,8 +415,24 @@ TEST(CliVerify, ACaseThatHangsIsReportedWithItsReplay) {
   }
   EXPECT_EQ(run_otg({"verify", "--case-timeout", "-1"}).status, 2);
   EXPECT_EQ(run_otg({"verify", "--case-timeout", "soon"}).status, 2);
-  EXPECT_EQ(run_otg({"verify", "--mutants", "--case-timeout", "5"}).status, 2);
+  EXPECT_EQ(run_otg({"verify", "--replay", "step1_oracle", "--case", "{}", "--case-timeout", "5"}).status, 2);
   EXPECT_NE(run_otg({"verify", "--help"}).out.find("--case-timeout"), std::string::npos);
+}
+
+// The mutation test has a watchdog on every thread that runs cases (the baseline's and each
+// worker's): a hang names the run (the unmutated trees, or the mutant) and the command that
+// runs it alone, and ends the run with status 1 instead of never ending.
+TEST(CliVerify, AHangInTheMutationTestIsReported) {
+  for (const char* family : {"type2", "type4"}) {
+    const auto r = run_otg({"verify", "--family", family, "--mutants", "--samples", "20000", "--case-timeout",
+                            "0.000001", "--quiet", "--output", temp_path("hang-mutants.json").string()});
+    EXPECT_EQ(r.status, 1) << family << ": " << r.err;
+    EXPECT_NE(r.err.find("[hang] check step1_oracle case "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(std::string("replay: the unmutated trees (otg verify --mutants --family ") + family +
+                         " --domain hard --seed 1 --samples 20000)"),
+              std::string::npos)
+        << r.err;
+  }
 }
 
 // `otg verify --mutants --family type4`: exit 0 where every mutant is killed or listed as

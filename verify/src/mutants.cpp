@@ -5,6 +5,7 @@
 #include <atomic>
 #include <chrono>
 #include <fstream>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <random>
@@ -25,6 +26,7 @@
 #include <otg/verify/type4_step2_checks.hpp>
 
 #include "steering.hpp"
+#include "watchdog.hpp"
 
 #ifndef OTG_SOURCE_DIR
 #define OTG_SOURCE_DIR "."
@@ -479,10 +481,26 @@ struct Visits {
 // The baseline run records the nodes reached per case in `visits` (its trees' visit pointers are
 // set here); a mutant run of node bits `node_bits` (Visits: its node, in every tree that holds it)
 // runs only the cases that reach one of them (all cases when empty).
+// What the watchdog of a run names when one of its cases hangs: the mutant (or the baseline) and
+// the command that runs it alone.
+struct HangContext {
+  const Options* options;
+  std::string family;
+  std::string mutant;  // "" for the baseline
+};
+std::string describe_hang(const void* p) {
+  const HangContext& h = *static_cast<const HangContext*>(p);
+  const Options& o = *h.options;
+  return std::string(h.mutant.empty() ? "the unmutated trees" : "mutant " + h.mutant) + " (otg verify --mutants --family " +
+         h.family + " --domain " + o.domain + " --seed " + std::to_string(o.seed) + " --samples " +
+         std::to_string(o.samples) + (h.mutant.empty() ? std::string() : " --mutant-filter '" + h.mutant + "'") + ")";
+}
+
 template <class C>
 Outcome run_checks(const typename C::Trees& trees_in, const typename C::Cases& cases, bool skip_step1,
                    Excluded& excluded, std::vector<Outcome>* all, Visits& visits,
-                   const std::vector<int>& node_bits = {}) {
+                   const std::vector<int>& node_bits = {}, Watchdog* dog = nullptr,
+                   const HangContext* hang = nullptr) {
   Outcome o;
   typename C::Trees trees = trees_in;  // (shares the interpreted storage; owns the visit pointers)
   typename C::Probes pr(trees);
@@ -505,7 +523,9 @@ Outcome run_checks(const typename C::Trees& trees_in, const typename C::Cases& c
       }
       ++o.cases_run;
       bool applicable = true;
+      if (dog) dog->begin(kCheckNames[check], i, describe_hang, hang);
       const auto f = C::run(check, cases, i, trees, pr, applicable);
+      if (dog) dog->end();
       Outcome x;
       if (f && applicable) {
         x.killed = true;
@@ -553,7 +573,15 @@ nlohmann::json run_family(const Options& o, const Family& family) {
   Excluded excluded(4, std::vector<bool>(static_cast<std::size_t>(most), false));
   std::vector<Outcome> baseline_failures;
   Visits visits(original, most);
-  const Outcome baseline = run_checks<C>(original, cases, false, excluded, &baseline_failures, visits);
+  // one watchdog per thread that runs cases (the baseline's, then each worker's)
+  auto watchdog = [&o]() {
+    return o.case_timeout > 0 ? std::make_unique<Watchdog>(o.case_timeout) : std::unique_ptr<Watchdog>();
+  };
+  std::unique_ptr<Watchdog> baseline_dog = watchdog();
+  const HangContext baseline_hang{&o, family.name, ""};
+  const Outcome baseline = run_checks<C>(original, cases, false, excluded, &baseline_failures, visits, {},
+                                         baseline_dog.get(), &baseline_hang);
+  baseline_dog.reset();
 
   std::vector<Mutant> all = enumerate(family);
   std::vector<Mutant> selected;
@@ -577,6 +605,7 @@ nlohmann::json run_family(const Options& o, const Family& family) {
   std::atomic<std::size_t> done{0};
   std::mutex progress_mutex;
   auto worker = [&]() {
+    const std::unique_ptr<Watchdog> dog = watchdog();
     for (std::size_t k; (k = next++) < selected.size();) {
       if (mutated[k]) {
         const Trees& t = *mutated[k];
@@ -592,8 +621,9 @@ nlohmann::json run_family(const Options& o, const Family& family) {
               step1 = step1 || family.trees[ti].computes != otg::TreeKind::profile;
             }
         }
+        const HangContext hang{&o, family.name, selected[k].id};
         results[k].outcome = run_checks<C>(t, cases, !step1, excluded, nullptr, visits,
-                                           o.skip_unreached ? bits : std::vector<int>{});
+                                           o.skip_unreached ? bits : std::vector<int>{}, dog.get(), &hang);
         results[k].status = results[k].outcome.killed ? "killed" : "survived";
       }
       const std::size_t d = ++done;

@@ -75,6 +75,10 @@ struct Options {
   // the unmutated result); false runs every case (the same verdicts, slower: the tests compare)
   bool skip_unreached = true;
   std::function<void(const std::string&)> progress;  // may be empty; called from one thread at a time
+  // a case (of the baseline or of a mutant) that runs longer than this many seconds is a hang: it
+  // is reported on standard error with the mutant, the check, the case and the command that
+  // replays it, and the process exits with status 1 (watchdog.hpp); 0: no watchdog
+  double case_timeout = 0;
 };
 
 // Defaults for this source tree and a family: trees/<family> and its equivalence table,
