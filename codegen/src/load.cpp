@@ -248,11 +248,13 @@ void expand_family_parts(const Family& family, Reader& r, Tree& tree) {
     derived.push_back(std::move(q));
   }
   for (Derived& d : tree.derived) {
-    for (const Derived& f : family.derived)
-      if (f.name == d.name)
-        r.error("field derived." + d.name, "'" + d.name + "' is a derived quantity of the family (" + family.file +
-                                              ", \"derived\"): a tree uses it without declaring it again");
-    derived.push_back(std::move(d));
+    bool again = false;
+    for (const Derived& f : family.derived) again = again || f.name == d.name;
+    if (again)  // reported here, and left out (not "defined twice" as well)
+      r.error("field derived." + d.name, "'" + d.name + "' is a derived quantity of the family (" + family.file +
+                                            ", \"derived\"): a tree uses it without declaring it again");
+    else
+      derived.push_back(std::move(d));
   }
   tree.derived = std::move(derived);
   tree.body_root = tree.root;

@@ -71,13 +71,22 @@ class TreeChecker {
     check_header();
     check_derived();
     index_nodes();
-    for (Node& n : tree_.nodes) check_node(n);
+    for (Node& n : tree_.nodes) {
+      // a copy of the family's prelude: its problems are the prelude's, reported once with
+      // family.json under its own id (validate_family drops the repeats of the other trees)
+      in_family_ = !n.origin.empty();
+      const std::string subject = n.subject;
+      if (in_family_) n.subject = "prelude node " + n.origin;
+      check_node(n);
+      n.subject = subject;
+      in_family_ = false;
+    }
     check_graph();
   }
 
  private:
-  // Problems of the family's derived quantities name family.json (each is checked in every tree,
-  // and validate_family reports a problem once).
+  // Problems of the family's derived quantities and prelude name family.json (each is checked in
+  // every tree, and validate_family reports a problem once).
   void error(const std::string& subject, const std::string& problem) {
     diags_.push_back({in_family_ ? family_.file : tree_.file, subject, problem});
   }

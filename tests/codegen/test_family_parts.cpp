@@ -82,8 +82,9 @@ TEST_F(FamilyParts, TheQuantitiesAreEmittedOnceAsTheTreesBase) {
 TEST_F(FamilyParts, ATreeMustNotDeclareAFamilyQuantityAgain) {
   Json t = tree_using_parts();
   t["derived"].push_back(Json::parse(R"json({ "name": "dist", "expr": "p - pt" })json"));
-  expect_message(check(t, family_with_parts()), "X.json", "field derived.dist",
-                 "'dist' is a derived quantity of the family (family.json, \"derived\")");
+  const Diagnostics d = check(t, family_with_parts());
+  expect_message(d, "X.json", "field derived.dist", "'dist' is a derived quantity of the family (family.json, \"derived\")");
+  EXPECT_EQ(d.size(), 1u) << all(d);
 }
 
 TEST_F(FamilyParts, AProblemOfAFamilyQuantityIsReportedOnceWithFamilyJson) {
@@ -102,6 +103,21 @@ TEST_F(FamilyParts, AProblemOfAFamilyQuantityIsReportedOnceWithFamilyJson) {
   std::size_t n = 0;
   for (const Diagnostic& x : d) n += x.problem.find("'q'") != std::string::npos;
   EXPECT_EQ(n, 1u) << all(d);
+}
+
+TEST_F(FamilyParts, AProblemOfThePreludeIsReportedOnceWithFamilyJson) {
+  Json f = family_with_parts();
+  f["prelude"]["nodes"][0]["if"] = "v < vmx";
+  f["trees"] = Json::array({"X.json", "Y.json"});
+  std::string text = tree_using_parts().dump();
+  for (std::size_t at; (at = text.find("X.0")) != std::string::npos;) text[at] = 'Y';
+  Json y = Json::parse(text);
+  y["tree"] = "Y";
+  write(dir_ / "Y.json", y);
+  Diagnostics d;
+  load(tree_using_parts(), f, d);
+  expect_message(d, "family.json", "prelude node 001", "unknown variable or derived quantity 'vmx'");
+  EXPECT_EQ(d.size(), 1u) << all(d);
 }
 
 TEST_F(FamilyParts, APreludeEdgeGoesToAPreludeNodeOrToTheRoot) {
