@@ -136,8 +136,6 @@ std::string derived_pair(const Derived& d, const Tree& t, const std::string& mem
   return out.str();
 }
 
-int family_derived_count(const Family& f) { return static_cast<int>(f.derived.size()); }
-
 // The derived quantities of family.json "derived", the base of every tree struct, and what the
 // runtime's solvers use for the same thresholds: Ctx is any type with the variables a quantity
 // uses as members and a Scalar type (a tree context, a solver's frame). Memoized, they live in
@@ -146,7 +144,7 @@ int family_derived_count(const Family& f) { return static_cast<int>(f.derived.si
 std::string family_derived_struct(const Family& f) {
   if (f.derived.empty() || f.trees.empty()) return "";
   std::ostringstream out;
-  const int n = family_derived_count(f);
+  const std::size_t n = f.derived.size();
   const std::size_t k = f.variables.size();
   out << "// The derived quantities of " << f.file << ", declared once for every tree of the family.\n"
       << "struct FamilyDerived {\n"

@@ -30,14 +30,6 @@ struct TreeTime {
   bool lone_ramp_root = false;
 };
 
-// Which time a Step 1 tree computes: its tree file's "computes" (t_min, t_begin, t_end), which
-// selects the rule by which its leaf's solution is taken (trees/FORMAT.md, "Rules that stay in
-// C++").
-enum class Stage { t_min, t_begin, t_end };
-constexpr Stage stage_of(TreeKind k) noexcept {
-  return k == TreeKind::t_end ? Stage::t_end : k == TreeKind::t_begin ? Stage::t_begin : Stage::t_min;
-}
-
 // One Step 1 tree. Every candidate of the leaf is solved and the earliest solution from `after`
 // on is taken (1A: after = -infinity; 1B: t_min; 1C: t_begin), except the previous tree's own
 // solution (`previous`, the profile found at `after`): where a family reaches the target twice,
@@ -51,7 +43,9 @@ TreeTime<T> run_time_tree(const TreeT& tree, const DofProblem<T>& q, Probe& prob
                           const T& after = -std::numeric_limits<T>::infinity(),
                           Profile previous = Profile::None,
                           gen::type4::FamilyDerived::Shared<T>* shared = nullptr, bool lone_ramp = true) {
-  const Stage stage = stage_of(tree.computes);
+  // the tree file's "computes" selects the rule by which the leaf's solution is taken
+  // (trees/FORMAT.md, "Rules that stay in C++")
+  const TreeKind stage = tree.computes;
   TreeTime<T> r;
   Context<T> c = Context<T>::from(q);
   c.shared_derived = shared;
@@ -74,7 +68,7 @@ TreeTime<T> run_time_tree(const TreeT& tree, const DofProblem<T>& q, Probe& prob
   // target between. Formed only for a solution that may be that close (a square root).
   auto at_begin = [&, memo_tp = T(-1)]() mutable {
     using std::abs;
-    if (stage != Stage::t_end) return slack;
+    if (stage != TreeKind::t_end) return slack;
     if (memo_tp < T(0))
       memo_tp = std::max(slack, num::time_precision(c.eps_p, T(std::max(abs(q.v), abs(q.vt))), q.amax));
     return memo_tp;
@@ -94,9 +88,9 @@ TreeTime<T> run_time_tree(const TreeT& tree, const DofProblem<T>& q, Probe& prob
     // another name); a ramp with only the one at t_min opens the interval there. In tree 1C any
     // candidate's solution at t_begin counts as 1B's: on a shape boundary the sibling family is
     // the same profile (PosTrapNegTrap with a zero plateau is PosTrapNegTri).
-    const bool ramp_begin = stage == Stage::t_begin && shape_of(prof).ramp;
-    if (ok && (own == previous || ramp_begin || stage == Stage::t_end) &&
-        (c.elapsed + t <= after + slack || (stage == Stage::t_end && c.elapsed + t <= after + at_begin()))) {
+    const bool ramp_begin = stage == TreeKind::t_begin && shape_of(prof).ramp;
+    if (ok && (own == previous || ramp_begin || stage == TreeKind::t_end) &&
+        (c.elapsed + t <= after + slack || (stage == TreeKind::t_end && c.elapsed + t <= after + at_begin()))) {
       // look for the family's next solution; in tree 1C, without one the solution at `after` is
       // a double root: the interval closes where it opens (t_end = t_begin, no interval)
       ++r.solves;
@@ -108,7 +102,7 @@ TreeTime<T> run_time_tree(const TreeT& tree, const DofProblem<T>& q, Probe& prob
       // rises again: a trapezoid ramp at t_begin, the triangle ramp after the dip at t_end). Not
       // within `below` after t_begin: on the cut the sibling is t_begin's profile itself, its time
       // off by rounding (5.7e-9 s seen in tree 1B, whose t_begin then closed at once).
-      if (stage == Stage::t_end && shape_of(prof).ramp) {
+      if (stage == TreeKind::t_end && shape_of(prof).ramp) {
         T other;
         const Profile sibling = second_half_sibling(prof);
         ++r.solves;
@@ -120,7 +114,7 @@ TreeTime<T> run_time_tree(const TreeT& tree, const DofProblem<T>& q, Probe& prob
       }
       if (next) t = later;
       lone = !next && ramp_begin && own != previous;
-      ok = next || stage == Stage::t_end || (lone && lone_ramp);
+      ok = next || stage == TreeKind::t_end || (lone && lone_ramp);
     }
     if (ok && (!found || c.elapsed + t < r.time)) {
       r.profile = own;
