@@ -208,11 +208,10 @@ TEST(CliVerify, SteeringHitsTheEdgesATinyBudgetMisses) {
 // with steering, hit every edge. 3000 cases per check (the precision check runs
 // the trees in cpp_bin_float_50), plus the steering of the edges the sample left unhit. The
 // edges that random draws reach only a few times in 10^6 cases (the three ramps, 1B.019 -> 1B.020
-// and 1C.019 -> 1C.020 with the edges out of 1B.020 and 1C.020, and 1C.034 -> 1C.036) and the 4
-// measure-zero edges (1A.052 -> 1A.062, 1B.042 -> 1B.052, 1C.022 -> 1C.025, 1C.023 -> 1C.026)
-// are steered for with constructed problems (step1_ramp_problem, step1_threshold_problem:
-// trees/type4/README.md "Known limits"), each hit within about a thousand of them (the run takes
-// ~2.5 s).
+// and 1C.019 -> 1C.020 with the edges out of 1B.020 and 1C.020, and 1C.034 -> 1C.036) and the 2
+// measure-zero edges (1C.022 -> 1C.025, 1C.023 -> 1C.026) are steered for with constructed
+// problems (step1_ramp_problem, step1_threshold_problem: trees/type4/README.md "Known limits"),
+// each hit within about a thousand of them (the run takes ~2.5 s).
 TEST(CliVerifyType4, ShortRunPassesAndHitsEveryEdge) {
   const auto out = temp_path("verify-type4.json");
   const auto r = run_otg({"verify", "--family", "type4", "--samples", "3000", "--seed", "5", "--quiet",

@@ -150,14 +150,15 @@ const std::vector<Case> kCases = {
   {"the same for the down-first ramps (1C.036)",
    {0, 0.10321259692323312, -0.66196678601173975, -0.45727739511692922, -0.93478253412046908,
     0.93478253412046908, 1.8940644959717945, 3.5557051586142654}},
-  // The measure-zero edges of the Step 1 trees that no random draw hits (trees/type4/README.md,
-  // "Known limits"; steering builds such problems: step1_threshold_problem), each checked to take
-  // its edge below (MeasureZeroEdges).
-  {"1A.052 -> 1A.062: v_up1 <= v_up2 <= vj_up holds only with a = amax (v_up1 <= o is "
-   "amax^2 - a^2/2 <= a|a|/2) and then o = v_up1 = v_up2 = vt + amax^2/jmax; here o = 1 = "
-   "0 + 1, the target between the direct change (1.83) and the profile touching vmax (5.83)",
+  // The measure-zero paths and edges of the Step 1 trees that no random draw takes
+  // (trees/type4/README.md, "Known limits"; steering builds such problems:
+  // step1_threshold_problem), each checked to take its path or edge below (MeasureZeroEdges).
+  {"1A.051 -> 1A.052 -> 1A.062 (both halves trapezoids already at the lowest junction): "
+   "v_up1 <= vj_up and v_up2 <= vj_up hold together only with a = amax (v_up2 > vt, so vj_up = o; "
+   "v_up1 <= o is amax^2 - a^2/2 <= a|a|/2) and then o = v_up1 = v_up2 = vt + amax^2/jmax; here "
+   "o = 1 = 0 + 1, the target between the direct change (1.83) and the profile touching vmax (5.83)",
    {0, 0.5, 1, 3.5, 0, 2, 1, 1}},
-  {"1B.042 -> 1B.052, the mirror image: a = -amax and o = v_dn1 = v_dn2 = vt - amax^2/jmax "
+  {"1B.041 -> 1B.042 -> 1B.052, the mirror image: a = -amax and o = v_dn1 = v_dn2 = vt - amax^2/jmax "
    "(o = 1.5 = 2.5 - 1); o > amax^2/(2 jmax), so a down-first profile passes beyond the direct "
    "change (5.67; the farthest 6.67 at the junction 0.5), the target between them",
    {0, 2, -1, 6.2, 2.5, 3, 1, 1}},
@@ -278,13 +279,18 @@ int edge_index(const char* from, const char* to) {
 
 TEST(Type4Step1Cases, MeasureZeroEdges) {
   namespace gen = otg::gen::type4;
-  const int e1a = edge_index<gen::Tree1A>("1A.052", "1A.062"), e1b = edge_index<gen::Tree1B>("1B.042", "1B.052"),
+  // 1A and 1B: the path's two edges (one evaluation per tree: both counted means the path)
+  const int e1a0 = edge_index<gen::Tree1A>("1A.051", "1A.052"), e1a = edge_index<gen::Tree1A>("1A.052", "1A.062"),
+            e1b0 = edge_index<gen::Tree1B>("1B.041", "1B.042"), e1b = edge_index<gen::Tree1B>("1B.042", "1B.052"),
             e25 = edge_index<gen::Tree1C>("1C.022", "1C.025"), e26 = edge_index<gen::Tree1C>("1C.023", "1C.026");
-  ASSERT_TRUE(e1a >= 0 && e1b >= 0 && e25 >= 0 && e26 >= 0);
+  ASSERT_TRUE(e1a0 >= 0 && e1a >= 0 && e1b0 >= 0 && e1b >= 0 && e25 >= 0 && e26 >= 0);
   const std::size_t n = kCases.size();
+  auto path = [](const auto& edges, int first, int second) {
+    return std::min(edges[static_cast<std::size_t>(first)], edges[static_cast<std::size_t>(second)]);
+  };
   const std::pair<std::size_t, std::function<std::uint64_t(const t4::Probes&)>> edges[] = {
-      {n - 4, [&](const t4::Probes& p) { return p.t1a.edges[static_cast<std::size_t>(e1a)]; }},
-      {n - 3, [&](const t4::Probes& p) { return p.t1b.edges[static_cast<std::size_t>(e1b)]; }},
+      {n - 4, [&](const t4::Probes& p) { return path(p.t1a.edges, e1a0, e1a); }},
+      {n - 3, [&](const t4::Probes& p) { return path(p.t1b.edges, e1b0, e1b); }},
       {n - 2, [&](const t4::Probes& p) { return p.t1c.edges[static_cast<std::size_t>(e25)]; }},
       {n - 1, [&](const t4::Probes& p) { return p.t1c.edges[static_cast<std::size_t>(e26)]; }}};
   for (const auto& [k, hits] : edges) {

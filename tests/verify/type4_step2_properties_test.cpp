@@ -69,16 +69,22 @@ TEST(Type4Step2, SynchronizedDofsReachTheirTargets) {
   }));
 }
 
-// The measure-zero edge 2.103 -> 2.112 (o = v_up1 = v_up2, a state on the acceleration limit):
-// problems constructed on it (type4_step2_checks.hpp, threshold_problem) take it, and Step 2 is
-// right there at every duration kind.
-TEST(Type4Step2, ThresholdProblemsTakeTheMeasureZeroEdge) {
+// The measure-zero path 2.101 -> 2.103 -> 2.112 (both halves trapezoids already at the lowest
+// junction: o = v_up1 = v_up2, a state on the acceleration limit): problems constructed on it
+// (type4_step2_checks.hpp, threshold_problem) take both its edges, and Step 2 is right there at
+// every duration kind.
+TEST(Type4Step2, ThresholdProblemsTakeTheMeasureZeroPath) {
   using Tree = otg::gen::type4::Tree2;
-  int edge = -1;
-  for (int k = 0; k < Tree::edge_count; ++k)
-    if (std::string(Tree::nodes[Tree::edges[k].from].id) == "2.103" && std::string(Tree::nodes[Tree::edges[k].to].id) == "2.112")
-      edge = k;
+  auto edge_index = [](const char* from, const char* to) {
+    for (int k = 0; k < Tree::edge_count; ++k)
+      if (std::string(Tree::nodes[Tree::edges[k].from].id) == from && std::string(Tree::nodes[Tree::edges[k].to].id) == to)
+        return k;
+    return -1;
+  };
+  const int first = edge_index("2.101", "2.103"), edge = edge_index("2.103", "2.112");
+  ASSERT_GE(first, 0);
   ASSERT_GE(edge, 0);
+  const auto before_first = probes.t2.edges[static_cast<std::size_t>(first)];
   const auto before = probes.t2.edges[static_cast<std::size_t>(edge)];
   for (int i = 0; i < 40; ++i) {
     const double u[5] = {0.1 + 0.02 * i, 0.9 - 0.02 * i, 0.013 * i, 0.5 + 0.01 * i, 0.025 * i};
@@ -89,6 +95,7 @@ TEST(Type4Step2, ThresholdProblemsTakeTheMeasureZeroEdge) {
       EXPECT_FALSE(f.has_value()) << t4::to_json(d) << " which " << which << ": " << f.value_or("");
     }
   }
+  EXPECT_GT(probes.t2.edges[static_cast<std::size_t>(first)], before_first);
   EXPECT_GT(probes.t2.edges[static_cast<std::size_t>(edge)], before);
 }
 

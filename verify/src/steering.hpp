@@ -42,8 +42,9 @@ std::vector<Outcome> steer_type2(type2::Probes& probes, std::uint64_t seed,
 
 // Steers every unhit edge of the Type IV Step 1 trees (counted in `probes`; type4_steering.cpp).
 // First, for up to a tenth of the budget, problems constructed on the trees' measure-zero
-// thresholds (type4_step2_checks.hpp, step1_threshold_problem: 1A.052 -> 1A.062, 1B.042 ->
-// 1B.052, 1C.022 -> 1C.025, 1C.023 -> 1C.026) and in the ramp families' narrow target bands
+// thresholds (type4_step2_checks.hpp, step1_threshold_problem: the paths 1A.051 -> 1A.052 ->
+// 1A.062 and 1B.041 -> 1B.042 -> 1B.052, whose edges draws take on other paths; 1C.022 -> 1C.025,
+// 1C.023 -> 1C.026) and in the ramp families' narrow target bands
 // (step1_ramp_problem: the three ramps 1B.019 -> 1B.020, 1C.019 -> 1C.020 and the edges out of
 // 1B.020 and 1C.020; 1C.034 -> 1C.036), in turn; then the perturbations. Witnesses are kept per
 // node and refreshed by every perturbed case that reaches the node, and the unhit edges are swept
@@ -58,8 +59,8 @@ std::vector<Outcome> steer_type4(type4::Probes& probes, std::uint64_t seed, std:
 // Steers every unhit edge of tree 2 (Type IV Step 2, counted in `probes.t2`). A case is a problem
 // and a duration: the problems of type4::problems() perturbed as above, and the problems
 // constructed on tree 2's measure-zero thresholds (type4_step2_checks.hpp, threshold_problem: a
-// state on the acceleration limit whose Tri/Trap thresholds of both halves coincide with o,
-// which 2.103 -> 2.112 needs), each at a duration of step2_times.hpp. `check(draw, which, u)`
+// state on the acceleration limit whose Tri/Trap thresholds of both halves coincide with o, the
+// path 2.101 -> 2.103 -> 2.112), each at a duration of step2_times.hpp. `check(draw, which, u)`
 // runs step2_outside on a case that takes the edge.
 std::vector<Outcome> steer_tree2(
     type4::Probes& probes, std::uint64_t seed, std::uint64_t budget_per_edge,

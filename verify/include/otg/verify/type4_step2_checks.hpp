@@ -248,7 +248,7 @@ Failure check_step2_inside(const Trees& trees, const Draw& d, double u, P& pr, S
 
 // A problem on a measure-zero threshold of tree 2: the state on the acceleration limit (a = s A)
 // with v = vt + s A^2 / (2 J), so that o = v_up1 = v_up2 (the junction at which both halves
-// become trapezoids is the lowest one, 2.103 -> 2.112), from the unit draws u[0..4] (limits in
+// become trapezoids is the lowest one, the path 2.101 -> 2.103 -> 2.112), from the unit draws u[0..4] (limits in
 // [0.5, 5], vt within the velocity range, pt from the brake's end by up to 20 units of length).
 inline Draw threshold_problem(const double (&u)[5], double s) {
   Draw d{};
@@ -278,11 +278,11 @@ inline Draw constructed_limits(double u0, double u1) {
 
 // Problems on the measure-zero thresholds of the Step 1 trees (trees/type4/README.md, "Known
 // limits"), from the unit draws u[0..4] (amax, jmax in [0.5, 5]), mirrored by s:
-// * kind 0, 1A.052 -> 1A.062: a = A and o = vt + A^2/J (the state of threshold_problem), so that
-//   v_up1 = o = v_up2 (1A.050, 1A.051, 1A.052 all hold with equality); the target between the
+// * kind 0, the path 1A.051 -> 1A.052 -> 1A.062: a = A and o = vt + A^2/J (the state of
+//   threshold_problem), so that v_up1 = o = v_up2 (1A.051 and 1A.052 hold with equality); the target between the
 //   direct change and the profile touching vmax.
-// * kind 1, 1B.042 -> 1B.052: the mirror image a = -A, o = vt - A^2/J = v_dn1 = v_dn2, with
-//   o > A^2/(2J) so that a down-first profile passes beyond the direct change (their position falls
+// * kind 1, the path 1B.041 -> 1B.042 -> 1B.052: the mirror image a = -A, o = vt - A^2/J =
+//   v_dn1 = v_dn2, with o > A^2/(2J) so that a down-first profile passes beyond the direct change (their position falls
 //   with the junction only above x1 x2 / (2J)); the target between the direct change and the
 //   farthest down-first profile (the largest on a grid of its junctions).
 // * kind 2, 1C.022 -> 1C.025 and 1C.023 -> 1C.026: cruising at v = vt = vmax, a = 0, at the
