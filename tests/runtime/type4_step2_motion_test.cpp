@@ -36,6 +36,53 @@ TEST(Step2Motion, AProfileThatMissesByTheMotionIsNotReturned) {
   EXPECT_EQ(otg::type4::step2(q, 1.5063626658144384e-12, tr, prof), otg::Status::imprecise);
 }
 
+// Every segment starts where the one before ends (integrated for its duration), to 1e-9 of the
+// largest |v| and |a| the motion passes (verify/include/otg/verify/forward_check.hpp).
+void expect_segments_join(const otg::DofTrajectory<double>& tr) {
+  double vmax = 0, amax = 0;
+  for (int k = 0; k < tr.count; ++k) {
+    const auto& s = tr.segments[static_cast<std::size_t>(k)];
+    vmax = std::max({vmax, std::fabs(s.v), std::fabs(s.at_local(s.duration).v)});
+    amax = std::max({amax, std::fabs(s.a), std::fabs(s.at_local(s.duration).a)});
+  }
+  for (int k = 0; k + 1 < tr.count; ++k) {
+    const auto& s = tr.segments[static_cast<std::size_t>(k)];
+    const auto& next = tr.segments[static_cast<std::size_t>(k + 1)];
+    const auto e = s.at_local(s.duration);
+    EXPECT_NEAR(next.v, e.v, 1e-9 * vmax) << "segment " << k + 1;
+    EXPECT_NEAR(next.a, e.a, 1e-9 * amax) << "segment " << k + 1;
+  }
+}
+
+// At t_min of a motion of 1.9e-8 s and 3e-16 m/s (v = -2.7e-15, a = 4.6e-8, vmax 1.57): the
+// cruise family's junction lies 3.8e-21 above o, the velocity where the acceleration's ramp to 0
+// ends, within the halves' precision vtol: the first half is dropped (only the ramp is left) and
+// the cruise ran at the junction, a jump of 2.5e-6 of the motion's velocity after the ramp. The
+// cruise (or the second half) now starts where the ramp ends. (Directed cases of the mutation
+// test, seed 1, `1A.012:shift-`.)
+TEST(Step2Motion, TheCruiseStartsWhereADroppedHalfEnds) {
+  struct Case {
+    otg::DofProblem<double> q;
+    double t;
+  };
+  const Case cases[] = {
+      {{-15.79804378050152, -2.6986170381893364e-15, 4.531777993334612e-08, -15.798043780501617,
+        -2.382188077307366e-15, 1.5746229853834786, 3.8670570450536985, 4.587247354916174},
+       1.8863667676800576e-08},
+      {{-15.79804378050152, -2.699545210061707e-15, 4.642691362662956e-08, -15.798043780501617,
+        -2.382030046099538e-15, 1.5746229853834786, 5.329442405013032, 4.587247354916174},
+       1.8606080313059513e-08},
+  };
+  for (const Case& c : cases) {
+    otg::DofTrajectory<double> tr;
+    otg::gen::type4::Profile prof{};
+    ASSERT_EQ(otg::type4::step2(c.q, c.t, tr, prof), otg::Status::ok);
+    expect_segments_join(tr);
+    const auto e = end_of(tr);
+    EXPECT_NEAR(e.p, c.q.pt, position_tol(c.q));
+  }
+}
+
 // Cruising at v = -1669.94 with vt 9.8e-10 m/s faster, the target 53.9 m ahead in 0.0323 s: both
 // halves of the profile are trapezoids that hold amax for a moment, the target less than the
 // position precision eps_p (3.1e-12 of the DOF's units, 2^26 m) beyond the triangles' cruise

@@ -18,6 +18,7 @@
 #include <limits>
 #include <type_traits>
 
+#include <otg/end_check.hpp>
 #include <otg/generated/type4/profiles.hpp>
 #include <otg/numeric.hpp>
 #include <otg/type4/context.hpp>
@@ -244,11 +245,37 @@ bool solve_cruise_family(Context<T>& c, const Shape& sh) {
     const Context<T> start = c;
     const int segs = c.sink ? c.sink->count : 0;
     const T s(sh.s1);
-    // the cruise runs at the junction velocity itself, not at the half's rounded end state:
-    // over a long cruise a rounding of the velocity would carry the position off the target
+    // The rounding of the velocities on the scale of this motion (a velocity change above it is
+    // a change of the profile, not a rounding).
+    const T o1 = reach_velocity(f.v, f.a, f.jmax);
+    const T own = num::relative_precision(T(abs(r) + abs(f.v) + abs(f.vt) + f.a * f.a / f.jmax));
+    // The largest |v| of the motion so far (the segments emitted before, a brake's among them)
+    // and of the pair: a jump of the velocity within an eighth of kMotionRel of it is invisible
+    // to the motion's own tolerance (end_check.hpp), which holds the segments' joints as well.
+    T speed = abs(r) + abs(f.vt);
+    if (c.sink)
+      for (int k = 0; k < c.sink->count; ++k) {
+        const T vk = abs(c.sink->segments[static_cast<std::size_t>(k)].v);
+        if (vk > speed) speed = vk;
+      }
+    // A cruise runs at the junction velocity itself where the first half ends on it within that
+    // jump, not at the half's rounded end state: over a long cruise a rounding of the velocity
+    // would carry the position off the target, and a junction at the velocity limit keeps the
+    // cruise within it. Otherwise the cruise (or the second half) starts where the first half
+    // ends, as the segments integrate: a half dropped within the halves' precision vtol
+    // (half.hpp), or one whose peak follows from the time left (above), ends within vtol of the
+    // junction, not on it, and a junction set there would be a jump of the velocity beyond the
+    // motion's tolerance where the motion is far slower than vtol's scale (finish() holds the end
+    // to the target as before).
+    auto join = [&](const T& cruise) {
+      if (abs(c.v - s * r) <= (own > T(kMotionRel / 8) * speed ? own : T(T(kMotionRel / 8) * speed))) {
+        c.v = s * r;
+        c.a = T(0);
+      }
+      return c.phase(T(0), cruise);
+    };
     auto build = [&](const Half<T>& g1, const Half<T>& g2, const T& cruise) {
-      if (apply_half(c, s, g1) && (c.v = s * r, c.a = T(0), c.phase(T(0), cruise)) &&
-          apply_half(c, s, g2) && finish(c, p_scale, v_scale))
+      if (apply_half(c, s, g1) && join(cruise) && apply_half(c, s, g2) && finish(c, p_scale, v_scale))
         return true;
       c = start;
       if (c.sink) c.sink->count = segs;
@@ -261,8 +288,6 @@ bool solve_cruise_family(Context<T>& c, const Shape& sh) {
     // Where the change is above the rounding of the velocities the profile itself passes (not a
     // state on the surface up to rounding, as online), the halves are built exactly: they take
     // their time from the cruise, and the profile is checked as every other.
-    const T o1 = reach_velocity(f.v, f.a, f.jmax);
-    const T own = num::relative_precision(T(abs(r) + abs(f.v) + abs(f.vt) + f.a * f.a / f.jmax));
     const T dv1 = abs(r - o1), dv2 = abs(f.vt - r);
     if ((dv1 <= f.vtol && dv1 > own) || (dv2 <= f.vtol && dv2 > own)) {
       const Half<T> e1 = half(f.v, f.a, r, f.amax, f.jmax, T(0));
