@@ -29,7 +29,7 @@ std::string_view verify_help() noexcept {
   return R"(Usage: otg verify [--family NAME] [--domain hard|whole] [--samples N | --time SECONDS]
                   [--seed S] [--shard I/N] [--case-timeout SECONDS] [--output FILE] [--quiet]
        otg verify --mutants [--family NAME] [--domain hard|whole] [--samples N] [--seed S]
-                  [--mutant-filter PREFIX] [--trees DIR]
+                  [--mutant-filter PREFIX] [--trees DIR] [--directed-budget N]
                   [--equivalents FILE] [--jobs N] [--output FILE] [--quiet]
 
 Runs every check of a tree family on random inputs and writes the result document (JSON,
@@ -111,6 +111,11 @@ verify/MUTANTS.md (type2) or verify/MUTANTS_TYPE4.md (type4).
   --trees DIR            the family's tree folder (default: trees/FAMILY of the source tree)
   --equivalents FILE     the equivalence table (default: the family's, of the source tree)
   --jobs N               worker threads (default: one per core)
+  --directed-budget N    type4: a mutant that survives these cases gets directed ones: up to N
+                         cases near its node (bisection across its decision, perturbations of
+                         the cases that reach it) evaluated with and without the mutant, and
+                         those on which it decides differently run through the checks; the
+                         unmutated trees must pass them too (default 3000; 0: none)
 
 Exit status: 0 no failure (and, for an unsharded run, every edge hit); 1 failures, edges never
 hit, or a case that hung (--case-timeout); 2 usage error, or the document could not be written. With --mutants: 0 when every valid mutant is killed or listed as equivalent,
@@ -231,7 +236,7 @@ int run_verify(std::span<const std::string_view> args, Streams io) {
   bool case_timeout_given = false;
   const std::string_view with_value[] = {"--family", "--domain", "--samples", "--time", "--seed", "--shard", "--case-timeout",
                                          "--output", "--mutant-filter", "--trees", "--equivalents",
-                                         "--jobs", "--replay", "--case"};
+                                         "--jobs", "--replay", "--case", "--directed-budget"};
   const std::string_view flags[] = {"--quiet", "--help", "-h", "--mutants"};
   bool help = false;
   const bool ok = p.parse(with_value, flags, [&](std::string_view name, std::string_view value) {
@@ -254,6 +259,10 @@ int run_verify(std::span<const std::string_view> args, Streams io) {
       mutant_only = true;
       if (!parse_number(value, m.jobs) || m.jobs == 0)
         return p.fail("--jobs needs a positive integer, not '" + std::string(value) + "'");
+    } else if (name == "--directed-budget") {
+      mutant_only = true;
+      if (!parse_number(value, m.directed_budget))
+        return p.fail("--directed-budget needs a non-negative integer, not '" + std::string(value) + "'");
     } else if (name == "--samples") {
       samples_given = true;
       if (!parse_number(value, o.samples) || o.samples == 0)
@@ -343,7 +352,7 @@ int run_verify(std::span<const std::string_view> args, Streams io) {
     return run_mutants(m, output, quiet, io, p);
   }
   if (mutant_only) {
-    p.fail("--mutant-filter, --trees, --equivalents and --jobs need --mutants");
+    p.fail("--mutant-filter, --trees, --equivalents, --jobs and --directed-budget need --mutants");
     return kExitUsage;
   }
   std::ofstream file;

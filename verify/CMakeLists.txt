@@ -18,7 +18,7 @@ target_compile_options(otg_tree_interpreter PRIVATE -Wall -Wextra)
 # `otg verify --mutants` (type2).
 find_package(Threads REQUIRED)
 add_library(otg_verify_run STATIC src/run.cpp src/mutants.cpp src/steering.cpp src/type4_run.cpp
-            src/type4_steering.cpp)
+            src/type4_steering.cpp src/type4_directed.cpp)
 target_include_directories(otg_verify_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(otg_verify_run PUBLIC otg::verify otg_tree_interpreter nlohmann_json::nlohmann_json
                       Threads::Threads)

@@ -15,6 +15,10 @@
 #include <otg/codegen/model.hpp>
 
 #include <mutants.hpp>
+#include <type4_directed.hpp>
+
+#include <otg/generated/type4/trees.hpp>
+#include <otg/verify/interpreter.hpp>
 
 namespace {
 
@@ -141,6 +145,60 @@ TEST(Type4Mutants, AKillNamesTheLeaves) {
   EXPECT_NE(b.at("mutants")[0].at("message").get<std::string>().find("[leaf 2.110; Step 1 leaves 1A."),
             std::string::npos)
       << b.at("mutants")[0].dump();
+}
+
+// A mutant that survives the common cases gets directed ones (verify/src/type4_directed.hpp):
+// 1C.024 (NegTrapZeroPosTrap, the cruise at -vmax) named NegTriPosTri is reached by about a
+// hundred constructed cases on 2 vmax = amax^2 / jmax, where the cruise has no length and both
+// profiles agree; the search moves them off that surface until the results differ, and the
+// checks kill it there. Without the search it survives.
+TEST(Type4Mutants, ASurvivorOfTheCommonCasesGetsDirectedCases) {
+  auto without = options("1C.024:profile=NegTriPosTri", 2000);
+  without.directed_budget = 0;
+  const auto a = m::run(without);
+  ASSERT_EQ(a.at("mutants").size(), 1u);
+  EXPECT_EQ(a.at("mutants")[0].at("status"), "survived") << a.at("mutants")[0].dump();
+  EXPECT_FALSE(a.at("mutants")[0].contains("directed"));
+  const auto b = m::run(options("1C.024:profile=NegTriPosTri", 2000));
+  EXPECT_TRUE(b.at("baseline").at("passed").get<bool>()) << b.at("baseline").dump();
+  EXPECT_EQ(b.at("directed_budget"), 3000);
+  ASSERT_EQ(b.at("mutants").size(), 1u);
+  const auto& x = b.at("mutants")[0];
+  EXPECT_EQ(x.at("status"), "killed") << x.dump();
+  ASSERT_TRUE(x.contains("directed")) << x.dump();
+  EXPECT_TRUE(x.at("directed").at("killed").get<bool>());
+  EXPECT_GT(x.at("directed").at("cases").get<std::uint64_t>(), 0u);
+  EXPECT_GT(x.at("directed").at("largest_gap").get<double>(), 1.0);
+  EXPECT_EQ(x.at("directed").at("base_failures"), 0);
+}
+
+// The search takes only cases on which the two tree sets' results differ: the unmutated trees
+// against themselves give none, from witnesses that reach the node.
+TEST(Type4Mutants, TheDirectedSearchTakesOnlyCasesThatDiffer) {
+  const auto trees = otg::verify::Type4InterpretedTrees::from(family());
+  std::vector<otg::verify::type4::Draw> witnesses;
+  for (int i = 0; i < 64; ++i) {
+    otg::verify::type4::Draw d{};
+    d.p = 0;
+    d.pt = 0.5 + 0.1 * i;
+    d.v = 0.01 * i - 0.3;
+    d.a = 0.02 * i - 0.6;
+    d.vt = 0.2;
+    d.vmax = 1.5;
+    d.amax = 1.2;
+    d.jmax = 2;
+    witnesses.push_back(d);
+  }
+  otg::verify::directed::Search s;
+  s.tree = 0;
+  s.node = otg::gen::type4::Tree1A::root;
+  s.budget = 500;
+  const auto f = otg::verify::directed::search(trees, trees, s, witnesses, {});
+  EXPECT_EQ(f.witnesses, 64u);
+  EXPECT_GE(f.attempts, 500u);  // (a bisection step evaluates its point and the point with the target moved)
+  EXPECT_LE(f.attempts, 501u);
+  EXPECT_TRUE(f.step1.empty());
+  EXPECT_EQ(f.largest_gap, 0.0);
 }
 
 }  // namespace

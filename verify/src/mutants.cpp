@@ -26,6 +26,7 @@
 #include <otg/verify/type4_step2_checks.hpp>
 
 #include "steering.hpp"
+#include "type4_directed.hpp"
 #include "watchdog.hpp"
 
 #ifndef OTG_SOURCE_DIR
@@ -280,12 +281,41 @@ struct CaseLists {
   }
 };
 
+// The nodes the unmutated trees' evaluations reach on each case of each check, as one bit per node
+// of the four trees (t1a's nodes first, then t1b, t1c, t2: Visits::base). A mutant of node N
+// evaluates every case whose evaluations do not reach N exactly as the unmutated trees do (the
+// evaluations and the checks are deterministic), so it runs only the cases that reach N: the
+// same verdicts as running all of them, in a fraction of the time.
+struct Visits {
+  int words = 0;
+  int base[4] = {0, 0, 0, 0};
+  std::vector<std::uint64_t> bits;  // [check][case][word]
+  std::uint64_t cases = 0;
+
+  template <class Trees>
+  Visits(const Trees& t, std::uint64_t n) : cases(n) {
+    base[1] = t.t1a.node_count;
+    base[2] = base[1] + t.t1b.node_count;
+    base[3] = base[2] + t.t1c.node_count;
+    words = (base[3] + t.t2.node_count + 63) / 64;
+    bits.assign(static_cast<std::size_t>(4 * n * static_cast<std::uint64_t>(words)), 0);
+  }
+  std::uint64_t* at(int check, std::uint64_t i) {
+    return bits.data() + (static_cast<std::uint64_t>(check) * cases + i) * static_cast<std::uint64_t>(words);
+  }
+  bool reached(int check, std::uint64_t i, int bit) const {
+    const std::uint64_t w = (static_cast<std::uint64_t>(check) * cases + i) * static_cast<std::uint64_t>(words);
+    return (bits[static_cast<std::size_t>(w + static_cast<std::uint64_t>(bit >> 6))] >> (bit & 63)) & 1u;
+  }
+};
+
 // The checks of one family on an interpreted tree set. Case i of check k is the case of
 // `otg verify [--family F] --seed S --samples N` (verify/src/run.cpp, type4_run.cpp): drawn from
 // the i-th split of Random(seed * 0x9E3779B97F4A7C15 + k + 1) with size i % 101.
 struct Type2Checks {
   using Trees = InterpretedTrees;
   using Probes = DynamicProbes;
+  static constexpr bool kDirected = false;
   struct Cases : CaseLists<t2::Draw> {
     nlohmann::json extra() const { return nlohmann::json::object(); }
   };
@@ -333,6 +363,7 @@ struct Type2Checks {
 struct Type4Checks {
   using Trees = Type4InterpretedTrees;
   using Probes = Type4DynamicProbes;
+  static constexpr bool kDirected = true;
   struct Cases : CaseLists<t4::Draw> {
     std::uint64_t drawn = 0, constructed = 0, steered_step1 = 0, steered_tree2 = 0;
     std::vector<std::string> never_hit;  // edges neither drawn, constructed nor steered cases take
@@ -406,6 +437,67 @@ struct Type4Checks {
     return c;
   }
 
+  // The directed cases of a mutant of node `node` of tree `tree` (0 1A, 1B, 1C, 3 tree 2), from
+  // the cases whose unmutated evaluation reaches it (bit `bit` of `visits`), as case lists: a
+  // Step 1 problem in every check (each duration kind in turn), a tree-2 case in the Step 2 checks.
+  static Cases directed_cases(const Trees& original, const Trees& mutant, int tree, int node, bool decision,
+                              const Cases& cases, const Visits& visits, int bit, std::uint64_t seed,
+                              std::uint64_t budget, nlohmann::json& record) {
+    constexpr std::size_t kWitnesses = 256;
+    std::vector<t4::Draw> w1;
+    std::vector<directed::StepTwoCase> w2;
+    const int check = tree == 3 ? 1 : 0;
+    std::vector<std::uint64_t> reach;
+    for (std::uint64_t i = 0; i < cases.size(check); ++i)
+      if (visits.reached(check, i, bit)) reach.push_back(i);
+    const std::size_t stride = std::max<std::size_t>(1, reach.size() / kWitnesses);
+    for (std::size_t k = 0; k < reach.size() && w1.size() + w2.size() < kWitnesses; k += stride) {
+      if (tree == 3) w2.push_back(cases.outside[reach[k]]);
+      else w1.push_back(cases.step1[reach[k]]);
+    }
+    directed::Search s;
+    s.tree = tree;
+    s.node = node;
+    s.decision = decision;
+    s.seed = seed;
+    s.budget = budget;
+    const directed::Found f = directed::search(original, mutant, s, w1, w2);
+    Cases c;
+    for (std::size_t i = 0; i < f.step1.size(); ++i) {
+      const t4::Draw& d = f.step1[i];
+      c.step1.push_back(d);
+      c.outside.emplace_back(d, static_cast<int>(i % kStep2Times), 0.5);
+      c.inside.emplace_back(d, 0, 0.5);
+      c.boundary.emplace_back(d, static_cast<int>(i % kStep2Times), 0.5, 1e-3);
+    }
+    for (const auto& k : f.step2) {
+      c.outside.push_back(k);
+      c.inside.push_back(k);
+      c.boundary.emplace_back(std::get<0>(k), std::get<1>(k), std::get<2>(k), 1e-6);
+    }
+    record = {{"witnesses", f.witnesses}, {"attempts", f.attempts}, {"cases", f.step1.size() + f.step2.size()},
+              {"largest_gap", f.largest_gap}};
+    return c;
+  }
+
+  // Case i of a check as `otg verify --family type4 --replay CHECK --case JSON` reads it.
+  static nlohmann::json case_json(const Cases& cases, int check, std::uint64_t i) {
+    auto input = [](const t4::Draw& d) {
+      return nlohmann::json{{"current_position", {d.p}},     {"current_velocity", {d.v}},
+                            {"current_acceleration", {d.a}}, {"target_position", {d.pt}},
+                            {"target_velocity", {d.vt}},     {"max_velocity", {d.vmax}},
+                            {"max_acceleration", {d.amax}},  {"max_jerk", {d.jmax}}};
+    };
+    if (check == 0) return {{"input", input(cases.step1[i])}};
+    if (check == 3) {
+      const auto& x = cases.boundary[i];
+      return {{"input", input(std::get<0>(x))}, {"choice", std::get<1>(x)}, {"u", std::get<2>(x)},
+              {"relative_segment", std::get<3>(x)}};
+    }
+    const auto& x = check == 1 ? cases.outside[i] : cases.inside[i];
+    return {{"input", input(std::get<0>(x))}, {"choice", std::get<1>(x)}, {"u", std::get<2>(x)}};
+  }
+
   static t4::Failure run(int check, const Cases& cases, std::uint64_t i, const Trees& trees, Probes& pr,
                          bool& applicable) {
     t4::Step2Stats s2;
@@ -434,6 +526,7 @@ struct Type4Checks {
 
 struct Outcome {
   bool killed = false;
+  nlohmann::json replay;    // a failure of the unmutated trees on a directed case: the case
   std::string check;        // the check that failed, or "domain" for a leaf-domain violation
   std::string during;       // domain: the check that was running
   std::uint64_t case_index = 0;
@@ -445,33 +538,6 @@ struct Outcome {
 // reported by the baseline and left out of the mutant runs).
 using Excluded = std::vector<std::vector<bool>>;  // [check][case]
 
-// The nodes the unmutated trees' evaluations reach on each case of each check, as one bit per node
-// of the four trees (t1a's nodes first, then t1b, t1c, t2: Visits::base). A mutant of node N
-// evaluates every case whose evaluations do not reach N exactly as the unmutated trees do (the
-// evaluations and the checks are deterministic), so it runs only the cases that reach N: the
-// same verdicts as running all of them, in a fraction of the time.
-struct Visits {
-  int words = 0;
-  int base[4] = {0, 0, 0, 0};
-  std::vector<std::uint64_t> bits;  // [check][case][word]
-  std::uint64_t cases = 0;
-
-  template <class Trees>
-  Visits(const Trees& t, std::uint64_t n) : cases(n) {
-    base[1] = t.t1a.node_count;
-    base[2] = base[1] + t.t1b.node_count;
-    base[3] = base[2] + t.t1c.node_count;
-    words = (base[3] + t.t2.node_count + 63) / 64;
-    bits.assign(static_cast<std::size_t>(4 * n * static_cast<std::uint64_t>(words)), 0);
-  }
-  std::uint64_t* at(int check, std::uint64_t i) {
-    return bits.data() + (static_cast<std::uint64_t>(check) * cases + i) * static_cast<std::uint64_t>(words);
-  }
-  bool reached(int check, std::uint64_t i, int bit) const {
-    const std::uint64_t w = (static_cast<std::uint64_t>(check) * cases + i) * static_cast<std::uint64_t>(words);
-    return (bits[static_cast<std::size_t>(w + static_cast<std::uint64_t>(bit >> 6))] >> (bit & 63)) & 1u;
-  }
-};
 
 // Runs the checks in order on `trees`. A mutant run (all == nullptr) stops at the first failure
 // or leaf-domain violation on a case not excluded; the baseline run (all != nullptr) runs every
@@ -557,6 +623,8 @@ struct Result {
   std::string status;  // "killed", "survived", "invalid"
   Outcome outcome;
   std::vector<std::string> diagnostics;
+  nlohmann::json directed;  // the directed search of a survivor of the common cases (Type IV)
+  bool killed_by_directed = false;
 };
 
 template <class C>
@@ -637,10 +705,92 @@ nlohmann::json run_family(const Options& o, const Family& family) {
   };
   unsigned jobs = o.jobs ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
   jobs = static_cast<unsigned>(std::min<std::size_t>(jobs, std::max<std::size_t>(1, selected.size())));
-  std::vector<std::thread> threads;
-  for (unsigned j = 1; j < jobs; ++j) threads.emplace_back(worker);
-  worker();
-  for (auto& t : threads) t.join();
+  auto run_workers = [jobs](const auto& work) {
+    std::vector<std::thread> threads;
+    for (unsigned j = 1; j < jobs; ++j) threads.emplace_back(work);
+    work();
+    for (auto& t : threads) t.join();
+  };
+  run_workers(worker);
+
+  // directed cases for the survivors not listed as equivalent (type4_directed.hpp): the
+  // unmutated trees run them first (a failure there is a failure of the trees, reported with
+  // the baseline's), then the mutant
+  std::vector<Outcome> directed_failures;
+  if constexpr (C::kDirected) {
+    std::vector<std::size_t> todo;
+    for (std::size_t k = 0; k < selected.size(); ++k)
+      if (o.directed_budget > 0 && results[k].status == "survived" && !equivalents.count(selected[k].id))
+        todo.push_back(k);
+    std::atomic<std::size_t> next_directed{0}, done_directed{0};
+    std::mutex failures_mutex;
+    auto directed_worker = [&]() {
+      const std::unique_ptr<Watchdog> dog = watchdog();
+      for (std::size_t n; (n = next_directed++) < todo.size();) {
+        const std::size_t k = todo[n];
+        const Mutant& m = selected[k];
+        // the node in the tree that holds it (a prelude node: in the first tree, 1A)
+        int tree = -1, node = -1;
+        bool decision = true, step1 = false;
+        for (std::size_t ti = 0; ti < family.trees.size() && tree < 0; ++ti)
+          for (std::size_t ni = 0; ni < family.trees[ti].nodes.size(); ++ni)
+            if (mutates(m, family.trees[ti], static_cast<int>(ti), static_cast<int>(ni))) {
+              const std::string& name = family.trees[ti].name;
+              tree = original.t1a.name == name ? 0 : original.t1b.name == name ? 1 : original.t1c.name == name ? 2 : 3;
+              node = static_cast<int>(ni);
+              decision = !family.trees[ti].nodes[ni].is_leaf();
+              break;
+            }
+        for (std::size_t ti = 0; ti < family.trees.size(); ++ti)
+          for (std::size_t ni = 0; ni < family.trees[ti].nodes.size(); ++ni)
+            if (mutates(m, family.trees[ti], static_cast<int>(ti), static_cast<int>(ni)))
+              step1 = step1 || family.trees[ti].computes != otg::TreeKind::profile;
+        if (tree < 0) continue;
+        std::uint64_t h = o.seed;
+        for (char ch : m.id) h = (h ^ static_cast<unsigned char>(ch)) * 1099511628211ull;
+        nlohmann::json record;
+        const typename C::Cases dc = C::directed_cases(original, *mutated[k], tree, node, decision, cases, visits,
+                                                       visits.base[tree] + node, h, o.directed_budget, record);
+        std::uint64_t most_d = 0;
+        for (int c = 0; c < 4; ++c) most_d = std::max<std::uint64_t>(most_d, dc.size(c));
+        Excluded ex(4, std::vector<bool>(static_cast<std::size_t>(most_d), false));
+        Visits dv(original, most_d);
+        std::vector<Outcome> base_fail;
+        const HangContext base_hang{&o, family.name, ""};
+        (void)run_checks<C>(original, dc, false, ex, &base_fail, dv, {}, dog.get(), &base_hang);
+        if (!base_fail.empty()) {
+          std::lock_guard<std::mutex> lock(failures_mutex);
+          for (Outcome f : base_fail) {
+            f.message = "directed case of " + m.id + ": " + f.message;
+            const int check = static_cast<int>(std::find(std::begin(kCheckNames), std::end(kCheckNames),
+                                                         f.during.empty() ? f.check : f.during) -
+                                               std::begin(kCheckNames));
+            if (check < 4)
+              f.replay = "otg verify --family " + family.name + " --replay " + kCheckNames[check] + " --case '" +
+                         C::case_json(dc, check, f.case_index).dump() + "'";
+            directed_failures.push_back(f);
+          }
+        }
+        const HangContext hang{&o, family.name, m.id};
+        const Outcome out = run_checks<C>(*mutated[k], dc, !step1, ex, nullptr, dv, {}, dog.get(), &hang);
+        record["base_failures"] = base_fail.size();
+        results[k].directed = record;
+        if (out.killed) {
+          results[k].status = "killed";
+          results[k].killed_by_directed = true;
+          results[k].outcome = out;
+        }
+        const std::size_t d = ++done_directed;
+        if (o.progress) {
+          std::lock_guard<std::mutex> lock(progress_mutex);
+          std::ostringstream str;
+          str << "directed: " << d << " / " << todo.size() << " (" << m.id << " " << results[k].status << ")";
+          o.progress(str.str());
+        }
+      }
+    };
+    run_workers(directed_worker);
+  }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   // document
@@ -680,6 +830,10 @@ nlohmann::json run_family(const Options& o, const Family& family) {
       }
     }
     j["cases_run"] = r.outcome.cases_run;
+    if (!r.directed.is_null()) {
+      j["directed"] = r.directed;
+      if (r.killed_by_directed) j["directed"]["killed"] = true;
+    }
     mutants.push_back(j);
   }
   nlohmann::json trees = nlohmann::json::array();
@@ -706,13 +860,15 @@ nlohmann::json run_family(const Options& o, const Family& family) {
   for (const auto& [id, reason] : equivalents)
     if (std::none_of(all.begin(), all.end(), [&](const Mutant& m) { return m.id == id; })) unknown.push_back(id);
   nlohmann::json failures = nlohmann::json::array();
+  for (const Outcome& f : directed_failures) baseline_failures.push_back(f);
   for (const Outcome& f : baseline_failures) {
     if (failures.size() >= 20) break;
     nlohmann::json j = {{"check", f.check}, {"case_index", f.case_index}, {"message", f.message}};
     if (!f.during.empty()) j["during"] = f.during;
+    if (!f.replay.is_null()) j["replay_check"] = f.replay;
     failures.push_back(j);
   }
-  nlohmann::json base = {{"passed", !baseline.killed},
+  nlohmann::json base = {{"passed", !baseline.killed && directed_failures.empty()},
                          {"cases_run", baseline.cases_run},
                          {"failed", baseline_failures.size()},
                          {"failures", failures}};
@@ -722,6 +878,7 @@ nlohmann::json run_family(const Options& o, const Family& family) {
           {"samples_per_check", o.samples},
           {"domain", o.domain},
           {"cases", cases.extra()},
+          {"directed_budget", C::kDirected ? o.directed_budget : 0},
           {"filter", o.filter},
           {"checks", kCheckNames},
           {"equivalents_file", o.equivalents.generic_string()},

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,11 @@ struct Outcome {
   std::uint64_t attempts = 0; // cases evaluated
   std::string failure;        // the check's message if the steered case failed ("" otherwise)
 };
+
+// One move of a steered case: one input (or all of pt, v, a, vt) by a factor (1 + m)^(+-1),
+// m = 10^U(-12, 0), the limits included (an input at 0 by that much of its limit); vt is kept
+// within +-vmax. The caller checks the range (type4::detail::in_range).
+type4::Draw perturb(const type4::Draw& w, std::mt19937_64& rng);
 
 // Steers every unhit edge of the Type II trees (counted in `probes`); `seed` fixes the draws.
 std::vector<Outcome> steer_type2(type2::Probes& probes, std::uint64_t seed,

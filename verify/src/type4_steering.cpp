@@ -9,6 +9,28 @@
 
 namespace otg::verify::steering {
 
+type4::Draw perturb(const type4::Draw& w, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u01(0, 1);
+  auto factor = [&] {  // (1 + m)^(+-1), m = 10^U(-12, 0): small moves and factors up to 2
+    const double mag = std::pow(10.0, -12 * u01(rng));
+    return u01(rng) < 0.5 ? 1 / (1 + mag) : 1 + mag;
+  };
+  auto nudge = [&](double x, double scale) {  // relative, or absolute where x is 0
+    return x != 0 && u01(rng) < 0.9 ? x * factor() : x + (factor() - 1) * scale;
+  };
+  type4::Draw d = w;
+  const int what = static_cast<int>(u01(rng) * 8);
+  if (what == 0 || what == 7) d.pt = d.p + (w.pt - w.p) * factor();
+  if (what == 1 || what == 7) d.v = nudge(w.v, w.vmax);
+  if (what == 2 || what == 7) d.a = nudge(w.a, w.amax);
+  if (what == 3 || what == 7) d.vt = nudge(w.vt, w.vmax);
+  if (what == 4) d.vmax = w.vmax * factor();
+  if (what == 5) d.amax = w.amax * factor();
+  if (what == 6) d.jmax = w.jmax * factor();
+  d.vt = std::fmax(-d.vmax, std::fmin(d.vmax, d.vt));
+  return d;
+}
+
 namespace {
 
 namespace t4 = type4;
@@ -21,27 +43,6 @@ Trace trace(const t4::Draw& d) {
   return tr;
 }
 
-t4::Draw perturb(const t4::Draw& w, std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> u01(0, 1);
-  auto factor = [&] {  // (1 + m)^(+-1), m = 10^U(-12, 0): small moves and factors up to 2
-    const double mag = std::pow(10.0, -12 * u01(rng));
-    return u01(rng) < 0.5 ? 1 / (1 + mag) : 1 + mag;
-  };
-  auto nudge = [&](double x, double scale) {  // relative, or absolute where x is 0
-    return x != 0 && u01(rng) < 0.9 ? x * factor() : x + (factor() - 1) * scale;
-  };
-  t4::Draw d = w;
-  const int what = static_cast<int>(u01(rng) * 8);
-  if (what == 0 || what == 7) d.pt = d.p + (w.pt - w.p) * factor();
-  if (what == 1 || what == 7) d.v = nudge(w.v, w.vmax);
-  if (what == 2 || what == 7) d.a = nudge(w.a, w.amax);
-  if (what == 3 || what == 7) d.vt = nudge(w.vt, w.vmax);
-  if (what == 4) d.vmax = w.vmax * factor();
-  if (what == 5) d.amax = w.amax * factor();
-  if (what == 6) d.jmax = w.jmax * factor();
-  d.vt = std::fmax(-d.vmax, std::fmin(d.vmax, d.vt));
-  return d;
-}
 
 template <class Tree, class Probe, class Check>
 void steer_tree(Probe& counted, std::uint64_t seed, std::uint64_t budget, Check&& check,
