@@ -115,7 +115,7 @@ verify/MUTANTS.md (type2) or verify/MUTANTS_TYPE4.md (type4).
                          cases near its node (bisection across its decision, perturbations of
                          the cases that reach it) evaluated with and without the mutant, and
                          those on which it decides differently run through the checks; the
-                         unmutated trees must pass them too (default 3000; 0: none)
+                         unmutated trees must pass them too (default 20000; 0: none)
 
 Exit status: 0 no failure (and, for an unsharded run, every edge hit); 1 failures, edges never
 hit, or a case that hung (--case-timeout); 2 usage error, or the document could not be written. With --mutants: 0 when every valid mutant is killed or listed as equivalent,

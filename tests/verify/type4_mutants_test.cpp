@@ -161,7 +161,7 @@ TEST(Type4Mutants, ASurvivorOfTheCommonCasesGetsDirectedCases) {
   EXPECT_FALSE(a.at("mutants")[0].contains("directed"));
   const auto b = m::run(options("1C.024:profile=NegTriPosTri", 2000));
   EXPECT_TRUE(b.at("baseline").at("passed").get<bool>()) << b.at("baseline").dump();
-  EXPECT_EQ(b.at("directed_budget"), 3000);
+  EXPECT_EQ(b.at("directed_budget"), 20000);
   ASSERT_EQ(b.at("mutants").size(), 1u);
   const auto& x = b.at("mutants")[0];
   EXPECT_EQ(x.at("status"), "killed") << x.dump();

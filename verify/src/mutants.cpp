@@ -779,6 +779,11 @@ nlohmann::json run_family(const Options& o, const Family& family) {
           results[k].status = "killed";
           results[k].killed_by_directed = true;
           results[k].outcome = out;
+          const auto* at = std::find(std::begin(kCheckNames), std::end(kCheckNames),
+                                     out.during.empty() ? out.check : out.during);
+          if (at != std::end(kCheckNames))
+            results[k].directed["case"] =
+                C::case_json(dc, static_cast<int>(at - std::begin(kCheckNames)), out.case_index);
         }
         const std::size_t d = ++done_directed;
         if (o.progress) {

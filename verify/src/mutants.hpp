@@ -77,7 +77,7 @@ struct Options {
   // Type IV: a mutant that survives the common cases gets directed cases (type4_directed.hpp):
   // up to this many cases near its node evaluated on both tree sets, those on which it decides
   // differently run through the checks; 0: none
-  std::uint64_t directed_budget = 3000;
+  std::uint64_t directed_budget = 20000;
   std::function<void(const std::string&)> progress;  // may be empty; called from one thread at a time
   // a case (of the baseline or of a mutant) that runs longer than this many seconds is a hang: it
   // is reported on standard error with the mutant, the check, the case and the command that

@@ -44,7 +44,7 @@ struct Search {
   int node = 0;        // its index in that tree
   bool decision = true;
   std::uint64_t seed = 1;
-  std::uint64_t budget = 3000;  // attempts
+  std::uint64_t budget = 20000;  // attempts
   std::size_t want = 24;        // cases to find
 };
 
