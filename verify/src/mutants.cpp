@@ -669,6 +669,32 @@ nlohmann::json run_family(const Options& o, const Family& family) {
     }
     mutated[k] = Trees::from(f);
   }
+  // Where a mutant changes the trees: its node in every tree that holds it (a prelude node: in
+  // all of them) as bits of `visits`, whether one of them is a Step 1 tree, and the first of
+  // them (0 1A, 1 1B, 2 1C, 3 tree 2; the node's index there, a decision or a leaf).
+  struct Where {
+    std::vector<int> bits;
+    bool step1 = false;
+    int tree = -1, node = -1;
+    bool decision = true;
+  };
+  auto where = [&](const Mutant& m) {
+    Where w;
+    for (std::size_t ti = 0; ti < family.trees.size(); ++ti) {
+      const std::string& name = family.trees[ti].name;
+      const int which = original.t1a.name == name ? 0 : original.t1b.name == name ? 1 : original.t1c.name == name ? 2 : 3;
+      for (std::size_t ni = 0; ni < family.trees[ti].nodes.size(); ++ni) {
+        if (!mutates(m, family.trees[ti], static_cast<int>(ti), static_cast<int>(ni))) continue;
+        w.bits.push_back(visits.base[which] + static_cast<int>(ni));
+        w.step1 = w.step1 || family.trees[ti].computes != otg::TreeKind::profile;
+        if (w.tree >= 0) continue;
+        w.tree = which;
+        w.node = static_cast<int>(ni);
+        w.decision = !family.trees[ti].nodes[ni].is_leaf();
+      }
+    }
+    return w;
+  };
   std::atomic<std::size_t> next{0};
   std::atomic<std::size_t> done{0};
   std::mutex progress_mutex;
@@ -677,21 +703,10 @@ nlohmann::json run_family(const Options& o, const Family& family) {
     for (std::size_t k; (k = next++) < selected.size();) {
       if (mutated[k]) {
         const Trees& t = *mutated[k];
-        // the mutated node in every tree that holds it (a prelude node: in all of them), as bits
-        std::vector<int> bits;
-        bool step1 = false;
-        for (std::size_t ti = 0; ti < family.trees.size(); ++ti) {
-          const std::string& name = family.trees[ti].name;
-          const int which = t.t1a.name == name ? 0 : t.t1b.name == name ? 1 : t.t1c.name == name ? 2 : 3;
-          for (std::size_t ni = 0; ni < family.trees[ti].nodes.size(); ++ni)
-            if (mutates(selected[k], family.trees[ti], static_cast<int>(ti), static_cast<int>(ni))) {
-              bits.push_back(visits.base[which] + static_cast<int>(ni));
-              step1 = step1 || family.trees[ti].computes != otg::TreeKind::profile;
-            }
-        }
+        const Where w = where(selected[k]);
         const HangContext hang{&o, family.name, selected[k].id};
-        results[k].outcome = run_checks<C>(t, cases, !step1, excluded, nullptr, visits,
-                                           o.skip_unreached ? bits : std::vector<int>{}, dog.get(), &hang);
+        results[k].outcome = run_checks<C>(t, cases, !w.step1, excluded, nullptr, visits,
+                                           o.skip_unreached ? w.bits : std::vector<int>{}, dog.get(), &hang);
         results[k].status = results[k].outcome.killed ? "killed" : "survived";
       }
       const std::size_t d = ++done;
@@ -729,28 +744,14 @@ nlohmann::json run_family(const Options& o, const Family& family) {
       for (std::size_t n; (n = next_directed++) < todo.size();) {
         const std::size_t k = todo[n];
         const Mutant& m = selected[k];
-        // the node in the tree that holds it (a prelude node: in the first tree, 1A)
-        int tree = -1, node = -1;
-        bool decision = true, step1 = false;
-        for (std::size_t ti = 0; ti < family.trees.size() && tree < 0; ++ti)
-          for (std::size_t ni = 0; ni < family.trees[ti].nodes.size(); ++ni)
-            if (mutates(m, family.trees[ti], static_cast<int>(ti), static_cast<int>(ni))) {
-              const std::string& name = family.trees[ti].name;
-              tree = original.t1a.name == name ? 0 : original.t1b.name == name ? 1 : original.t1c.name == name ? 2 : 3;
-              node = static_cast<int>(ni);
-              decision = !family.trees[ti].nodes[ni].is_leaf();
-              break;
-            }
-        for (std::size_t ti = 0; ti < family.trees.size(); ++ti)
-          for (std::size_t ni = 0; ni < family.trees[ti].nodes.size(); ++ni)
-            if (mutates(m, family.trees[ti], static_cast<int>(ti), static_cast<int>(ni)))
-              step1 = step1 || family.trees[ti].computes != otg::TreeKind::profile;
-        if (tree < 0) continue;
+        const Where w = where(m);
+        if (w.tree < 0) continue;
         std::uint64_t h = o.seed;
         for (char ch : m.id) h = (h ^ static_cast<unsigned char>(ch)) * 1099511628211ull;
         nlohmann::json record;
-        const typename C::Cases dc = C::directed_cases(original, *mutated[k], tree, node, decision, cases, visits,
-                                                       visits.base[tree] + node, h, o.directed_budget, record);
+        const typename C::Cases dc = C::directed_cases(original, *mutated[k], w.tree, w.node, w.decision, cases,
+                                                       visits, visits.base[w.tree] + w.node, h, o.directed_budget,
+                                                       record);
         std::uint64_t most_d = 0;
         for (int c = 0; c < 4; ++c) most_d = std::max<std::uint64_t>(most_d, dc.size(c));
         Excluded ex(4, std::vector<bool>(static_cast<std::size_t>(most_d), false));
@@ -772,7 +773,7 @@ nlohmann::json run_family(const Options& o, const Family& family) {
           }
         }
         const HangContext hang{&o, family.name, m.id};
-        const Outcome out = run_checks<C>(*mutated[k], dc, !step1, ex, nullptr, dv, {}, dog.get(), &hang);
+        const Outcome out = run_checks<C>(*mutated[k], dc, !w.step1, ex, nullptr, dv, {}, dog.get(), &hang);
         record["base_failures"] = base_fail.size();
         results[k].directed = record;
         if (out.killed) {

@@ -20,18 +20,16 @@ namespace {
 namespace t4 = type4;
 using Trees = Type4InterpretedTrees;
 
-// Records, at the first visit of one node of one tree, the decision's margin (lhs - rhs) and the
-// edge taken next (the branch: even edge numbers are then edges).
+// Records the first visit of one node of one tree and, at a decision, the branch taken there.
 struct NodeProbe {
   const Type4TreeInterpreter* tree = nullptr;
   int target = -1;
   bool reached = false, pending = false;
   int branch = -1;  // 1 then, 0 else, -1 a leaf or not reached
-  void node(int i, const Type4Family::Ctx& c) {
+  void node(int i, const Type4Family::Ctx&) {
     if (i != target || reached) return;
     reached = true;
     pending = !tree->nodes[i].is_leaf;
-    (void)c;
   }
   void edge(int k) {
     if (!pending) return;
@@ -244,7 +242,7 @@ Found search(const Trees& original, const Trees& mutant, const Search& s, const 
     std::get<0>(k) = steering::perturb(std::get<0>(k), rng);
     if (two && u01(rng) < 0.3) std::get<2>(k) = u01(rng);
     int b = -1;
-    if (evaluate(k, b)) keep(k, b < 0 ? 1 : b);
+    if (evaluate(k, b)) keep(k, b);
   }
   std::sort(best.begin(), best.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
   for (const auto& [gap, k] : best) {
