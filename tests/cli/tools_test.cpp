@@ -462,6 +462,22 @@ TEST(CliVerifyType4, Mutants) {
                                  "--samples", "300", "--quiet", "--output", out.string()});
   EXPECT_EQ(survivor.status, 1) << survivor.err;
   EXPECT_NE(survivor.err.find("UNEXPLAINED"), std::string::npos) << survivor.err;
+  // the directed cases' budget: recorded, 0 runs none; a usage error without --mutants or with a
+  // value that is no count
+  const auto undirected = run_otg({"verify", "--family", "type4", "--mutants", "--mutant-filter", "prelude.005:shift+",
+                                   "--samples", "300", "--directed-budget", "0", "--quiet", "--output", out.string()});
+  EXPECT_EQ(undirected.status, 1) << undirected.err;
+  std::ifstream in_undirected(out);
+  const auto doc_undirected = nlohmann::json::parse(in_undirected);
+  EXPECT_EQ(doc_undirected.at("directed_budget"), 0);
+  EXPECT_FALSE(doc_undirected.at("mutants").at(0).contains("directed"));
+  const auto alone = run_otg({"verify", "--family", "type4", "--directed-budget", "10"});
+  EXPECT_EQ(alone.status, 2);
+  EXPECT_NE(alone.err.find("--directed-budget need --mutants"), std::string::npos) << alone.err;
+  const auto bad = run_otg({"verify", "--family", "type4", "--mutants", "--directed-budget", "many"});
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--directed-budget needs a non-negative integer, not 'many'"), std::string::npos) << bad.err;
+  EXPECT_NE(run_otg({"verify", "--help"}).out.find("--directed-budget N"), std::string::npos);
 }
 
 }  // namespace
