@@ -6,6 +6,7 @@
 // Time tolerance of the direct checks: 1e-9 (1 + t), the time_tol of the properties
 // (verify/TYPE4_INPUTS.md); the expected times are the long-double oracle's (17 digits).
 #include <algorithm>
+#include <iterator>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -310,23 +311,26 @@ TEST(Type4Step1Cases, MeasureZeroEdges) {
     EXPECT_NEAR(r.t_end, 4 * d.amax / d.jmax, time_tol(4 * d.amax / d.jmax));
   }
   // constructed problems: 200 of each kind, every check passing (the precision check on every
-  // fifth), each edge taken
-  t4::Probes probes;
+  // fifth), each path or edge taken by some problem (counted per problem: both edges of a path
+  // in the evaluations of that one problem)
   t4::Step1Stats stats;
   t4::PrecisionStats precision;
+  std::size_t taken[std::size(edges)] = {};
   for (int i = 0; i < 200; ++i)
     for (int kind = 0; kind < 3; ++kind) {
       const double u[5] = {std::fmod(0.37 * i, 1.0), std::fmod(0.61 * i + 0.2, 1.0), std::fmod(0.5 * i + 0.1, 1.0),
                            std::fmod(0.23 * i + 0.4, 1.0), std::fmod(0.71 * i, 1.0)};
       const t4::Draw d = t4::step1_threshold_problem(u, kind, i % 2 ? -1.0 : 1.0);
+      t4::Probes probes;
       bool applicable = true;
       const auto f = t4::check_step1(d, probes, stats, applicable);
       EXPECT_FALSE(f) << t4::to_json(d) << ": " << f.value_or("");
+      for (std::size_t e = 0; e < std::size(edges); ++e) taken[e] += edges[e].second(probes) > 0;
       if (i % 5 != 0) continue;
       const auto g = t4::check_precision(d, precision);
       EXPECT_FALSE(g) << t4::to_json(d) << ": " << g.value_or("");
     }
-  for (const auto& [k, hits] : edges) EXPECT_GT(hits(probes), 0u) << kCases[k].why;
+  for (std::size_t e = 0; e < std::size(edges); ++e) EXPECT_GT(taken[e], 0u) << kCases[edges[e].first].why;
 }
 
 // The Step 1 edges of the ramp families that random draws reach a few times in 10^6 cases (the

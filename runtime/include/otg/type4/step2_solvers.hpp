@@ -249,15 +249,19 @@ bool solve_cruise_family(Context<T>& c, const Shape& sh) {
     // a change of the profile, not a rounding).
     const T o1 = reach_velocity(f.v, f.a, f.jmax);
     const T own = num::relative_precision(T(abs(r) + abs(f.v) + abs(f.vt) + f.a * f.a / f.jmax));
-    // The largest |v| of the motion so far (the segments emitted before, a brake's among them)
-    // and of the pair: a jump of the velocity within an eighth of kMotionRel of it is invisible
-    // to the motion's own tolerance (end_check.hpp), which holds the segments' joints as well.
-    T speed = abs(r) + abs(f.vt);
-    if (c.sink)
-      for (int k = 0; k < c.sink->count; ++k) {
-        const T vk = abs(c.sink->segments[static_cast<std::size_t>(k)].v);
-        if (vk > speed) speed = vk;
-      }
+    // A jump of the velocity within an eighth of kMotionRel of the motion's largest |v| so far
+    // (the segments emitted before, a brake's among them, and the pair) is invisible to the
+    // motion's own tolerance (end_check.hpp), which holds the segments' joints as well; looked
+    // at only where the jump is above the rounding `own`.
+    auto within_motion = [&](const T& jump) {
+      T speed = abs(r) + abs(f.vt);
+      if (c.sink)
+        for (int k = 0; k < c.sink->count; ++k) {
+          const T vk = abs(c.sink->segments[static_cast<std::size_t>(k)].v);
+          if (vk > speed) speed = vk;
+        }
+      return jump <= T(kMotionRel / 8) * speed;
+    };
     // A cruise runs at the junction velocity itself where the first half ends on it within that
     // jump, not at the half's rounded end state: over a long cruise a rounding of the velocity
     // would carry the position off the target, and a junction at the velocity limit keeps the
@@ -268,7 +272,8 @@ bool solve_cruise_family(Context<T>& c, const Shape& sh) {
     // motion's tolerance where the motion is far slower than vtol's scale (finish() holds the end
     // to the target as before).
     auto join = [&](const T& cruise) {
-      if (abs(c.v - s * r) <= (own > T(kMotionRel / 8) * speed ? own : T(T(kMotionRel / 8) * speed))) {
+      const T jump = abs(c.v - s * r);
+      if (jump <= own || within_motion(jump)) {
         c.v = s * r;
         c.a = T(0);
       }
